@@ -1,5 +1,6 @@
 #include "io/model_factory.hpp"
 
+#include "io/coupled_model_factory.hpp"
 #include "io/input_error.hpp"
 #include "io/roughness_file.hpp"
 #include "model/excitation/band_spectrum_roughness.hpp"
@@ -7,7 +8,7 @@
 #include "model/system/lumped_vertical_model.hpp"
 
 namespace wtsim::io {
-std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameters& c) {
+std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameters& c, bool right_rail) {
   const auto& type = c.text("excitation.type");
   // the track coordinates the run visits: X = V t for t in [−run_in/V, end_time]
   const double x_min = -c.real("solver.run_in_distance");
@@ -19,7 +20,8 @@ std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameter
     if (o.wavelength_max < o.wavelength_min)
       c.reject("excitation.random.wavelength_max", "must be >= excitation.random.wavelength_min");
     o.components_per_band = int(c.integer("excitation.random.components_per_band"));
-    o.seed = std::uint64_t(c.integer("excitation.random.seed"));
+    // an independent right rail: the next seed (a different realisation of the same spectrum)
+    o.seed = std::uint64_t(c.integer("excitation.random.seed")) + (right_rail ? 1u : 0u);
     o.level_offset = c.real("excitation.random.level_offset");
     o.x_min = x_min - 0.01;
     o.x_max = x_max + 0.01;
@@ -30,26 +32,36 @@ std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameter
     }
   }
   if (type == "measured") {
-    const auto& file = c.text("excitation.measured.file");
+    const std::string key = right_rail ? "excitation.measured.file_right" : "excitation.measured.file";
+    const auto& file = c.text(key);
+    if (file.empty() && right_rail)
+      c.reject("excitation.rails", "independent measured roughness needs excitation.measured.file_right");
     if (file.empty())
       c.reject("excitation.type", "needs excitation.measured.file (a file of two columns: X in m, r)");
     auto s = read_roughness_file(file, c.real("excitation.measured.height_scale"));
     if (s.x.front() > x_min || s.x.back() < x_max)
-      c.reject("excitation.measured.file", "the file covers X in [" + std::to_string(s.x.front()) + ", " +
+      c.reject(key, "the file covers X in [" + std::to_string(s.x.front()) + ", " +
                                                std::to_string(s.x.back()) + "] m but the run needs [" +
                                                std::to_string(x_min) + ", " + std::to_string(x_max) +
                                                "] m (run-in distance and speed x end time)");
     return std::make_shared<excitation::SampledRoughness>(std::move(s.x), std::move(s.r));
   }
-  if (type == "sinusoid")
+  if (type == "sinusoid") {
+    if (right_rail)
+      c.reject("excitation.rails", "independent rails need random or measured roughness (a sinusoid is the same on both)");
     return std::make_shared<excitation::SinusoidalRoughness>(c.real("excitation.sinusoid.wavelength"),
                                                              c.real("excitation.sinusoid.amplitude"),
                                                              c.real("excitation.sinusoid.phase"));
+  }
   return std::make_shared<excitation::NoRoughness>();
 }
 
 std::unique_ptr<system::SimulationModel> build_model(const CaseParameters& c) {
-  if (c.text("track.model") != "lumped") c.reject("track.model", "this track model is not available");
+  if (c.text("track.model") == "flexible") return build_coupled_model(c);
+  if (c.text("wheelset.model") != "rigid")
+    c.reject("wheelset.model", "the lumped track carries a rigid wheel only (use track.model = \"flexible\")");
+  if (c.text("contact.normal") != "hertz")
+    c.reject("contact.normal", "the lumped track uses Hertz contact only (use track.model = \"flexible\" for EKP)");
   // The lumped model reduces the Hertz contact to the principal relative curvatures at the
   // contact point: along the track the wheel's rolling radius (the rail is straight), across it
   // the wheel and rail transverse profile curvatures.

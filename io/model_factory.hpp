@@ -14,6 +14,7 @@ namespace wtsim::io {
 std::unique_ptr<system::SimulationModel> build_model(const CaseParameters& c);
 solver::IntegratorOptions integrator_options(const CaseParameters& c);
 /// The rail roughness of the case over the distance the run covers (run-in included).
-std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameters& c);
+/// `right_rail`: the right rail's roughness when excitation.rails = "independent".
+std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameters& c, bool right_rail = false);
 
 }  // namespace wtsim::io

@@ -33,7 +33,9 @@ std::vector<ParameterSpec> build_schema() {
       text("case.description", "", "Free text stored in the output (what the case reproduces or studies)"),
 
       // [wheelset] — paper Table 1
-      choice("wheelset.model", "rigid", {"rigid"}, "Wheelset model (rigid: unsprung mass per wheel)"),
+      choice("wheelset.model", "rigid", {"rigid", "flexible"},
+             "Wheelset model: rigid (lumped track: unsprung mass per wheel; flexible track: rigid spinning "
+             "wheelset, 5 DOF) or flexible (rotating Eulerian modal model up to wheelset.f_max)"),
       real("wheelset.speed", "m s-1", 300.0 / 3.6, above(0.0), at_most(150.0),
            "Forward speed V of the wheelset (paper: 300 km/h = 83.33 m/s)"),
       real("wheelset.mass", "kg", 1375.0, above(0.0), at_most(10000.0), "Wheelset mass (paper Table 1)"),
@@ -81,8 +83,13 @@ std::vector<ParameterSpec> build_schema() {
            "Primary suspension damping per journal, longitudinal"),
 
       // [track]
-      choice("track.model", "lumped", {"lumped"},
-             "Track model (lumped: rail mass on pad, sleeper mass on ballast; vertical only)"),
+      choice("track.model", "lumped", {"lumped", "flexible"},
+             "Track model: lumped (rail mass on pad, sleeper mass on ballast; vertical only) or flexible (two "
+             "cyclic 3D rails of track.rail.section on track.support, both wheel-rail contacts)"),
+      real("track.gauge", "m", 1.435, at_least(1.0), at_most(1.7),
+           "Flexible track: track gauge between the rail gauge faces, 14 mm below the top of rail"),
+      text("track.rail_inclination", "1/40", "Flexible track: inward rail cant for the contact geometry, as "
+           "\"1/40\", \"0.025\" or \"0\" (tan of the cant angle; the rail section itself stays upright)"),
       real("track.sleeper_spacing", "m", 0.6, above(0.1), at_most(2.0), "Sleeper bay length d (paper Table 1)"),
       real("track.pad.vertical_stiffness", "N m-1", 3e8, above(0.0), at_most(1e11),
            "Rail support (pad) vertical stiffness per rail seat (paper Table 1)"),
@@ -146,7 +153,24 @@ std::vector<ParameterSpec> build_schema() {
            "Timoshenko rail: shear coefficient for lateral bending (UIC60: 0.54)"),
 
       // [contact]
-      choice("contact.normal", "hertz", {"hertz"}, "Normal contact model"),
+      choice("contact.normal", "hertz", {"hertz", "ekp"},
+             "Normal contact model: Hertz on the curvatures at the contact point, or Extended Kik-Piotrowski "
+             "(non-elliptic, paper section 2.3.1; flexible track only)"),
+      choice("contact.tangential", "fastsim", {"fastsim", "none"},
+             "Flexible track: tangential contact by FASTSIM on the strips, or none (frictionless, for "
+             "verification)"),
+      real("contact.friction_coefficient", "1", 0.3, above(0.0), at_most(1.0),
+           "Flexible track: Coulomb friction coefficient of the traction bound"),
+      integer("contact.strips", 19, at_least(3), at_most(200),
+              "Flexible track: strips per contact patch (paper section 2.3.2: 19)"),
+      integer("contact.cells_per_strip", 20, at_least(4), at_most(200),
+              "Flexible track: FASTSIM cells along each strip"),
+      real("contact.virtual_penetration_factor", "1", 0.5, above(0.0), at_most(1.0),
+           "EKP virtual penetration factor epsilon (paper: 0.5)"),
+      text("contact.wheel_profile", "s1002",
+           "Flexible track: wheel profile for the contact geometry: s1002 or a .prw / two-column file (mm)"),
+      text("contact.rail_profile", "uic60",
+           "Flexible track: rail head profile for the contact geometry: uic60 or a .prr / two-column file (mm)"),
       real("contact.youngs_modulus", "Pa", 2.1e11, above(0.0), at_most(1e12), "Young's modulus of wheel and rail steel"),
       real("contact.poisson_ratio", "1", 0.28, at_least(0.0), below(0.5), "Poisson's ratio of wheel and rail steel"),
       real("contact.lumped.wheel_transverse_curvature", "m-1", 0.0, at_least(0.0), at_most(1000.0),
@@ -173,6 +197,15 @@ std::vector<ParameterSpec> build_schema() {
       real("excitation.random.level_offset", "dB", 0.0, at_least(-60.0), at_most(60.0),
            "Added to every band level of the ISO 3095 limit spectrum"),
       text("excitation.measured.file", "", "Measured roughness file: two columns X (m) and r (see height_scale)"),
+      text("excitation.measured.file_right", "",
+           "Measured roughness of the right rail when excitation.rails = independent (same format)"),
+      choice("excitation.rails", "equal", {"equal", "independent"},
+             "Flexible track: the same roughness on both rails, or independent ones (random: a second seed; "
+             "measured: excitation.measured.file_right)"),
+      real("excitation.lateral_width", "m", 0.0, at_least(0.0), at_most(0.08),
+           "Flexible track: roughness only over this band of the rail head (0: whole head), cosine taper 2 mm"),
+      real("excitation.lateral_centre", "m", 0.0, at_least(-0.04), at_most(0.04),
+           "Flexible track: centre of that band on the rail profile (from the crown, + toward the field side)"),
       real("excitation.measured.height_scale", "1", 1.0, above(0.0), at_most(1.0),
            "Factor from the file's second column to m (1 for m, 1e-6 for um)"),
 
@@ -201,6 +234,11 @@ std::vector<ParameterSpec> build_schema() {
       // [output]
       text("output.file", "", "Output NetCDF file (empty: <case.name>.nc in the working directory)"),
       real("output.rate", "Hz", 50e3, above(0.0), at_most(10e6), "Output sampling rate (fixed grid, dense output)"),
+      {"output.rail_velocities", ParameterType::boolean, "", true, {}, {}, {},
+       "Flexible track: write the rail normal velocity at the railhead, web and foot points (paper Fig. 15) under "
+       "each wheel"},
+      {"output.modal_amplitudes", ParameterType::boolean, "", false, {}, {}, {},
+       "Flexible track: write every wheelset and rail modal coordinate at each record (large files)"},
       real("output.sync_interval", "s", 10.0, above(0.0), at_most(3600.0),
            "Wall-clock interval between flushes of the output file to disk"),
       integer("output.chunk_records", 4096, at_least(16), at_most(1 << 20),

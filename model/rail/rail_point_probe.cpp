@@ -29,6 +29,23 @@ RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z)
   }
 }
 
+void RailPointProbe::assign_interpolated(const RailPointProbe& a, const RailPointProbe& b, double w) {
+  if (a.ax_.size() != b.ax_.size() || a.mode_count_ != b.mode_count_ || a.k1_ != b.k1_)
+    throw std::invalid_argument("rail point probe: interpolation between probes of different bases");
+  if (groups_.size() != a.groups_.size()) groups_ = a.groups_;
+  k1_ = a.k1_;
+  mode_count_ = a.mode_count_;
+  ax_.resize(a.ax_.size());
+  ay_.resize(a.ay_.size());
+  az_.resize(a.az_.size());
+  const double wa = 1.0 - w;
+  for (std::size_t i = 0; i < ax_.size(); ++i) {
+    ax_[i] = wa * a.ax_[i] + w * b.ax_[i];
+    ay_[i] = wa * a.ay_[i] + w * b.ay_[i];
+    az_[i] = wa * a.az_[i] + w * b.az_[i];
+  }
+}
+
 template <typename F>
 void RailPointProbe::for_each_group(double x, F&& f) const {
   const double c1 = std::cos(k1_ * x), s1 = std::sin(k1_ * x);

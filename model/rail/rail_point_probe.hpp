@@ -31,6 +31,10 @@ class RailPointProbe {
   void add_modal_forces(double x, const Eigen::Vector3d& force, std::span<double> modal_forces) const;
   /// mode shape values Φ_m(x, y, z) for all modes into `out` (mode_count × 3 row-major)
   void mode_values(double x, std::span<double> out) const;
+  /// Makes this probe the linear interpolation (1 − w) a + w b of two probes of the same basis
+  /// (paper §2.3: the contact point between two section nodes is interpolated linearly).
+  /// Reuses this probe's storage: no allocation when it was built on the same basis.
+  void assign_interpolated(const RailPointProbe& a, const RailPointProbe& b, double w);
 
  private:
   // one group per harmonic n: its pairs are consecutive, and so are their modes

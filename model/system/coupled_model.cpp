@@ -1,0 +1,344 @@
+#include "model/system/coupled_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+namespace wtsim::system {
+namespace {
+const char* wheel_label(int w) { return w == 0 ? "left" : "right"; }
+}  // namespace
+
+CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<wheelset::WheelsetModel> wheelset,
+                           const CoupledContactSetup& contact, const CoupledOutputOptions& outputs, std::string description)
+    : track_(std::move(track)),
+      wheelset_(std::move(wheelset)),
+      contact_(contact),
+      outputs_(outputs),
+      description_(std::move(description)) {
+  if (track_->rail_count() != 2) throw std::invalid_argument("coupled model: the track must have two rails (left, right)");
+  if (!contact_.table || !contact_.wheel_tread || !contact_.rail_head || !contact_.roughness_left ||
+      !contact_.roughness_right)
+    throw std::invalid_argument("coupled model: contact table, profiles and roughness are required");
+  const std::size_t nw = std::size_t(wheelset_->dof_count());
+  size_ = track_->size() + 2 * nw;
+  // J = track J ⊕ wheelset J
+  std::vector<Triplet> triplets;
+  const CscMatrix& tj = track_->implicit_operator();
+  for (int c = 0; c < tj.cols; ++c)
+    for (int k = tj.col_ptr[std::size_t(c)]; k < tj.col_ptr[std::size_t(c) + 1]; ++k)
+      triplets.push_back({tj.row_index[std::size_t(k)], c, tj.values[std::size_t(k)]});
+  wheelset_->append_implicit_triplets(int(wheelset_q_offset()), int(wheelset_v_offset()), triplets);
+  operator_ = csc_from_triplets(int(size_), int(size_), std::move(triplets), true);
+
+  for (int w = 0; w < 2; ++w) {
+    WheelRailCouplingSettings s;
+    s.side = w == 0 ? contact::WheelSide::left : contact::WheelSide::right;
+    s.rail = w;
+    s.normal = contact_.normal;
+    s.tangential = contact_.tangential;
+    s.solver = contact_.solver;
+    s.friction_coefficient = contact_.friction_coefficient;
+    s.speed = track_->speed();
+    s.contact_x = contact_.contact_x;
+    s.wheelset_q_offset = wheelset_q_offset();
+    s.wheelset_v_offset = wheelset_v_offset();
+    s.roughness_extent = contact_.roughness_extent;
+    wheels_.push_back(std::make_unique<WheelRailCoupling>(s, contact_.table, *track_, *wheelset_, contact_.wheel_tread,
+                                                          contact_.rail_head,
+                                                          w == 0 ? contact_.roughness_left : contact_.roughness_right));
+  }
+  for (int rail = 0; rail < 2; ++rail) {
+    const double mirror = rail == 0 ? 1.0 : -1.0;  // the field side is −y on the right rail
+    for (const auto& p : outputs_.rail_points) output_probes_.push_back(track_->make_probe(rail, mirror * p.y, p.z));
+  }
+}
+
+std::string CoupledModel::state_name(std::size_t i) const {
+  if (i < track_->size()) return track_->state_name(i);
+  const std::size_t nw = std::size_t(wheelset_->dof_count());
+  const std::size_t k = i - track_->size();
+  if (k < nw) return wheelset_->dof_name(int(k));
+  if (k < 2 * nw) return wheelset_->dof_name(int(k - nw)) + ".rate";
+  throw std::out_of_range("coupled model: state index " + std::to_string(i) + " >= size " + std::to_string(size_));
+}
+
+void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) {
+  track_->explicit_rhs(t, y, ydot);  // zeroes the track rows, adds pad forces
+  const auto& a0 = wheelset_->constant_acceleration();
+  const std::size_t nw = std::size_t(wheelset_->dof_count());
+  std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
+  for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
+  for (auto& w : wheels_) w->evaluate(t, y, ydot);
+}
+
+void CoupledModel::event_functions(double t, const double* y, double* g) {
+  for (int w = 0; w < 2; ++w) g[w] = wheels_[std::size_t(w)]->approach(t, y);
+}
+
+std::string CoupledModel::event_name(int i, bool rising) const {
+  return std::string(wheel_label(i)) + " wheel: " + (rising ? "contact regain" : "contact loss");
+}
+
+const WheelRailContactState& CoupledModel::contact_state(int w, double t, const double* y) {
+  return wheels_[std::size_t(w)]->evaluate(t, y, nullptr);
+}
+
+std::vector<PositionVelocityPair> CoupledModel::position_pairs() const {
+  std::vector<PositionVelocityPair> pairs;
+  for (int r = 0; r < track_->rail_count(); ++r) {
+    const std::size_t m = track_->qdot_offset(r) - track_->q_offset(r);
+    for (std::size_t i = 0; i < m; ++i) pairs.push_back({track_->q_offset(r) + i, track_->qdot_offset(r) + i});
+    const std::size_t extra = std::size_t(3 * track_->sleeper_count(r) + track_->layer_dof_count(r));
+    for (std::size_t i = 0; i < extra; ++i)
+      pairs.push_back({track_->sleeper_offset(r) + i, track_->sleeper_velocity_offset(r) + i});
+  }
+  for (std::size_t i = 0; i < std::size_t(wheelset_->dof_count()); ++i)
+    pairs.push_back({wheelset_q_offset() + i, wheelset_v_offset() + i});
+  return pairs;
+}
+
+// The wheelset is lowered onto the rails: the rigid contact configuration of the table at
+// Δy = 0 minus the approach that carries half the axle load on each wheel (normal direction),
+// realised by the smoothest generalized coordinates that move both contact points that way
+// (least squares weighted by the modal stiffness, so mostly the rigid-body modes).
+void CoupledModel::initial_wheelset_guess(double t0, std::vector<double>& y) {
+  const int nw = wheelset_->dof_count();
+  Eigen::MatrixXd P(6, nw);
+  Eigen::VectorXd target(6);
+  const std::vector<double> zero(size_, 0.0);
+  for (int w = 0; w < 2; ++w) {
+    auto& c = *wheels_[std::size_t(w)];
+    const auto& s = c.evaluate(t0, zero.data(), nullptr);  // geometry at Δy = 0, no deformation
+    const double gamma = s.contact_angle;
+    const double normal_load = contact_.axle_load * 0.5 / std::cos(gamma);
+    const double delta = c.approach_for_normal_load(normal_load);
+    // need displacement d of the wheel contact point with n·(u_g − d) = δ: d = u_g − δ n  (u_g: rigid table config)
+    const contact::ContactFrame f = contact::contact_frame(gamma, c.settings().side);
+    // u_g is implied by s.approach at zero state: s.approach = n·u_g
+    const Eigen::Vector3d d = (s.approach - delta) * f.normal;
+    P.middleRows(3 * w, 3) = c.wheel_contact_map();
+    target.segment(3 * w, 3) = d;
+  }
+  Eigen::VectorXd weight(nw);
+  for (int i = 0; i < nw; ++i) {
+    const double k = -operator_.coeff(int(wheelset_v_offset()) + i, int(wheelset_q_offset()) + i);
+    weight[i] = 1.0 + std::max(k, 0.0) / 1e4;  // (2π·16 Hz)²: rigid and softest modes are cheap
+  }
+  // least squares P q ≈ target with a small stiffness-weighted regularisation (a rigid wheelset
+  // has fewer coordinates than the 6 conditions; a flexible one many more)
+  const double mu = 1e-8;
+  Eigen::MatrixXd A(6 + nw, nw);
+  A.topRows(6) = P;
+  A.bottomRows(nw) = (mu * weight).cwiseSqrt().asDiagonal();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6 + nw);
+  rhs.head(6) = target;
+  const Eigen::VectorXd q = A.colPivHouseholderQr().solve(rhs);
+  for (int i = 0; i < nw; ++i) y[wheelset_q_offset() + std::size_t(i)] = q[i];
+}
+
+std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs,
+                                                     std::vector<double>& y) {
+  std::vector<double> diag(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    diag[i] = -operator_.coeff(int(pairs[i].velocity), int(pairs[i].position));
+  // discrete pads: probe the support forces one coordinate per rail at a time (rails are
+  // independent), so the cost is one support evaluation per mode of the largest rail
+  std::vector<double> ydot(size_, 0.0);
+  std::vector<std::vector<std::size_t>> per_rail(2);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const std::size_t p = pairs[i].position;
+    if (p >= track_->size()) continue;
+    const int r = p >= track_->q_offset(1) ? 1 : 0;
+    if (track_->sleeper_count(r) > 0) per_rail[std::size_t(r)].push_back(i);
+  }
+  const std::size_t rounds = std::max(per_rail[0].size(), per_rail[1].size());
+  for (std::size_t k = 0; k < rounds; ++k) {
+    std::fill(ydot.begin(), ydot.end(), 0.0);
+    for (const auto& list : per_rail)
+      if (k < list.size()) y[pairs[list[k]].position] += 1e-6;
+    track_->add_support_forces(t0, y.data(), ydot.data());
+    for (const auto& list : per_rail)
+      if (k < list.size()) {
+        const auto& pr = pairs[list[k]];
+        y[pr.position] -= 1e-6;
+        diag[list[k]] -= ydot[pr.velocity] / 1e-6;
+      }
+  }
+  // wheelset coordinates: finite differences of the whole right-hand side (contact stiffness)
+  std::vector<double> base(size_, 0.0), pert(size_, 0.0);
+  explicit_rhs(t0, y.data(), base.data());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (pairs[i].position < track_->size()) continue;
+    const double h = 1e-8;
+    y[pairs[i].position] += h;
+    explicit_rhs(t0, y.data(), pert.data());
+    y[pairs[i].position] -= h;
+    diag[i] -= (pert[pairs[i].velocity] - base[pairs[i].velocity]) / h;
+  }
+  return diag;
+}
+
+std::vector<double> CoupledModel::static_equilibrium(double t0) {
+  std::vector<double> y(size_, 0.0);
+  initial_wheelset_guess(t0, y);
+  const auto all_pairs = position_pairs();
+  const auto all_diag = stiffness_diagonal(t0, all_pairs, y);
+  // Coordinates without static stiffness (wheelset spin angle, yaw, longitudinal position: the
+  // creep forces depend on their rates, not on them) keep zero position; their *rate* becomes
+  // the unknown instead (e.g. the steady spin-rate perturbation at which the longitudinal creep
+  // forces from rail bending balance), so that the run starts in a steady state. 1 s⁻² is a
+  // 0.16 Hz oscillator: far below any physical static stiffness of the model and far above the
+  // finite-difference noise of the contact stiffness.
+  std::vector<PositionVelocityPair> pairs;
+  std::vector<double> diag;
+  int held = 0;
+  std::vector<double> base(size_, 0.0), pert(size_, 0.0);
+  explicit_rhs(t0, y.data(), base.data());
+  for (std::size_t i = 0; i < all_pairs.size(); ++i) {
+    if (all_diag[i] > 1.0) {
+      pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
+      continue;
+    }
+    const std::size_t v = all_pairs[i].velocity;
+    const double h = 1e-7;  // m/s
+    y[v] += h;
+    explicit_rhs(t0, y.data(), pert.data());
+    y[v] -= h;
+    const double damping = -(pert[v] - base[v]) / h - operator_.coeff(int(v), int(v));
+    if (damping > 1e-3) {
+      pairs.push_back({v, v});
+      diag.push_back(damping);
+    } else {
+      ++held;
+    }
+  }
+  static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
+  static_report_.held_coordinates = held;
+  if (!static_report_.converged)
+    throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
+  return y;
+}
+
+std::vector<OutputChannel> CoupledModel::output_channels() const {
+  const std::vector<std::string> wheels = {"left", "right"};
+  auto per_wheel = [&](std::string name, std::string long_name, std::string units) {
+    return OutputChannel{std::move(name), std::move(long_name), std::move(units), "wheel", wheels};
+  };
+  std::vector<OutputChannel> ch = {
+      {"wheel_position", "track coordinate X = V t of the wheelset", "m", "", {}},
+      per_wheel("normal_contact_force", "normal contact force on the wheel (contact frame)", "N"),
+      per_wheel("longitudinal_contact_force", "longitudinal creep force on the wheel (contact frame x)", "N"),
+      per_wheel("lateral_contact_force", "lateral creep force on the wheel (contact frame y, in the tangent plane)", "N"),
+      per_wheel("spin_moment", "spin creep moment on the wheel about the contact normal", "N m"),
+      per_wheel("vertical_force", "contact force on the wheel, track Z (up)", "N"),
+      per_wheel("lateral_force", "contact force on the wheel, track Y (+left)", "N"),
+      per_wheel("longitudinal_force", "contact force on the wheel, track X (travel)", "N"),
+      per_wheel("longitudinal_creepage", "longitudinal creepage xi", "1"),
+      per_wheel("lateral_creepage", "lateral creepage eta", "1"),
+      per_wheel("spin_creepage", "spin creepage phi", "m-1"),
+      per_wheel("penetration", "normal approach delta of the undeformed surfaces", "m"),
+      per_wheel("lateral_shift", "relative wheel-rail lateral displacement used for the contact table", "m"),
+      per_wheel("contact_angle", "contact angle (normal vs track Z, + toward the gauge side)", "rad"),
+      per_wheel("rolling_radius", "wheel rolling radius at the contact point", "m"),
+      per_wheel("contact_position_wheel", "contact point on the wheel profile (S from the tape circle, + field side)", "m"),
+      per_wheel("contact_position_rail", "contact point on the rail profile (from the crown, + field side)", "m"),
+      per_wheel("contact_area", "contact patch area", "m2"),
+      per_wheel("contact_semi_axis_longitudinal", "equivalent-ellipse semi-axis along the track", "m"),
+      per_wheel("contact_semi_axis_lateral", "equivalent-ellipse semi-axis across the track", "m"),
+      per_wheel("max_contact_pressure", "maximum contact pressure", "Pa"),
+      per_wheel("adhesion_fraction", "adhesion area / patch area", "1"),
+      per_wheel("wear_number", "wear number T gamma = -(Fx xi + Fy eta)", "N"),
+      per_wheel("roughness_at_contact", "rail roughness at the contact point", "m"),
+      per_wheel("wheel_displacement_vertical", "wheel displacement at the contact, track Z", "m"),
+      per_wheel("wheel_displacement_lateral", "wheel displacement at the contact, track Y", "m"),
+      per_wheel("rail_displacement_vertical", "rail displacement at the contact, track Z", "m"),
+      per_wheel("rail_displacement_lateral", "rail displacement at the contact, track Y", "m"),
+  };
+  for (const auto& p : outputs_.rail_points)
+    ch.push_back(per_wheel("rail_normal_velocity_" + p.name,
+                           "rail velocity normal to the surface at the " + p.name + " point under the wheel (outward +)",
+                           "m s-1"));
+  if (outputs_.modal_amplitudes) {
+    std::vector<std::string> labels;
+    for (int i = 0; i < wheelset_->dof_count(); ++i) labels.push_back(wheelset_->dof_name(i));
+    ch.push_back({"wheelset_modal_coordinate", "wheelset generalized coordinates", "1", "wheelset_dof", labels});
+    for (int r = 0; r < 2; ++r) {
+      std::vector<std::string> rl;
+      const std::size_t m = track_->qdot_offset(r) - track_->q_offset(r);
+      for (std::size_t i = 0; i < m; ++i) rl.push_back(track_->state_name(track_->q_offset(r) + i));
+      ch.push_back({std::string("rail_modal_coordinate_") + wheel_label(r), "rail modal coordinates (unit modal mass)",
+                    "kg1/2 m", std::string("rail_mode_") + wheel_label(r), rl});
+    }
+  }
+  return ch;
+}
+
+void CoupledModel::evaluate_outputs(double t, const double* y, double* out) {
+  const WheelRailContactState* s[2];
+  // copy: evaluate() of the second wheel does not touch the first one's state
+  for (int w = 0; w < 2; ++w) s[w] = &wheels_[std::size_t(w)]->evaluate(t, y, nullptr);
+  std::size_t k = 0;
+  out[k++] = track_->speed() * t;
+  auto put = [&](auto getter) {
+    for (int w = 0; w < 2; ++w) out[k++] = getter(*s[w]);
+  };
+  put([](const auto& c) { return c.normal_force; });
+  put([](const auto& c) { return c.longitudinal_force; });
+  put([](const auto& c) { return c.lateral_force; });
+  put([](const auto& c) { return c.spin_moment; });
+  put([](const auto& c) { return c.force_track.z(); });
+  put([](const auto& c) { return c.force_track.y(); });
+  put([](const auto& c) { return c.force_track.x(); });
+  put([](const auto& c) { return c.creepages.longitudinal; });
+  put([](const auto& c) { return c.creepages.lateral; });
+  put([](const auto& c) { return c.creepages.spin; });
+  put([](const auto& c) { return c.approach; });
+  put([](const auto& c) { return c.lateral_shift; });
+  put([](const auto& c) { return c.contact_angle; });
+  put([](const auto& c) { return c.rolling_radius; });
+  put([](const auto& c) { return c.wheel_y; });
+  put([](const auto& c) { return c.rail_y; });
+  put([](const auto& c) { return c.area; });
+  put([](const auto& c) { return c.semi_axis_x; });
+  put([](const auto& c) { return c.semi_axis_y; });
+  put([](const auto& c) { return c.max_pressure; });
+  put([](const auto& c) { return c.adhesion_fraction; });
+  put([](const auto& c) { return c.wear_number; });
+  put([](const auto& c) { return c.roughness; });
+  put([](const auto& c) { return c.wheel_displacement.z(); });
+  put([](const auto& c) { return c.wheel_displacement.y(); });
+  put([](const auto& c) { return c.rail_displacement.z(); });
+  put([](const auto& c) { return c.rail_displacement.y(); });
+  const std::size_t np = outputs_.rail_points.size();
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto& pt = outputs_.rail_points[p];
+    for (int r = 0; r < 2; ++r) {
+      const double mirror = r == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d v = track_->material_velocity(r, output_probes_[std::size_t(r) * np + p], contact_.contact_x, y);
+      out[k++] = mirror * pt.normal_y * v.y() + pt.normal_z * v.z();
+    }
+  }
+  if (outputs_.modal_amplitudes) {
+    for (int i = 0; i < wheelset_->dof_count(); ++i) out[k++] = y[wheelset_q_offset() + std::size_t(i)];
+    for (int r = 0; r < 2; ++r)
+      for (std::size_t i = track_->q_offset(r); i < track_->qdot_offset(r); ++i) out[k++] = y[i];
+  }
+}
+
+std::vector<SubsystemInfo> CoupledModel::subsystems() const {
+  std::vector<SubsystemInfo> out;
+  for (int r = 0; r < 2; ++r) {
+    const std::size_t m = track_->qdot_offset(r) - track_->q_offset(r);
+    out.push_back({std::string("rail ") + wheel_label(r) + " (modes)", track_->q_offset(r), m});
+    const std::size_t extra = std::size_t(3 * track_->sleeper_count(r) + track_->layer_dof_count(r));
+    out.push_back({std::string("rail ") + wheel_label(r) + (track_->sleeper_count(r) > 0 ? " sleepers" : " support layer"),
+                   track_->sleeper_offset(r), extra});
+  }
+  out.push_back({"wheelset", wheelset_q_offset(), std::size_t(wheelset_->dof_count())});
+  return out;
+}
+
+}  // namespace wtsim::system

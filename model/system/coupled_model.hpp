@@ -1,0 +1,96 @@
+#pragma once
+/// The coupled wheelset–track model (paper §2, DESIGN.md §3–4): a rotating wheelset (rigid or
+/// flexible, Eulerian) on two cyclic rails in the moving frame (Timoshenko or SAFE solid
+/// sections, discrete or continuous support), coupled at the two wheel–rail contacts.
+///
+/// State y = [track (TrackSystem layout) | wheelset q | wheelset q̇].
+/// Implicit part J: the track's constant operator ⊕ the wheelset's (modal stiffness, damping,
+/// gyroscopic and convective terms, suspension). Explicit part f_E: discrete pad forces,
+/// wheelset constant loads (weight, sprung load, centrifugal) and the two contacts.
+/// The wheelset centre runs at the moving-frame position x = contact_x of both rails; the
+/// material track coordinate under it is X = V t (roughness, sleeper passing).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/excitation/roughness.hpp"
+#include "model/system/simulation_model.hpp"
+#include "model/system/static_equilibrium_solver.hpp"
+#include "model/system/track_system.hpp"
+#include "model/system/wheel_rail_coupling.hpp"
+#include "model/wheelset/wheelset_model.hpp"
+
+namespace wtsim::system {
+
+/// Rail points whose normal velocity is written (paper Fig. 15), in section coordinates.
+struct RailOutputPoint {
+  std::string name;        ///< e.g. "railhead"
+  double y = 0.0, z = 0.0; ///< m, section point on the field side of the left rail (mirrored on the right)
+  double normal_y = 0.0, normal_z = 0.0;  ///< outward unit normal of the surface there (left rail)
+};
+
+struct CoupledContactSetup {
+  NormalContactModel normal = NormalContactModel::ekp;
+  bool tangential = true;  ///< FASTSIM creep forces (false: frictionless, for verification)
+  contact::ContactSolverSettings solver;
+  double friction_coefficient = 0.3;
+  double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails
+  double axle_load = 120e3;  ///< N, static load of the wheelset on the rails (for the static start)
+  RoughnessLateralExtent roughness_extent;
+  std::shared_ptr<const contact::ContactGeometryTable> table;
+  std::shared_ptr<const geometry::ProfileCurve> wheel_tread;  ///< same on both wheels
+  std::shared_ptr<const geometry::ProfileCurve> rail_head;    ///< same on both rails
+  std::shared_ptr<const excitation::Roughness> roughness_left, roughness_right;
+};
+
+struct CoupledOutputOptions {
+  std::vector<RailOutputPoint> rail_points;
+  bool modal_amplitudes = false;  ///< write every wheelset and rail modal coordinate (large)
+};
+
+class CoupledModel final : public SimulationModel {
+ public:
+  CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<wheelset::WheelsetModel> wheelset,
+               const CoupledContactSetup& contact, const CoupledOutputOptions& outputs, std::string description);
+
+  [[nodiscard]] std::size_t size() const override { return size_; }
+  [[nodiscard]] std::string state_name(std::size_t i) const override;
+  [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
+  void explicit_rhs(double t, const double* y, double* ydot) override;
+  /// One event per wheel: the approach δ (contact loss falling, regain rising).
+  [[nodiscard]] int event_count() const override { return 2; }
+  void event_functions(double t, const double* y, double* g) override;
+  [[nodiscard]] std::string event_name(int i, bool rising) const override;
+
+  [[nodiscard]] std::vector<double> static_equilibrium(double t0) override;
+  [[nodiscard]] std::vector<OutputChannel> output_channels() const override;
+  void evaluate_outputs(double t, const double* y, double* out) override;
+  [[nodiscard]] std::vector<SubsystemInfo> subsystems() const override;
+  [[nodiscard]] std::string description() const override { return description_; }
+
+  [[nodiscard]] const TrackSystem& track() const { return *track_; }
+  [[nodiscard]] const wheelset::WheelsetModel& wheelset() const { return *wheelset_; }
+  [[nodiscard]] std::size_t wheelset_q_offset() const { return track_->size(); }
+  [[nodiscard]] std::size_t wheelset_v_offset() const { return track_->size() + std::size_t(wheelset_->dof_count()); }
+  /// Contact of wheel w (0 left, 1 right) at (t, y), without adding forces.
+  const WheelRailContactState& contact_state(int w, double t, const double* y);
+  [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
+
+ private:
+  std::vector<PositionVelocityPair> position_pairs() const;
+  std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
+  void initial_wheelset_guess(double t0, std::vector<double>& y);
+
+  std::unique_ptr<TrackSystem> track_;
+  std::unique_ptr<wheelset::WheelsetModel> wheelset_;
+  CoupledContactSetup contact_;
+  CoupledOutputOptions outputs_;
+  std::string description_;
+  std::vector<std::unique_ptr<WheelRailCoupling>> wheels_;
+  std::vector<rail::RailPointProbe> output_probes_;  // per rail, per output point
+  std::size_t size_ = 0;
+  CscMatrix operator_;
+  StaticSolveReport static_report_;
+};
+
+}  // namespace wtsim::system

@@ -1,0 +1,35 @@
+#include "model/system/railhead_probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace wtsim::system {
+
+RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head,
+                               contact::WheelSide side, double rail_y_min, double rail_y_max, double step)
+    : head_(&head), sign_(side == contact::WheelSide::left ? 1.0 : -1.0) {
+  if (!(step > 0.0) || !(rail_y_max > rail_y_min))
+    throw std::invalid_argument("railhead probes: need rail_y_max > rail_y_min and step > 0");
+  rail_y_min = std::max(rail_y_min, head.y_min());
+  rail_y_max = std::min(rail_y_max, head.y_max());
+  const int intervals = std::max(1, int(std::ceil((rail_y_max - rail_y_min) / step)));
+  y0_ = rail_y_min;
+  step_ = (rail_y_max - rail_y_min) / intervals;
+  probes_.reserve(std::size_t(intervals) + 1);
+  for (int i = 0; i <= intervals; ++i) {
+    const double ry = y0_ + i * step_;
+    probes_.emplace_back(basis, section_y(ry), section_z(ry));
+  }
+}
+
+double RailheadProbes::section_z(double rail_y) const { return -head_->height(rail_y); }
+
+void RailheadProbes::interpolate(double rail_y, rail::RailPointProbe& work) const {
+  const double u = std::clamp((rail_y - y0_) / step_, 0.0, double(probes_.size() - 1));
+  const std::size_t i = std::min(std::size_t(u), probes_.size() - 2);
+  work.assign_interpolated(probes_[i], probes_[i + 1], u - double(i));
+}
+
+}  // namespace wtsim::system

@@ -1,0 +1,51 @@
+#pragma once
+/// Static equilibrium of a first-order mechanical system ẏ = J y + f_E(t0, y): the positions x
+/// for which every acceleration vanishes with all velocities held at zero (the moving-frame
+/// steady state when J carries convective terms). Solved by an inexact Newton method whose
+/// linear systems are solved by restarted GMRES on finite-difference Jacobian–vector products
+/// (Jacobian-free: the contact and discrete-support forces are only available as functions),
+/// right-preconditioned by the diagonal of the Jacobian, with a backtracking line search.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "model/system/first_order_system.hpp"
+
+namespace wtsim::system {
+
+/// An unknown of the static problem and the state index of its acceleration (the row of its
+/// velocity). Usually the unknown is a position (its velocity is held at zero); for a coordinate
+/// without static stiffness it may be the velocity itself (a steady rate: position = velocity).
+struct PositionVelocityPair {
+  std::size_t position;
+  std::size_t velocity;
+};
+
+struct StaticSolveOptions {
+  int max_newton_iterations = 40;
+  int krylov_dimension = 80;     ///< GMRES restart length
+  int max_krylov_iterations = 2000;
+  double krylov_tolerance = 1e-6;  ///< relative residual reduction per Newton step
+  /// Converged when the preconditioned residual (an equivalent displacement, m) is below this.
+  double displacement_tolerance = 1e-12;
+};
+
+struct StaticSolveReport {
+  bool converged = false;
+  int newton_iterations = 0;
+  long residual_evaluations = 0;
+  double initial_residual = 0.0;  ///< m (preconditioned ∞-norm)
+  double final_residual = 0.0;    ///< m
+  int held_coordinates = 0;       ///< coordinates without static stiffness, held at zero (set by the caller)
+  [[nodiscard]] std::string summary() const;
+};
+
+/// `y` holds the initial guess (velocities must be zero) and receives the solution.
+/// `stiffness_diagonal[i]` ≈ −∂(acceleration of pair i)/∂(unknown i) (1/s² for positions, 1/s for
+/// rates); entries ≤ 0 are
+/// replaced by a floor (free or unstiffened coordinates).
+StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, const std::vector<PositionVelocityPair>& pairs,
+                                           const std::vector<double>& stiffness_diagonal, std::vector<double>& y,
+                                           const StaticSolveOptions& options = {});
+
+}  // namespace wtsim::system

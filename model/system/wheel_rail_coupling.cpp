@@ -1,0 +1,234 @@
+#include "model/system/wheel_rail_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "model/contact/hertz.hpp"
+
+namespace wtsim::system {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Surface points are evaluated this far inside the body: the FE surfaces (wheel tread, rail
+// head) are polygonal approximations of the profiles, and a point just outside the mesh would
+// be rejected. The displacement gradient over 0.2 mm is negligible.
+constexpr double inside_offset = 2e-4;  // m
+
+std::pair<double, double> column_range(const std::vector<double>& v) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  return {lo, hi};
+}
+
+}  // namespace
+
+double RoughnessLateralExtent::weight(double rail_y) const {
+  if (!(width > 0.0)) return 1.0;
+  const double outside = std::abs(rail_y - centre) - 0.5 * width;
+  if (outside <= 0.0) return 1.0;
+  if (outside >= taper) return 0.0;
+  return 0.5 * (1.0 + std::cos(pi * outside / taper));
+}
+
+WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
+                                     std::shared_ptr<const contact::ContactGeometryTable> table,
+                                     const TrackSystem& track, const wheelset::WheelsetModel& wheelset,
+                                     std::shared_ptr<const geometry::ProfileCurve> wheel_tread,
+                                     std::shared_ptr<const geometry::ProfileCurve> rail_head,
+                                     std::shared_ptr<const excitation::Roughness> roughness)
+    : settings_(settings),
+      table_(std::move(table)),
+      track_(track),
+      wheelset_(wheelset),
+      wheel_tread_(std::move(wheel_tread)),
+      rail_head_(std::move(rail_head)),
+      roughness_(std::move(roughness)),
+      sigma_(contact::lateral_sign(settings.side)),
+      tape_half_distance_(table_->setup().tape_circle_half_distance()),
+      r0_(table_->setup().nominal_rolling_radius),
+      wheel_ref_top_(wheelset.dof_count()),
+      wheel_ref_bottom_(wheelset.dof_count()),
+      rail_crown_(track.make_probe(settings.rail, 0.0, -inside_offset)),
+      wheel_point_(wheelset.dof_count()),
+      rail_grid_(track.basis(settings.rail), *rail_head_, settings.side,
+                 column_range(table_->side(settings.side).rail_y).first - 2e-3,
+                 column_range(table_->side(settings.side).rail_y).second + 2e-3, settings.grid_step),
+      rail_point_(rail_grid_.make_work_probe()),
+      lookup_ws_(table_->make_workspace()),
+      solver_(settings.solver) {
+  if (!(settings.speed > 0.0))
+    throw std::invalid_argument("wheel-rail coupling: the speed must be > 0 m/s (got " + std::to_string(settings.speed) + ")");
+  if (!(settings.friction_coefficient > 0.0))
+    throw std::invalid_argument("wheel-rail coupling: the friction coefficient must be > 0");
+  // Δy reference: the tape circle at the top and the bottom of the wheel (roll moves them
+  // laterally by ∓φ r0, so their mean is the lateral motion of the wheel centre).
+  const double y_wheel = sigma_ * tape_half_distance_;
+  wheelset.evaluate_point({r0_ - inside_offset, y_wheel, 0.0}, wheel_ref_top_);
+  wheelset.evaluate_point({r0_ - inside_offset, y_wheel, pi}, wheel_ref_bottom_);
+  // Contact points across the tread over the range the table visits.
+  auto [w_lo, w_hi] = column_range(table_->side(settings.side).wheel_y);
+  w_lo = std::max(w_lo - 2e-3, wheel_tread_->y_min());
+  w_hi = std::min(w_hi + 2e-3, wheel_tread_->y_max());
+  const int intervals = std::max(1, int(std::ceil((w_hi - w_lo) / settings.grid_step)));
+  wheel_y0_ = w_lo;
+  wheel_step_ = (w_hi - w_lo) / intervals;
+  for (int i = 0; i <= intervals; ++i) {
+    const double S = wheel_y0_ + i * wheel_step_;
+    const double r = r0_ + wheel_tread_->height(S);
+    wheel_grid_.emplace_back(wheelset.dof_count());
+    try {
+      wheelset.evaluate_point({r - inside_offset, sigma_ * (tape_half_distance_ + S), pi}, wheel_grid_.back());
+    } catch (const std::out_of_range& e) {
+      throw std::invalid_argument("wheel-rail coupling: the contact point at wheel profile S = " +
+                                  std::to_string(S * 1e3) + " mm (radius " + std::to_string(r * 1e3) +
+                                  " mm) is not on the wheelset mesh; wheel profile of the contact and tread of the "
+                                  "wheelset model differ (" + e.what() + ")");
+    }
+  }
+  wheel_point_ = wheel_grid_.front();
+}
+
+void WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
+  const double u = std::clamp((wheel_y - wheel_y0_) / wheel_step_, 0.0, double(wheel_grid_.size() - 1));
+  const std::size_t i = std::min(std::size_t(u), wheel_grid_.size() - 2);
+  const double w = u - double(i);
+  const auto& a = wheel_grid_[i];
+  const auto& b = wheel_grid_[i + 1];
+  wheel_point_.P = (1.0 - w) * a.P + w * b.P;
+  wheel_point_.P_theta = (1.0 - w) * a.P_theta + w * b.P_theta;
+}
+
+void WheelRailCoupling::kinematics(double t, const double* y) {
+  const double* q = y + settings_.wheelset_q_offset;
+  const double* qdot = y + settings_.wheelset_v_offset;
+  const int rail = settings_.rail;
+  const double x = settings_.contact_x;
+  auto& s = state_;
+  // 1. relative lateral displacement
+  const double wheel_lateral = 0.5 * (wheel_ref_top_.displacement(q).y() + wheel_ref_bottom_.displacement(q).y());
+  const double rail_lateral = track_.displacement(rail, rail_crown_, x, y).y();
+  s.lateral_shift = wheel_lateral - rail_lateral;
+  // 2. geometry
+  try {
+    table_->lookup(settings_.side, s.lateral_shift, lookup_ws_, sample_);
+  } catch (const contact::OutOfTableRange& e) {
+    throw RecoverableError(std::string(settings_.side == contact::WheelSide::left ? "left" : "right") +
+                           " wheel: relative lateral displacement " + std::to_string(e.value * 1e3) +
+                           " mm outside the contact table [" + std::to_string(e.lower * 1e3) + ", " +
+                           std::to_string(e.upper * 1e3) + "] mm");
+  }
+  s.contact_angle = sample_.gap.contact_angle;
+  s.rolling_radius = sample_.gap.rolling_radius;
+  s.wheel_y = sample_.wheel_y;
+  s.rail_y = sample_.rail_y;
+  s.track_y = sample_.track_y;
+  // 3. surface points
+  interpolate_wheel_point(sample_.wheel_y);
+  rail_grid_.interpolate(sample_.rail_y, rail_point_);
+  s.wheel_displacement = wheel_point_.displacement(q);
+  s.rail_displacement = track_.displacement(rail, rail_point_, x, y);
+  const double omega = wheelset_.spin_speed();
+  const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
+                                  Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
+  const Eigen::Vector3d v_rail =
+      track_.material_velocity(rail, rail_point_, x, y) + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  relative_velocity_ = v_wheel - v_rail;
+  // 4. approach along the normal from the rigid contact configuration of the table
+  const contact::ContactFrame frame = contact::contact_frame(s.contact_angle, settings_.side);
+  double lo_roll, lo_rise;
+  {
+    // table roll and rise at Δy (linear, as the lookup; the columns are smooth)
+    const auto dy = table_->dy();
+    const double step = dy[1] - dy[0];
+    const double u = std::clamp((s.lateral_shift - dy.front()) / step, 0.0, double(dy.size() - 1));
+    const std::size_t i = std::min(std::size_t(u), dy.size() - 2);
+    const double w = u - double(i);
+    lo_roll = (1 - w) * table_->roll()[i] + w * table_->roll()[i + 1];
+    lo_rise = (1 - w) * table_->vertical()[i] + w * table_->vertical()[i + 1];
+  }
+  const double Y = sigma_ * (tape_half_distance_ + s.wheel_y);
+  const Eigen::Vector3d u_rigid(0.0, s.lateral_shift + lo_roll * s.rolling_radius, lo_rise + lo_roll * Y);
+  const double X = settings_.speed * t;
+  s.roughness = settings_.roughness_extent.weight(s.rail_y) * roughness_->height(X);
+  s.approach = frame.normal.dot(u_rigid - (s.wheel_displacement - s.rail_displacement)) + s.roughness * frame.normal.z();
+}
+
+double WheelRailCoupling::approach(double t, const double* y) {
+  kinematics(t, y);
+  return state_.approach;
+}
+
+const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
+  kinematics(t, y);
+  auto& s = state_;
+  contact::CreepageKinematics ck;
+  ck.rolling_speed = settings_.speed;
+  ck.relative_velocity = relative_velocity_;
+  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
+  ck.contact_angle = s.contact_angle;
+  ck.side = settings_.side;
+  s.creepages = contact::creepages(ck);
+  const contact::ContactPatchField* field;
+  if (settings_.normal == NormalContactModel::ekp) {
+    field = &solver_.evaluate_ekp(sample_.gap, s.approach, 0.0, settings_.side, s.creepages,
+                                  settings_.friction_coefficient);
+  } else {
+    const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
+    if (!(A > 0.0) || !(B > 0.0))
+      throw std::runtime_error("Hertz contact needs positive relative curvatures at the contact point (A = " +
+                               std::to_string(A) + " 1/m, B = " + std::to_string(B) +
+                               " 1/m at Δy = " + std::to_string(s.lateral_shift * 1e3) +
+                               " mm); use contact.normal = \"ekp\" for conformal contact");
+    const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
+    field = &solver_.evaluate_hertz(hertz.from_approach(s.approach), settings_.side, s.creepages,
+                                    settings_.friction_coefficient);
+  }
+  s.normal_force = field->normal_force;
+  s.longitudinal_force = field->fx;
+  s.lateral_force = field->fy;
+  s.spin_moment = field->mz;
+  s.wear_number = field->wear_number;
+  s.area = field->area;
+  s.patches = field->n_patches;
+  s.max_pressure = 0;
+  s.semi_axis_x = s.semi_axis_y = 0;
+  s.adhesion_fraction = 0;
+  for (int p = 0; p < field->n_patches; ++p) {
+    const auto& ps = field->patches[std::size_t(p)];
+    if (ps.max_pressure > s.max_pressure) {
+      s.max_pressure = ps.max_pressure;
+      s.semi_axis_x = ps.equivalent_semi_axis_x;
+      s.semi_axis_y = ps.equivalent_semi_axis_y;
+      s.adhesion_fraction = ps.adhesion_fraction;
+    }
+  }
+  if (!settings_.tangential) {
+    s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
+    s.adhesion_fraction = 1.0;
+  }
+  const contact::ContactFrame frame = contact::contact_frame(s.contact_angle, settings_.side);
+  s.force_track = frame.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  if (ydot != nullptr && s.normal_force > 0.0) {
+    wheel_point_.add_acceleration(s.force_track, ydot + settings_.wheelset_v_offset);
+    track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -s.force_track, ydot);
+  }
+  return s;
+}
+
+double WheelRailCoupling::approach_for_normal_load(double normal_force) {
+  table_->lookup(settings_.side, 0.0, lookup_ws_, sample_);
+  if (settings_.normal == NormalContactModel::ekp) {
+    return solver_.evaluate_ekp_for_load(sample_.gap, normal_force, 0.0, settings_.side, contact::Creepages{},
+                                         settings_.friction_coefficient)
+        .approach;
+  }
+  const contact::HertzContact hertz(0.5 * sample_.longitudinal_curvature, 0.5 * sample_.gap.transverse_curvature,
+                                    settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
+  return hertz.from_load(normal_force).approach;
+}
+
+}  // namespace wtsim::system

@@ -1,0 +1,132 @@
+#pragma once
+/// One wheel–rail contact of the coupled model (paper §2.3, DESIGN.md §3.4): from the state of
+/// the wheelset and the track to the contact forces, and back as generalized forces.
+///
+/// Per evaluation:
+///  1. relative lateral displacement Δy = (wheel centre lateral motion: mean of the tape-circle
+///     points at the top and bottom, so that roll does not count) − (rail crown lateral motion);
+///     the deformation does not move the contact point (the paper's approximation);
+///  2. contact geometry table at Δy → contact point on the wheel profile (wheel_y) and on the
+///     rail head (rail_y), contact angle γ, rolling radius, gap for EKP, curvatures for Hertz;
+///  3. wheel and rail surface points at the contact (linear interpolation between precomputed
+///     points across the tread / head): displacement u and material velocity v, including the
+///     rigid rolling parts (wheel Ω e_Y × p, rail −V e_X) and the convective terms;
+///  4. normal approach δ = n·(u_g − (u_w − u_r)) + r n_z, where u_g = (0, Δy + φ_g r, z_g + φ_g Y)
+///     is the relative wheel displacement of the rigid contact configuration of the table
+///     (roll φ_g, centre rise z_g at Δy; Y the lateral position of the contact on the wheelset)
+///     and r the roughness at X = V t (positive = material on the rail);
+///  5. creepages from v_w − v_r and the wheel spin (creepage.hpp), normal problem (EKP or Hertz)
+///     and FASTSIM → force F on the wheel, in track axes; −F on the rail at the same point.
+/// Not included: the spin moment M_z (no point moment on the modal bodies), wheelset yaw in the
+/// EKP patch shape (yaw = 0), the small rail cant (1:40) of the upright section.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/contact/contact_geometry_table.hpp"
+#include "model/contact/contact_solver.hpp"
+#include "model/contact/creepage.hpp"
+#include "model/excitation/roughness.hpp"
+#include "model/geometry/profile_curve.hpp"
+#include "model/system/railhead_probes.hpp"
+#include "model/system/track_system.hpp"
+#include "model/wheelset/wheelset_model.hpp"
+
+namespace wtsim::system {
+
+enum class NormalContactModel { hertz, ekp };
+
+/// Roughness acting over part of the head width only (e.g. a corrugation band): weight 1 for
+/// |rail_y − centre| ≤ half_width, a cosine taper of `taper` m outside, 0 beyond. width ≤ 0: everywhere.
+struct RoughnessLateralExtent {
+  double centre = 0.0;  ///< m, rail profile coordinate (crown = 0, + toward the field side)
+  double width = 0.0;   ///< m, 0 = whole head
+  double taper = 2e-3;  ///< m
+  [[nodiscard]] double weight(double rail_y) const;
+};
+
+struct WheelRailCouplingSettings {
+  contact::WheelSide side = contact::WheelSide::left;
+  int rail = 0;                ///< rail index in the TrackSystem
+  NormalContactModel normal = NormalContactModel::ekp;
+  bool tangential = true;      ///< false: creep forces are dropped (frictionless contact)
+  contact::ContactSolverSettings solver;
+  double friction_coefficient = 0.3;
+  double speed = 0.0;          ///< V, m/s
+  double contact_x = 0.0;      ///< moving-frame x of the wheelset centre on the rail, m
+  std::size_t wheelset_q_offset = 0, wheelset_v_offset = 0;  ///< wheelset state blocks
+  double grid_step = 1e-3;     ///< m, spacing of the precomputed points across tread and head
+  RoughnessLateralExtent roughness_extent;
+};
+
+/// Everything one evaluation computed (for outputs and tests). Forces on the wheel.
+struct WheelRailContactState {
+  double lateral_shift = 0;     ///< Δy, m
+  double approach = 0;          ///< δ, m
+  double roughness = 0;         ///< r at the contact (weighted), m
+  double contact_angle = 0;     ///< γ, rad
+  double rolling_radius = 0;    ///< m
+  double wheel_y = 0, rail_y = 0, track_y = 0;  ///< m, contact position (wheel profile, rail profile, track)
+  contact::Creepages creepages{};
+  double normal_force = 0, longitudinal_force = 0, lateral_force = 0;  ///< N, contact frame (N, Fx, Fy)
+  double spin_moment = 0;       ///< N m
+  Eigen::Vector3d force_track = Eigen::Vector3d::Zero();  ///< N on the wheel, track axes
+  double area = 0, max_pressure = 0, semi_axis_x = 0, semi_axis_y = 0;  ///< m², Pa, m, m
+  double wear_number = 0;       ///< Tγ, N
+  double adhesion_fraction = 0;
+  int patches = 0;
+  Eigen::Vector3d wheel_displacement = Eigen::Vector3d::Zero();  ///< at the contact, m
+  Eigen::Vector3d rail_displacement = Eigen::Vector3d::Zero();   ///< at the contact, m
+};
+
+class WheelRailCoupling {
+ public:
+  WheelRailCoupling(const WheelRailCouplingSettings& settings, std::shared_ptr<const contact::ContactGeometryTable> table,
+                    const TrackSystem& track, const wheelset::WheelsetModel& wheelset,
+                    std::shared_ptr<const geometry::ProfileCurve> wheel_tread,
+                    std::shared_ptr<const geometry::ProfileCurve> rail_head,
+                    std::shared_ptr<const excitation::Roughness> roughness);
+
+  /// Contact at (t, y); if ydot is given, adds the forces to the wheelset and rail rows of ydot.
+  /// Throws RecoverableError when Δy leaves the table (the step is retried smaller).
+  const WheelRailContactState& evaluate(double t, const double* y, double* ydot);
+  /// δ only (kinematics and geometry, no contact solve): the event function.
+  double approach(double t, const double* y);
+  [[nodiscard]] const WheelRailContactState& state() const { return state_; }
+  [[nodiscard]] const WheelRailCouplingSettings& settings() const { return settings_; }
+  /// Displacement map P (3 × wheelset DOFs) of the wheel contact point of the last evaluation.
+  [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic>& wheel_contact_map() const { return wheel_point_.P; }
+  /// Static normal load solve of the rigid table contact: approach δ (m) giving normal force N (N).
+  [[nodiscard]] double approach_for_normal_load(double normal_force);
+
+ private:
+  void kinematics(double t, const double* y);
+  void interpolate_wheel_point(double wheel_y);
+
+  WheelRailCouplingSettings settings_;
+  std::shared_ptr<const contact::ContactGeometryTable> table_;
+  const TrackSystem& track_;
+  const wheelset::WheelsetModel& wheelset_;
+  std::shared_ptr<const geometry::ProfileCurve> wheel_tread_, rail_head_;
+  std::shared_ptr<const excitation::Roughness> roughness_;
+  double sigma_, tape_half_distance_, r0_;
+  // reference points for Δy
+  wheelset::PointKinematics wheel_ref_top_, wheel_ref_bottom_;
+  rail::RailPointProbe rail_crown_;
+  // points across the tread (wheel_y grid) and the head (rail_y grid)
+  double wheel_y0_ = 0, wheel_step_ = 0;
+  std::vector<wheelset::PointKinematics> wheel_grid_;
+  wheelset::PointKinematics wheel_point_;
+  RailheadProbes rail_grid_;
+  rail::RailPointProbe rail_point_;
+  // lookup
+  contact::ContactLookupWorkspace lookup_ws_;
+  contact::ContactSample sample_;
+  contact::WheelRailContactSolver solver_;
+  // kinematics of the last evaluation
+  Eigen::Vector3d relative_velocity_ = Eigen::Vector3d::Zero();
+  WheelRailContactState state_;
+};
+
+}  // namespace wtsim::system
