@@ -18,9 +18,15 @@ RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometr
   y0_ = rail_y_min;
   step_ = (rail_y_max - rail_y_min) / intervals;
   probes_.reserve(std::size_t(intervals) + 1);
+  // The section mesh is a polygon through the outline, so the exact profile point may lie just
+  // outside it: each point is moved 0.2 mm inward along the surface normal (the displacement
+  // gradient over that depth is negligible).
+  constexpr double inward = 2e-4;  // m
   for (int i = 0; i <= intervals; ++i) {
     const double ry = y0_ + i * step_;
-    probes_.emplace_back(basis, section_y(ry), section_z(ry));
+    const double slope = head.slope(ry);  // d(depth)/d(rail_y)
+    const double norm = std::sqrt(1.0 + slope * slope);
+    probes_.emplace_back(basis, section_y(ry) - inward * sign_ * slope / norm, section_z(ry) - inward / norm);
   }
 }
 

@@ -145,7 +145,9 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
       const double dn = dx.lpNorm<Eigen::Infinity>();
       if (dn == 0.0) return Vector(Vector::Zero(n));
       const double h = 1e-7 * x_scale / dn;
-      return Vector((R(x + h * dx) - r) / h);
+      // + λ z (Levenberg–Marquardt): bounds the step along directions the forces do not fix
+      // (e.g. a longitudinal drift rate and a spin rate of a free wheelset act alike)
+      return Vector((R(x + h * dx) - r) / h + options.regularisation * z);
     };
     const Vector z = gmres(apply, Vector(-r), options.krylov_dimension, options.max_krylov_iterations,
                            options.krylov_tolerance);
@@ -155,8 +157,9 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
       dx.cwiseAbs().maxCoeff(&imax);
       Eigen::Index rmax;
       r.cwiseProduct(inv_diag).cwiseAbs().maxCoeff(&rmax);
-      std::fprintf(stderr, "static: it %d residual %.3e (at %ld) step max %.3e at %ld, evals %ld\n", it,
-                   report.final_residual, long(rmax), dx[imax], long(imax), R.evaluations);
+      std::fprintf(stderr, "static: it %d residual %.3e (at %s) step max %.3e at %s, evals %ld\n", it,
+                   report.final_residual, system.state_name(pairs[std::size_t(rmax)].position).c_str(), dx[imax],
+                   system.state_name(pairs[std::size_t(imax)].position).c_str(), R.evaluations);
     }
     // backtracking on the preconditioned residual
     double step = 1.0;

@@ -25,7 +25,9 @@ struct StaticSolveOptions {
   int max_newton_iterations = 40;
   int krylov_dimension = 80;     ///< GMRES restart length
   int max_krylov_iterations = 2000;
-  double krylov_tolerance = 1e-6;  ///< relative residual reduction per Newton step
+  double krylov_tolerance = 1e-8;  ///< relative residual reduction per Newton step
+  /// λ added to the preconditioned Jacobian (≈ identity for stiff coordinates), 1
+  double regularisation = 1e-7;
   /// Converged when the preconditioned residual (an equivalent displacement, m) is below this.
   double displacement_tolerance = 1e-12;
 };
