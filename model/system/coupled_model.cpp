@@ -144,28 +144,57 @@ std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vecto
   std::vector<double> diag(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i)
     diag[i] = -operator_.coeff(int(pairs[i].velocity), int(pairs[i].position));
-  // discrete pads: probe the support forces one coordinate per rail at a time (rails are
-  // independent), so the cost is one support evaluation per mode of the largest rail
+  // Discrete pads: the diagonal is probed by perturbing several coordinates at once that the pads
+  // do not couple with each other: modes of different harmonic classes n mod S (uniform track;
+  // DiscretePadForce's block structure) and, in the first round, all sleepers (a pad joins one
+  // sleeper to the rail only). Rails are independent. Non-uniform track: one mode per round.
   std::vector<double> ydot(size_, 0.0);
-  std::vector<std::vector<std::size_t>> per_rail(2);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const std::size_t p = pairs[i].position;
-    if (p >= track_->size()) continue;
-    const int r = p >= track_->q_offset(1) ? 1 : 0;
-    if (track_->sleeper_count(r) > 0) per_rail[std::size_t(r)].push_back(i);
-  }
-  const std::size_t rounds = std::max(per_rail[0].size(), per_rail[1].size());
-  for (std::size_t k = 0; k < rounds; ++k) {
-    std::fill(ydot.begin(), ydot.end(), 0.0);
-    for (const auto& list : per_rail)
-      if (k < list.size()) y[pairs[list[k]].position] += 1e-6;
-    track_->add_support_forces(t0, y.data(), ydot.data());
-    for (const auto& list : per_rail)
-      if (k < list.size()) {
-        const auto& pr = pairs[list[k]];
-        y[pr.position] -= 1e-6;
-        diag[list[k]] -= ydot[pr.velocity] / 1e-6;
+  std::vector<std::vector<std::vector<std::size_t>>> groups;  // [rail][class] -> pair indices
+  for (int r = 0; r < 2; ++r) {
+    groups.emplace_back();
+    if (track_->sleeper_count(r) == 0) continue;
+    const int S = track_->sleeper_count(r);
+    const bool classes = track_->uniform_pads(r);
+    auto& g = groups.back();
+    std::vector<std::size_t> sleepers;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::size_t p = pairs[i].position;
+      if (p < track_->q_offset(r) || p >= track_->sleeper_velocity_offset(r)) continue;
+      if (p >= track_->sleeper_offset(r)) {
+        sleepers.push_back(i);
+        continue;
       }
+      const int n = track_->basis(r).modes()[p - track_->q_offset(r)].n;
+      const int c = classes ? std::min(n % S, S - n % S) : int(g.size());
+      if (std::size_t(c) >= g.size()) g.resize(std::size_t(c) + 1);
+      g[std::size_t(c)].push_back(i);
+    }
+    g.push_back(sleepers);  // all sleepers form one group, probed together in round 0
+  }
+  std::size_t rounds = 0;
+  for (const auto& rail_groups : groups)
+    for (const auto& grp : rail_groups) rounds = std::max(rounds, grp.size());
+  const double h = 1e-6;
+  std::vector<std::size_t> probed;
+  for (std::size_t k = 0; k < rounds; ++k) {
+    probed.clear();
+    for (std::size_t r = 0; r < groups.size(); ++r)
+      for (std::size_t gi = 0; gi < groups[r].size(); ++gi) {
+        const auto& grp = groups[r][gi];
+        const bool sleeper_group = gi + 1 == groups[r].size();
+        if (sleeper_group ? k == 0 : k < grp.size()) {
+          if (sleeper_group) probed.insert(probed.end(), grp.begin(), grp.end());
+          else probed.push_back(grp[k]);
+        }
+      }
+    if (probed.empty()) continue;
+    std::fill(ydot.begin(), ydot.end(), 0.0);
+    for (std::size_t i : probed) y[pairs[i].position] += h;
+    track_->add_support_forces(t0, y.data(), ydot.data());
+    for (std::size_t i : probed) {
+      y[pairs[i].position] -= h;
+      diag[i] -= ydot[pairs[i].velocity] / h;
+    }
   }
   // wheelset coordinates: finite differences of the whole right-hand side (contact stiffness)
   std::vector<double> base(size_, 0.0), pert(size_, 0.0);

@@ -62,6 +62,11 @@ int TrackSystem::sleeper_count(int rail) const {
   return r.pads ? r.pads->sleeper_count() : 0;
 }
 
+bool TrackSystem::uniform_pads(int rail) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  return r.pads && r.pads->uses_fast_path();
+}
+
 int TrackSystem::layer_dof_count(int rail) const {
   const Rail& r = rails_[static_cast<std::size_t>(rail)];
   return r.continuous ? r.continuous->layer_dof_count() : 0;

@@ -63,6 +63,9 @@ class TrackSystem final : public FirstOrderSystem {
   [[nodiscard]] const rail::CyclicRailBasis& basis(int rail) const { return *rails_[static_cast<std::size_t>(rail)].setup.basis; }
   /// discrete support: sleepers of the rail; continuous: 0
   [[nodiscard]] int sleeper_count(int rail) const;
+  /// true if the pads of this rail are uniform (equal sleepers, equal spacing): then they couple
+  /// only rail harmonics n, n' with n' ≡ ±n (mod sleeper_count) — the structure of the fast path
+  [[nodiscard]] bool uniform_pads(int rail) const;
   /// continuous support: number of sleeper-layer coordinates (state: a then ȧ after q̇); discrete: 0
   [[nodiscard]] int layer_dof_count(int rail) const;
   [[nodiscard]] std::size_t q_offset(int rail) const { return rails_[static_cast<std::size_t>(rail)].offset; }
