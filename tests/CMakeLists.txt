@@ -17,9 +17,12 @@ foreach(case_file ${WTSIM_CASES})
   string(REGEX REPLACE "[/.]" "_" case_id ${rel})
   add_test(NAME case_check_${case_id} COMMAND wtsim check ${case_file})
   add_test(NAME case_run_${case_id}
-           COMMAND wtsim run ${case_file} --set solver.end_time=0.002 --progress none --overwrite
-                   -o ${CMAKE_BINARY_DIR}/case_runs/${case_id}.nc)
+           COMMAND wtsim run ${case_file} --set solver.end_time=0.002 --set solver.run_in_distance=0 --progress none
+                   --overwrite -o ${CMAKE_BINARY_DIR}/case_runs/${case_id}.nc)
   set_tests_properties(case_run_${case_id} PROPERTIES FIXTURES_REQUIRED case_runs_dir)
+  # modal bases of the flexible-track cases are built once and shared through this cache
+  set_tests_properties(case_check_${case_id} case_run_${case_id} PROPERTIES
+                       ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
 endforeach()
 add_test(NAME case_runs_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/case_runs)
 set_tests_properties(case_runs_dir PROPERTIES FIXTURES_SETUP case_runs_dir)
