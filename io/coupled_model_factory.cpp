@@ -66,6 +66,16 @@ std::vector<system::RailOutputPoint> rail_output_points(const CaseParameters& c)
 
 std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& c, const ModalCacheOptions& cache) {
   const double speed = c.real("wheelset.speed");
+  // cheap checks first, before the modal bases are built
+  double inclination = 0.0;
+  try {
+    inclination = parse_inclination(c.text("track.rail_inclination"), "track.rail_inclination");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    c.reject("track.rail_inclination", what.substr(what.find("error: ") + 7));
+  }
+  auto roughness_left = build_roughness(c);
+  auto roughness_right = c.text("excitation.rails") == "independent" ? build_roughness(c, true) : roughness_left;
   // ---- track: two rails on the same basis
   const auto rail = rail_basis(c, cache);
   const auto supports = support_parameters(c);
@@ -114,7 +124,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   setup.back_to_back = 2.0 * (section_params.tape_circle_y - section_params.tape_circle_offset);
   setup.tape_circle_offset = section_params.tape_circle_offset;
   setup.nominal_rolling_radius = c.real("wheelset.nominal_rolling_radius");
-  setup.rail_inclination = parse_inclination(c.text("track.rail_inclination"), "track.rail_inclination");
+  setup.rail_inclination = inclination;
   ProfileChoice profiles;
   profiles.wheel = c.text("contact.wheel_profile");
   profiles.rail = c.text("contact.rail_profile");
@@ -141,8 +151,8 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.roughness_extent.width = c.real("excitation.lateral_width");
   contact.roughness_extent.centre = c.real("excitation.lateral_centre");
   // ---- roughness per rail
-  contact.roughness_left = build_roughness(c);
-  contact.roughness_right = c.text("excitation.rails") == "independent" ? build_roughness(c, true) : contact.roughness_left;
+  contact.roughness_left = roughness_left;
+  contact.roughness_right = roughness_right;
   // ---- outputs
   system::CoupledOutputOptions out;
   if (c.boolean("output.rail_velocities")) out.rail_points = rail_output_points(c);

@@ -61,6 +61,16 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   const double rate = c.real("output.rate");
   const std::size_t n_records = std::size_t(std::floor(end_time * rate + 1e-9)) + 1;
 
+  if (c.text("track.model") == "flexible") {
+    // The modes are kept to f_max ≈ 1.3–1.5 × the band of interest; sampling below twice that
+    // band folds the upper part of the spectra onto lower frequencies.
+    const double band = c.real("track.rail.f_max") / 1.5;
+    if (rate < 2.0 * band)
+      std::fprintf(stderr,
+                   "warning: output.rate = %g Hz is below twice the band of interest (%g Hz = track.rail.f_max / 1.5); "
+                   "spectra above %g Hz will be aliased\n",
+                   rate, band, 0.5 * rate);
+  }
   std::vector<double> y = model->static_equilibrium(t_start);
   auto integrator = solver::make_integrator(*model, integ_options, t_start, y);
 
