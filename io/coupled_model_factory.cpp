@@ -99,6 +99,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   // ---- wheelset
   std::unique_ptr<wheelset::WheelsetModel> ws;
   std::string ws_text;
+  std::vector<double> wheelset_hz;
   if (c.text("wheelset.model") == "flexible") {
     const auto b = wheelset_basis(c, cache);
     try {
@@ -106,6 +107,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
     } catch (const std::invalid_argument& e) {
       c.reject("wheelset.axle_load", e.what());
     }
+    for (int k = 0; k < b.basis->size(); ++k) wheelset_hz.push_back(b.basis->frequency_hz(k));
     ws_text = "flexible rotating wheelset (" + std::to_string(b.basis->size()) + " modes to " +
               std::to_string(int(c.real("wheelset.f_max"))) + " Hz)";
   } else {
@@ -157,6 +159,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   system::CoupledOutputOptions out;
   if (c.boolean("output.rail_velocities")) out.rail_points = rail_output_points(c);
   out.modal_amplitudes = c.boolean("output.modal_amplitudes");
+  out.wheelset_mode_frequencies = wheelset_hz;
   const std::string description =
       ws_text + " on two " + (c.text("track.rail.section") == "solid" ? "3D solid (SAFE)" : "Timoshenko beam") +
       " rails (" + std::to_string(rail.basis->mode_count()) + " modes each to " +

@@ -166,6 +166,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
     counts += (counts.empty() ? "" : "; ") + name + ": " + std::to_string(count);
   writer.set_attribute("event_counts", counts.empty() ? "none" : counts);
   if (!event_log.empty()) writer.set_attribute("events", event_log);
+  for (const auto& [name, text] : model->attributes()) writer.set_attribute(name, text);
   writer.set_attribute("end_time_utc", utc_now());
   writer.set_attribute("wall_time_s", std::to_string(result.wall_time));
   writer.close(result.status);

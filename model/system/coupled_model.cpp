@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -366,6 +367,26 @@ void CoupledModel::evaluate_outputs(double t, const double* y, double* out) {
     for (int r = 0; r < 2; ++r)
       for (std::size_t i = track_->q_offset(r); i < track_->qdot_offset(r); ++i) out[k++] = y[i];
   }
+}
+
+std::vector<std::pair<std::string, std::string>> CoupledModel::attributes() const {
+  auto list = [](const std::vector<double>& hz) {
+    std::string s;
+    char buf[32];
+    for (double f : hz) {
+      std::snprintf(buf, sizeof buf, "%s%.1f", s.empty() ? "" : " ", f);
+      s += buf;
+    }
+    return s;
+  };
+  std::vector<double> rail_hz;
+  for (double w : track_->basis(0).pair_omegas()) rail_hz.push_back(w / (2.0 * 3.14159265358979323846));
+  return {{"rail_mode_count", std::to_string(track_->basis(0).mode_count()) + " per rail"},
+          {"rail_mode_frequencies_hz", list(rail_hz) + " (one per (n, j) section shape; n >= 1 shapes are cos/sin pairs)"},
+          {"wheelset_mode_count", std::to_string(wheelset_->dof_count())},
+          {"wheelset_mode_frequencies_hz",
+           outputs_.wheelset_mode_frequencies.empty() ? "rigid wheelset" : list(outputs_.wheelset_mode_frequencies) + " (at rest)"},
+          {"static_start", static_report_.summary()}};
 }
 
 std::vector<SubsystemInfo> CoupledModel::subsystems() const {

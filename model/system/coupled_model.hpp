@@ -46,6 +46,7 @@ struct CoupledContactSetup {
 struct CoupledOutputOptions {
   std::vector<RailOutputPoint> rail_points;
   bool modal_amplitudes = false;  ///< write every wheelset and rail modal coordinate (large)
+  std::vector<double> wheelset_mode_frequencies;  ///< Hz, at rest (for the output attributes; empty: rigid)
 };
 
 class CoupledModel final : public SimulationModel {
@@ -67,6 +68,9 @@ class CoupledModel final : public SimulationModel {
   void evaluate_outputs(double t, const double* y, double* out) override;
   [[nodiscard]] std::vector<SubsystemInfo> subsystems() const override;
   [[nodiscard]] std::string description() const override { return description_; }
+  /// rail_mode_count, rail_mode_frequencies_hz (per (n, j) pair), wheelset_mode_count,
+  /// wheelset_mode_frequencies_hz, static_start (solver report)
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> attributes() const override;
 
   [[nodiscard]] const TrackSystem& track() const { return *track_; }
   [[nodiscard]] const wheelset::WheelsetModel& wheelset() const { return *wheelset_; }

@@ -36,6 +36,8 @@ class SimulationModel : public FirstOrderSystem {
   [[nodiscard]] virtual std::vector<SubsystemInfo> subsystems() const = 0;
   /// Short human description, e.g. "lumped vertical track, rigid wheel, Hertz contact".
   [[nodiscard]] virtual std::string description() const = 0;
+  /// Further (name, text) facts for the output file, e.g. the mode counts and frequencies used.
+  [[nodiscard]] virtual std::vector<std::pair<std::string, std::string>> attributes() const { return {}; }
 };
 
 }  // namespace wtsim::system
