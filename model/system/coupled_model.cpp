@@ -216,48 +216,20 @@ std::vector<double> CoupledModel::static_equilibrium(double t0) {
   initial_wheelset_guess(t0, y);
   const auto all_pairs = position_pairs();
   const auto all_diag = stiffness_diagonal(t0, all_pairs, y);
-  // Coordinates without static stiffness (wheelset spin angle, yaw, longitudinal position: the
-  // creep forces depend on their rates, not on them) keep zero position; their *rate* becomes
-  // the unknown instead (e.g. the steady spin-rate perturbation at which the longitudinal creep
-  // forces from rail bending balance), so that the run starts in a steady state. 1 s⁻² is a
-  // 0.16 Hz oscillator: far below any physical static stiffness of the model and far above the
-  // finite-difference noise of the contact stiffness.
-  const std::vector<double> y_guess = y;
-  auto attempt = [&](bool rates) {
-    std::vector<PositionVelocityPair> pairs;
-    std::vector<double> diag;
-    int held = 0;
-    y = y_guess;
-    std::vector<double> base(size_, 0.0), pert(size_, 0.0);
-    explicit_rhs(t0, y.data(), base.data());
-    for (std::size_t i = 0; i < all_pairs.size(); ++i) {
-      if (all_diag[i] > 100.0) {
-        pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
-        continue;
-      }
-      double damping = 0.0;
-      const std::size_t v = all_pairs[i].velocity;
-      if (rates) {
-        const double h = 1e-7;  // m/s
-        y[v] += h;
-        explicit_rhs(t0, y.data(), pert.data());
-        y[v] -= h;
-        damping = -(pert[v] - base[v]) / h - operator_.coeff(int(v), int(v));
-      }
-      if (damping > 1e-3) {
-        pairs.push_back({v, v});
-        diag.push_back(damping);
-      } else {
-        ++held;
-      }
-    }
-    static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
-    static_report_.held_coordinates = held;
-  };
-  // First with steady rates for the free coordinates; where they are not determined by the
-  // forces (several free rigid-body rates of a flexible wheelset act alike on the creepages)
-  // hold them at zero: the run then starts with a short creep-force transient.
-  attempt(false);
+  // Coordinates without static stiffness (the wheelset's spin angle, yaw, lateral and
+  // longitudinal rigid motions: their forces depend on rates or are very weak; smeared support
+  // coordinates whose moving-frame stiffness K/μ − V²k² is negative) are held at zero, so the
+  // run starts with a short creep-force transient in those directions. 100 s⁻² (1.6 Hz) is far
+  // below the contact and track stiffnesses per unit mass and far above the finite-difference
+  // noise of the contact stiffness. (Solving for steady rates of the free coordinates instead
+  // was tried: the rates of a free flexible wheelset are not determined independently — a
+  // longitudinal drift and a spin rate act alike on the creepages — and Newton stalls.)
+  std::vector<PositionVelocityPair> pairs;
+  std::vector<double> diag;
+  for (std::size_t i = 0; i < all_pairs.size(); ++i)
+    if (all_diag[i] > 100.0) pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
+  static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
+  static_report_.held_coordinates = int(all_pairs.size() - pairs.size());
   if (!static_report_.converged)
     throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
   return y;

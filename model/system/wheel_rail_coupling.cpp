@@ -58,6 +58,7 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
                  column_range(table_->side(settings.side).rail_y).first - 2e-3,
                  column_range(table_->side(settings.side).rail_y).second + 2e-3, settings.grid_step),
       rail_point_(rail_grid_.make_work_probe()),
+      rigid_path_(*table_, settings.side),
       lookup_ws_(table_->make_workspace()),
       solver_(settings.solver) {
   if (!(settings.speed > 0.0))
@@ -139,19 +140,7 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   relative_velocity_ = v_wheel - v_rail;
   // 4. approach along the normal from the rigid contact configuration of the table
   const contact::ContactFrame frame = contact::contact_frame(s.contact_angle, settings_.side);
-  double lo_roll, lo_rise;
-  {
-    // table roll and rise at Δy (linear, as the lookup; the columns are smooth)
-    const auto dy = table_->dy();
-    const double step = dy[1] - dy[0];
-    const double u = std::clamp((s.lateral_shift - dy.front()) / step, 0.0, double(dy.size() - 1));
-    const std::size_t i = std::min(std::size_t(u), dy.size() - 2);
-    const double w = u - double(i);
-    lo_roll = (1 - w) * table_->roll()[i] + w * table_->roll()[i + 1];
-    lo_rise = (1 - w) * table_->vertical()[i] + w * table_->vertical()[i + 1];
-  }
-  const double Y = sigma_ * (tape_half_distance_ + s.wheel_y);
-  const Eigen::Vector3d u_rigid(0.0, s.lateral_shift + lo_roll * s.rolling_radius, lo_rise + lo_roll * Y);
+  const Eigen::Vector3d u_rigid = rigid_path_.displacement(s.lateral_shift);
   const double X = settings_.speed * t;
   s.roughness = settings_.roughness_extent.weight(s.rail_y) * roughness_->height(X);
   s.approach = frame.normal.dot(u_rigid - (s.wheel_displacement - s.rail_displacement)) + s.roughness * frame.normal.z();

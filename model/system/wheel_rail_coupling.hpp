@@ -11,10 +11,10 @@
 ///  3. wheel and rail surface points at the contact (linear interpolation between precomputed
 ///     points across the tread / head): displacement u and material velocity v, including the
 ///     rigid rolling parts (wheel Ω e_Y × p, rail −V e_X) and the convective terms;
-///  4. normal approach δ = n·(u_g − (u_w − u_r)) + r n_z, where u_g = (0, Δy + φ_g r, z_g + φ_g Y)
-///     is the relative wheel displacement of the rigid contact configuration of the table
-///     (roll φ_g, centre rise z_g at Δy; Y the lateral position of the contact on the wheelset)
-///     and r the roughness at X = V t (positive = material on the rail);
+///  4. normal approach δ = n·(u_g − (u_w − u_r)) + r n_z, where u_g(Δy) is the relative wheel
+///     displacement of the rigid contact configuration (rigid_contact_path.hpp: the wheel slides
+///     along the tangent plane, so δ is stationary in Δy and N n is the gradient of the contact
+///     energy) and r the roughness at X = V t (positive = material on the rail);
 ///  5. creepages from v_w − v_r and the wheel spin (creepage.hpp), normal problem (EKP or Hertz)
 ///     and FASTSIM → force F on the wheel, in track axes; −F on the rail at the same point.
 /// Not included: the spin moment M_z (no point moment on the modal bodies), wheelset yaw in the
@@ -30,6 +30,7 @@
 #include "model/excitation/roughness.hpp"
 #include "model/geometry/profile_curve.hpp"
 #include "model/system/railhead_probes.hpp"
+#include "model/system/rigid_contact_path.hpp"
 #include "model/system/track_system.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
@@ -120,6 +121,7 @@ class WheelRailCoupling {
   wheelset::PointKinematics wheel_point_;
   RailheadProbes rail_grid_;
   rail::RailPointProbe rail_point_;
+  RigidContactPath rigid_path_;
   // lookup
   contact::ContactLookupWorkspace lookup_ws_;
   contact::ContactSample sample_;
