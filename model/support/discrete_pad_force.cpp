@@ -1,5 +1,6 @@
 #include "model/support/discrete_pad_force.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -81,6 +82,11 @@ DiscretePadForce::DiscretePadForce(const rail::CyclicRailBasis& basis, const Sup
     }
   }
   n_max_ = pair_n_.empty() ? 0 : pair_n_.back();
+  // the basis orders its pairs by non-decreasing harmonic: pairs of n are [first(n), first(n + 1))
+  if (!std::is_sorted(pair_n_.begin(), pair_n_.end())) throw std::logic_error("discrete pad force: basis pairs not ordered by harmonic");
+  harmonic_first_pair_.assign(static_cast<std::size_t>(n_max_ + 2), 0);
+  for (int p = 0; p < pairs_; ++p) ++harmonic_first_pair_[static_cast<std::size_t>(pair_n_[static_cast<std::size_t>(p)] + 1)];
+  for (int n = 0; n <= n_max_; ++n) harmonic_first_pair_[static_cast<std::size_t>(n + 1)] += harmonic_first_pair_[static_cast<std::size_t>(n)];
 
   sinc_.resize(static_cast<std::size_t>(2 * n_max_ + 1));
   for (int d = 0; d <= 2 * n_max_; ++d) sinc_[static_cast<std::size_t>(d)] = sinc(d * k1_ * footprint_ / 2.0);
@@ -106,13 +112,16 @@ DiscretePadForce::DiscretePadForce(const rail::CyclicRailBasis& basis, const Sup
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < nf_; ++i) pair_foot_sum_[static_cast<std::size_t>(p * 3 + c)] += shape_b_[static_cast<std::size_t>(p * channels_ + c * nf_ + i)];
   if (fast_) {
-    twiddle_.resize(static_cast<std::size_t>(sleepers_ * sleepers_));
-    for (int r = 0; r < sleepers_; ++r)
-      for (int s = 0; s < sleepers_; ++s)
-        twiddle_[static_cast<std::size_t>(r * sleepers_ + s)] = expi(-2.0 * std::numbers::pi * ((r * s) % sleepers_) / sleepers_);
-    h_hat_.assign(static_cast<std::size_t>(sleepers_ * 3), 0.0);
+    dft_ = SleeperDft(sleepers_, 3);
+    const auto nr = static_cast<std::size_t>(3 * dft_.residues());
+    h_re_.assign(nr, 0.0);
+    h_im_.assign(nr, 0.0);
+    a_re_.assign(nr, 0.0);
+    a_im_.assign(nr, 0.0);
     h_work_.assign(static_cast<std::size_t>(sleepers_ * 3), 0.0);
-    a_hat_.assign(static_cast<std::size_t>(sleepers_ * 3), 0.0);
+    reaction_work_.assign(h_work_.size(), 0.0);
+    cos_.assign(static_cast<std::size_t>(n_max_ + 1), 1.0);
+    sin_.assign(static_cast<std::size_t>(n_max_ + 1), 0.0);
   } else {
     kernel_k_.assign(static_cast<std::size_t>(2 * n_max_ + 1), 0.0);
     kernel_c_.assign(kernel_k_.size(), 0.0);
@@ -121,9 +130,7 @@ DiscretePadForce::DiscretePadForce(const rail::CyclicRailBasis& basis, const Sup
 }
 
 long DiscretePadForce::block_entries() const {
-  long sum = 0;  // stored doubles
-  for (const ModeClass& c : classes_) sum += static_cast<long>(c.block[0].size() + c.block[1].size());
-  return sum;
+  return rotated_blocks_ ? static_cast<long>(rotated_blocks_->stored_coefficients()) : 0;  // stored doubles
 }
 
 // Class r = min(n mod S, S − n mod S). Block columns: probe the congruent convolution at x_0 = 0,
@@ -131,30 +138,21 @@ long DiscretePadForce::block_entries() const {
 // time — classes and parities do not interact, so each probe gives one column of every block.
 void DiscretePadForce::build_blocks() {
   const int nclass = sleepers_ / 2 + 1;
-  classes_.assign(static_cast<std::size_t>(nclass), {});
-  class_of_mode_.assign(static_cast<std::size_t>(modes_), 0);
-  slot_of_mode_.assign(static_cast<std::size_t>(modes_), 0);
   std::vector<std::array<std::vector<int>, 2>> members(static_cast<std::size_t>(nclass));
   for (int p = 0; p < pairs_; ++p) {
     const int n = pair_n_[static_cast<std::size_t>(p)], r0 = n % sleepers_, r = std::min(r0, sleepers_ - r0);
     for (int f = 0; f < (n == 0 ? 1 : 2); ++f) {
-      const int m = pair_mode_[static_cast<std::size_t>(p)] + f;
       // class 0 holds n = 0, whose modes may mix an (odd) constant u_x with (even) transverse
       // parts (degenerate rigid-body modes): one unsplit block there
-      auto& list = members[static_cast<std::size_t>(r)][static_cast<std::size_t>(r == 0 ? 0 : f)];
-      class_of_mode_[static_cast<std::size_t>(m)] = r;
-      slot_of_mode_[static_cast<std::size_t>(m)] = static_cast<int>(list.size());
-      list.push_back(m);
+      members[static_cast<std::size_t>(r)][static_cast<std::size_t>(r == 0 ? 0 : f)].push_back(pair_mode_[static_cast<std::size_t>(p)] + f);
     }
   }
+  std::vector<std::array<Eigen::MatrixXd, 2>> probed(static_cast<std::size_t>(nclass));  // [K | C] per class and parity
   std::size_t largest = 0;
   for (int r = 0; r < nclass; ++r)
     for (int f = 0; f < 2; ++f) {
-      ModeClass& cl = classes_[static_cast<std::size_t>(r)];
       const auto sz = static_cast<Eigen::Index>(members[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)].size());
-      cl.block[f] = Eigen::MatrixXd::Zero(sz, 2 * sz);
-      cl.in[f] = Eigen::VectorXd::Zero(2 * sz);
-      cl.out[f] = Eigen::VectorXd::Zero(sz);
+      probed[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)] = Eigen::MatrixXd::Zero(sz, 2 * sz);
       largest = std::max(largest, static_cast<std::size_t>(sz));
     }
   std::vector<double> q(static_cast<std::size_t>(modes_)), qd(q.size()), out(q.size());
@@ -174,11 +172,10 @@ void DiscretePadForce::build_blocks() {
         for (int r = 0; r < nclass; ++r) {
           const auto& mem = members[static_cast<std::size_t>(r)];
           if (t >= mem[static_cast<std::size_t>(f)].size()) continue;
-          ModeClass& cl = classes_[static_cast<std::size_t>(r)];
           const auto col = static_cast<Eigen::Index>(t + (part == 0 ? 0 : mem[static_cast<std::size_t>(f)].size()));
           for (std::size_t i = 0; i < mem[static_cast<std::size_t>(f)].size(); ++i) {
             const double v = out[static_cast<std::size_t>(mem[static_cast<std::size_t>(f)][i])];
-            cl.block[f](static_cast<Eigen::Index>(i), col) = v;
+            probed[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)](static_cast<Eigen::Index>(i), col) = v;
             scale = std::max(scale, std::abs(v));
           }
           if (r > 0)
@@ -190,75 +187,143 @@ void DiscretePadForce::build_blocks() {
   // the parity split is exact (mirror symmetry of the uniform pads about a sleeper): check it
   if (leak > 1e-10 * scale)
     throw std::logic_error("discrete pad force: cos/sin families couple in a class block (" + std::to_string(leak / scale) + ")");
-  cos_.assign(static_cast<std::size_t>(n_max_ + 1), 1.0);
-  sin_.assign(static_cast<std::size_t>(n_max_ + 1), 0.0);
+
+  // Store the blocks. For 0 < r < S/2 the harmonics of a class are n ≡ +r or −r (mod S), and
+  // the pad sums couple (n, m) through n − m ≡ 0 (same sign) or n + m ≡ 0 (opposite signs),
+  // never both; cos·cos and sin·sin differ only in the sign of the n + m term, so the sin block
+  // is D K_cos D with D = ±1 for n ≡ ±r. The probe gives this to the last bit; it is checked,
+  // and a class that does not satisfy it keeps its own sin block.
+  auto blocks = std::make_shared<RotatedPadBlocks>();
+  rotated_slot_.assign(static_cast<std::size_t>(modes_), 0);
+  rotated_sign_.assign(static_cast<std::size_t>(modes_), 1.0);
+  std::vector<int> harmonic_of_mode(static_cast<std::size_t>(modes_), 0);
+  for (int p = 0; p < pairs_; ++p)
+    for (int f = 0; f < (pair_n_[static_cast<std::size_t>(p)] == 0 ? 1 : 2); ++f)
+      harmonic_of_mode[static_cast<std::size_t>(pair_mode_[static_cast<std::size_t>(p)] + f)] = pair_n_[static_cast<std::size_t>(p)];
+  for (int r = 0; r < nclass; ++r) {
+    const auto& mem = members[static_cast<std::size_t>(r)];
+    const auto& blk = probed[static_cast<std::size_t>(r)];
+    const auto sz = static_cast<Eigen::Index>(mem[0].size());
+    bool mirrored = r > 0 && 2 * r < sleepers_ && mem[1].size() == mem[0].size();
+    Eigen::VectorXd sign = Eigen::VectorXd::Ones(sz);
+    if (mirrored) {
+      for (Eigen::Index i = 0; i < sz; ++i)
+        sign(i) = harmonic_of_mode[static_cast<std::size_t>(mem[0][static_cast<std::size_t>(i)])] % sleepers_ == r ? 1.0 : -1.0;
+      double mismatch = 0.0;
+      for (Eigen::Index j = 0; j < 2 * sz; ++j)
+        for (Eigen::Index i = 0; i < sz; ++i) mismatch = std::max(mismatch, std::abs(blk[1](i, j) - sign(i) * sign(j % sz) * blk[0](i, j)));
+      mirrored = mismatch <= 1e-14 * scale;
+    }
+    for (int f = 0; f < (mirrored ? 1 : 2); ++f) {
+      const auto& list = mem[static_cast<std::size_t>(f)];
+      if (list.empty()) continue;
+      const auto n = static_cast<Eigen::Index>(list.size());
+      const std::size_t offset = blocks->add(blk[static_cast<std::size_t>(f)].leftCols(n), blk[static_cast<std::size_t>(f)].rightCols(n), mirrored ? 2 : 1);
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        rotated_slot_[static_cast<std::size_t>(list[i])] = static_cast<int>(offset + i);
+        if (!mirrored) continue;
+        const auto sin_mode = static_cast<std::size_t>(mem[1][i]);
+        rotated_slot_[sin_mode] = static_cast<int>(offset + list.size() + i);
+        rotated_sign_[sin_mode] = sign(static_cast<Eigen::Index>(i));
+      }
+    }
+  }
+  rotated_q_.assign(blocks->vector_size(), 0.0);
+  rotated_v_.assign(blocks->vector_size(), 0.0);
+  rotated_force_.assign(blocks->vector_size(), 0.0);
+  rotated_blocks_ = std::move(blocks);
 }
 
 // Rotated coordinates of a pair at harmonic n, φ = k_n x_0: Z̃ = e^{iφ} Z with Z = q_c − i q_s,
 // i.e. q̃_c = q_c cos φ + q_s sin φ, q̃_s = q_s cos φ − q_c sin φ; material rate Ż − iVkZ
-// (q̇_c − Vk q_s, q̇_s + Vk q_c) likewise. Back: Q_c = Q̃_c cos φ − Q̃_s sin φ, Q_s = Q̃_c sin φ + Q̃_s cos φ.
-void DiscretePadForce::apply_blocks(double x0, double speed, std::span<const double> q, std::span<const double> qdot,
-                                    std::span<double> modal_force) {
-  {
-    const double c1 = std::cos(k1_ * x0), s1 = std::sin(k1_ * x0);
-    double c = 1.0, sn = 0.0;
-    for (int n = 0; n <= n_max_; ++n) {
-      if (n % 64 == 0) {
-        c = std::cos(n * k1_ * x0);
-        sn = std::sin(n * k1_ * x0);
+// (q̇_c − Vk q_s, q̇_s + Vk q_c) likewise. The sin family enters the blocks as D q̃_s
+// (see build_blocks). Also forms the one-sided foot-integrated field e_ for the sleeper terms.
+void DiscretePadForce::rotate_into_blocks(double speed, std::span<const double> q, std::span<const double> qdot) {
+  using Family = Eigen::Array2d;  // (cos, sin) values of a pair: one SIMD register
+  // local pointers: the stores through rq, rv would otherwise force reloads of the members
+  double* __restrict rq = rotated_q_.data();
+  double* __restrict rv = rotated_v_.data();
+  const int* first_pair = harmonic_first_pair_.data();
+  const int* pair_mode = pair_mode_.data();
+  const int* slot = rotated_slot_.data();
+  const double* sign = rotated_sign_.data();
+  const double* foot_sum = pair_foot_sum_.data();
+  for (int n = 0; n <= n_max_; ++n) {
+    const auto un = static_cast<std::size_t>(n);
+    const double vk = speed * n * k1_, co = cos_[un], si = sin_[un];
+    // Σ_p bs_{c,p} (q_c, q_s) and Σ_p bs_{c,p} (q̇_c, q̇_s) over the pairs of harmonic n
+    Family sum_q[3], sum_qdot[3];
+    for (int c = 0; c < 3; ++c) sum_q[c] = sum_qdot[c] = Family::Zero();
+    for (int p = first_pair[un]; p < first_pair[un + 1]; ++p) {
+      const auto m0 = static_cast<std::size_t>(pair_mode[p]);
+      const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
+      const auto sc = static_cast<std::size_t>(slot[m0]);
+      if (n == 0) {
+        rq[sc] = q[m0];
+        rv[sc] = qdot[m0];
+        for (int c = 0; c < 3; ++c) {
+          sum_q[c](0) += bs[c] * q[m0];
+          sum_qdot[c](0) += bs[c] * qdot[m0];
+        }
+        continue;
       }
-      cos_[static_cast<std::size_t>(n)] = c;
-      sin_[static_cast<std::size_t>(n)] = sn;
-      const double cn = c * c1 - sn * s1;
-      sn = sn * c1 + c * s1;
-      c = cn;
+      const Eigen::Map<const Family> qp(q.data() + m0), qdp(qdot.data() + m0);
+      for (int c = 0; c < 3; ++c) {
+        sum_q[c] += bs[c] * qp;
+        sum_qdot[c] += bs[c] * qdp;
+      }
+      const auto ss = static_cast<std::size_t>(slot[m0 + 1]);
+      const double d = sign[m0 + 1];
+      const double qc = qp(0), qs = qp(1), vc = qdp(0) - vk * qs, vs = qdp(1) + vk * qc;
+      rq[sc] = qc * co + qs * si;
+      rq[ss] = d * (qs * co - qc * si);
+      rv[sc] = vc * co + vs * si;
+      rv[ss] = d * (vs * co - vc * si);
     }
-  }
-  std::fill(e_.begin(), e_.end(), Complex(0.0));
-  for (int p = 0; p < pairs_; ++p) {
-    const int n = pair_n_[static_cast<std::size_t>(p)], m0 = pair_mode_[static_cast<std::size_t>(p)];
-    ModeClass& cl = classes_[static_cast<std::size_t>(class_of_mode_[static_cast<std::size_t>(m0)])];
-    const double* bs = pair_foot_sum_.data() + static_cast<std::size_t>(p) * 3;
-    Complex* e = e_.data() + static_cast<std::size_t>(n) * 3;
-    const auto sc = static_cast<Eigen::Index>(slot_of_mode_[static_cast<std::size_t>(m0)]);
-    if (n == 0) {
-      const double a = q[static_cast<std::size_t>(m0)], b = qdot[static_cast<std::size_t>(m0)];
-      cl.in[0](sc) = a;
-      cl.in[0](cl.out[0].size() + sc) = b;
-      for (int c = 0; c < 3; ++c) e[c] += bs[c] * (beta_[c] * a + eta_[c] * b);
-      continue;
-    }
-    const auto ss = static_cast<Eigen::Index>(slot_of_mode_[static_cast<std::size_t>(m0 + 1)]);
-    const int fs = cl.block[1].rows() > 0 ? 1 : 0;  // class 0: one block for both families
-    const double k = n * k1_, co = cos_[static_cast<std::size_t>(n)], si = sin_[static_cast<std::size_t>(n)];
-    const double qc = q[static_cast<std::size_t>(m0)], qs = q[static_cast<std::size_t>(m0 + 1)];
-    const double vc = qdot[static_cast<std::size_t>(m0)] - speed * k * qs, vs = qdot[static_cast<std::size_t>(m0 + 1)] + speed * k * qc;
-    cl.in[0](sc) = qc * co + qs * si;
-    cl.in[fs](ss) = qs * co - qc * si;
-    cl.in[0](cl.out[0].size() + sc) = vc * co + vs * si;
-    cl.in[fs](cl.out[fs].size() + ss) = vs * co - vc * si;
-    // one-sided foot-integrated field for the sleeper reactions (unrotated): Σ σ_c bs (β Z + η Z_v)
-    const Complex z{qc, -qs}, zv{vc, -vs};
+    // one-sided foot-integrated field for the sleeper reactions (unrotated): σ_c Σ_p bs (β Z + η Z_v),
+    // Z = q_c − i q_s, Z_v = (q̇_c − Vk q_s) − i (q̇_s + Vk q_c)
     for (int c = 0; c < 3; ++c) {
-      Complex zz = beta_[c] * z + eta_[c] * zv;
-      if (c == 0) zz = {zz.imag(), -zz.real()};
-      e[c] += bs[c] * zz;
+      const double zr = sum_q[c](0), zi = -sum_q[c](1);
+      const double vr = sum_qdot[c](0) - vk * sum_q[c](1), vi = -(sum_qdot[c](1) + vk * sum_q[c](0));
+      Complex zz{beta_[c] * zr + eta_[c] * vr, beta_[c] * zi + eta_[c] * vi};
+      if (c == 0 && n > 0) zz = {zz.imag(), -zz.real()};  // σ_x = −i
+      e_[un * 3 + static_cast<std::size_t>(c)] = zz;
     }
   }
-  for (ModeClass& cl : classes_)
-    for (int f = 0; f < 2; ++f) cl.out[f].noalias() = cl.block[f] * cl.in[f];
-  for (int p = 0; p < pairs_; ++p) {
-    const int n = pair_n_[static_cast<std::size_t>(p)], m0 = pair_mode_[static_cast<std::size_t>(p)];
-    const ModeClass& cl = classes_[static_cast<std::size_t>(class_of_mode_[static_cast<std::size_t>(m0)])];
-    const double a = cl.out[0](slot_of_mode_[static_cast<std::size_t>(m0)]);
-    if (n == 0) {
-      modal_force[static_cast<std::size_t>(m0)] += a;
-      continue;
+}
+
+// Block products, rotation back (Q_c = Q̃_c cos φ − Q̃_s sin φ, Q_s = Q̃_c sin φ + Q̃_s cos φ) and
+// the sleeper term into the rail: Y_p = Σ_c conj(σ_c) bs_{c,p} H_c(n); Q_c += Re Y, Q_s −= Im Y.
+void DiscretePadForce::add_block_forces(std::span<double> modal_force) {
+  using Family = Eigen::Array2d;  // (real, imaginary) of the sleeper term
+  rotated_blocks_->apply(rotated_q_.data(), rotated_v_.data(), rotated_force_.data());
+  const double* rf = rotated_force_.data();
+  const int* first_pair = harmonic_first_pair_.data();
+  const int* pair_mode = pair_mode_.data();
+  const int* slot = rotated_slot_.data();
+  const double* sign = rotated_sign_.data();
+  const double* foot_sum = pair_foot_sum_.data();
+  double* __restrict force = modal_force.data();
+  for (int n = 0; n <= n_max_; ++n) {
+    const auto un = static_cast<std::size_t>(n);
+    const double co = cos_[un], si = sin_[un];
+    const Complex* hs = hs_.data() + un * 3;
+    // conj(σ_x) = i for n > 0
+    const Family hx = n > 0 ? Family(-hs[0].imag(), hs[0].real()) : Family(hs[0].real(), hs[0].imag());
+    const Family hy(hs[1].real(), hs[1].imag()), hz(hs[2].real(), hs[2].imag());
+    for (int p = first_pair[un]; p < first_pair[un + 1]; ++p) {
+      const auto m0 = static_cast<std::size_t>(pair_mode[p]);
+      const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
+      const Family y = bs[0] * hx + bs[1] * hy + bs[2] * hz;
+      const double a = rf[slot[m0]];
+      if (n == 0) {
+        force[m0] += a + y(0);
+        continue;
+      }
+      const double b = sign[m0 + 1] * rf[slot[m0 + 1]];
+      force[m0] += a * co - b * si + y(0);
+      force[m0 + 1] += a * si + b * co - y(1);
     }
-    const double b = cl.out[cl.block[1].rows() > 0 ? 1 : 0](slot_of_mode_[static_cast<std::size_t>(m0 + 1)]);
-    const double co = cos_[static_cast<std::size_t>(n)], si = sin_[static_cast<std::size_t>(n)];
-    modal_force[static_cast<std::size_t>(m0)] += a * co - b * si;
-    modal_force[static_cast<std::size_t>(m0 + 1)] += a * si + b * co;
   }
 }
 
@@ -394,48 +459,51 @@ void DiscretePadForce::foot_integrated_field_from_g() {
   }
 }
 
-void DiscretePadForce::sleeper_terms_fast(double x0, std::span<const double> d, std::span<const double> v, std::span<double> sleeper_force) {
+void DiscretePadForce::sleeper_terms_fast(std::span<const double> d, std::span<const double> v, std::span<double> sleeper_force) {
   const auto S = static_cast<std::size_t>(sleepers_);
-  const std::size_t half = S / 2;  // h real: Ĥ(S − r) = conj Ĥ(r), so only r ≤ S/2 is formed
-  std::fill(a_hat_.begin(), a_hat_.end(), Complex(0.0));
+  const auto half = S / 2, nr = half + 1;  // h real: Ĥ(S − r) = conj Ĥ(r), so only r ≤ S/2 is formed
   for (std::size_t i = 0; i < S; ++i)
     for (std::size_t c = 0; c < 3; ++c) h_work_[c * S + i] = beta_[c] * d[i * 3 + c] + eta_[c] * v[i * 3 + c];
-  for (std::size_t r = 0; r <= half; ++r) {
-    const Complex* tw = twiddle_.data() + r * S;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const double* h = h_work_.data() + c * S;
-      double re = 0.0, im = 0.0;
-      for (std::size_t i = 0; i < S; ++i) {
-        re += h[i] * tw[i].real();
-        im += h[i] * tw[i].imag();
-      }
-      h_hat_[r * 3 + c] = {re, im};
-    }
-  }
-  const Complex step = expi(-k1_ * x0);
-  Complex e = 1.0;
+  dft_.forward(h_work_.data(), h_re_.data(), h_im_.data());
+  std::fill(a_re_.begin(), a_re_.end(), 0.0);
+  std::fill(a_im_.begin(), a_im_.end(), 0.0);
   for (int n = 0; n <= n_max_; ++n) {
-    if (n % 64 == 0) e = expi(-n * k1_ * x0);
-    const std::size_t r = static_cast<std::size_t>(n % sleepers_);
+    const auto un = static_cast<std::size_t>(n);
+    const std::size_t r = un % S;
     const bool mirrored = r > half;
     const std::size_t rr = mirrored ? S - r : r;
-    const Complex base = footprint_ * sinc_[static_cast<std::size_t>(n)] * e;
+    const double scale = footprint_ * sinc_[un];
+    const Complex base{scale * cos_[un], -scale * sin_[un]};  // ℓ sinc e^{−ik_n x_0}
     for (std::size_t c = 0; c < 3; ++c) {
-      const Complex hh = mirrored ? std::conj(h_hat_[rr * 3 + c]) : h_hat_[rr * 3 + c];
-      hs_[static_cast<std::size_t>(n) * 3 + c] = mul(base, hh);
+      const Complex hh{h_re_[c * nr + rr], mirrored ? -h_im_[c * nr + rr] : h_im_[c * nr + rr]};
+      hs_[un * 3 + c] = mul(base, hh);
       // Re Σ_r A(r) e^{2πirs/S} = Re Σ_{r ≤ S/2} Â(r) e^{2πirs/S} with Â(r) = A(r) + conj A(S − r)
-      const Complex a = mul(std::conj(base), e_[static_cast<std::size_t>(n) * 3 + c]);
-      a_hat_[rr * 3 + c] += mirrored ? std::conj(a) : a;
+      const Complex a = mul(std::conj(base), e_[un * 3 + c]);
+      a_re_[c * nr + rr] += a.real();
+      a_im_[c * nr + rr] += mirrored ? -a.imag() : a.imag();
     }
-    e = mul(e, step);
   }
-  // R_s = Re Σ_r Â(r) e^{2πirs/S} − width ℓ h_s; the table is symmetric in (r, s): row s holds e^{−2πi rs/S}
-  for (std::size_t i = 0; i < S; ++i) {
-    const Complex* tw = twiddle_.data() + i * S;
-    double acc[3] = {0, 0, 0};
-    for (std::size_t r = 0; r <= half; ++r)
-      for (std::size_t c = 0; c < 3; ++c) acc[c] += a_hat_[r * 3 + c].real() * tw[r].real() + a_hat_[r * 3 + c].imag() * tw[r].imag();
-    for (std::size_t c = 0; c < 3; ++c) sleeper_force[i * 3 + c] += acc[c] - width_ * footprint_ * h_work_[c * S + i];
+  // R_s = Re Σ_r Â(r) e^{2πirs/S} − width ℓ h_s
+  dft_.synthesise(a_re_.data(), a_im_.data(), reaction_work_.data());
+  for (std::size_t i = 0; i < S; ++i)
+    for (std::size_t c = 0; c < 3; ++c) sleeper_force[i * 3 + c] += reaction_work_[c * S + i] - width_ * footprint_ * h_work_[c * S + i];
+}
+
+// cos/sin(k_n x_0), n = 0 … n_max, by angle addition (one sincos per 64 harmonics: each
+// re-seed bounds the drift of the recurrence at the 1e-15 level)
+void DiscretePadForce::rotation_table(double x0) {
+  const double c1 = std::cos(k1_ * x0), s1 = std::sin(k1_ * x0);
+  double c = 1.0, sn = 0.0;
+  for (int n = 0; n <= n_max_; ++n) {
+    if (n % 64 == 0) {
+      c = std::cos(n * k1_ * x0);
+      sn = std::sin(n * k1_ * x0);
+    }
+    cos_[static_cast<std::size_t>(n)] = c;
+    sin_[static_cast<std::size_t>(n)] = sn;
+    const double cn = c * c1 - sn * s1;
+    sn = sn * c1 + c * s1;
+    c = cn;
   }
 }
 
@@ -510,25 +578,18 @@ void DiscretePadForce::add_forces(double time, double speed, std::span<const dou
   check_span(sleeper_force.size(), 3 * sleepers_, "sleeper_force");
   const double x0 = sleeper_x_[0] - speed * time;
   if (blocks_) {
-    apply_blocks(x0, speed, q, qdot, modal_force);
-    sleeper_terms_fast(x0, sleeper_displacement, sleeper_velocity, sleeper_force);
-    // sleeper term into the rail: Y_p = Σ_c conj(σ_c) bs_{c,p} H_c(n); Q_c += Re Y, Q_s −= Im Y
-    for (int p = 0; p < pairs_; ++p) {
-      const int n = pair_n_[static_cast<std::size_t>(p)], m0 = pair_mode_[static_cast<std::size_t>(p)];
-      const double* bs = pair_foot_sum_.data() + static_cast<std::size_t>(p) * 3;
-      const Complex* hs = hs_.data() + static_cast<std::size_t>(n) * 3;
-      Complex y = bs[1] * hs[1] + bs[2] * hs[2];
-      y += n > 0 ? Complex(-bs[0] * hs[0].imag(), bs[0] * hs[0].real()) : bs[0] * hs[0];
-      modal_force[static_cast<std::size_t>(m0)] += y.real();
-      if (n > 0) modal_force[static_cast<std::size_t>(m0 + 1)] -= y.imag();
-    }
+    rotation_table(x0);
+    rotate_into_blocks(speed, q, qdot);
+    sleeper_terms_fast(sleeper_displacement, sleeper_velocity, sleeper_force);
+    add_block_forces(modal_force);
     return;
   }
   synthesise(speed, q, qdot);
   if (fast_) {
     convolve_fast(x0);
     foot_integrated_field_from_g();
-    sleeper_terms_fast(x0, sleeper_displacement, sleeper_velocity, sleeper_force);
+    rotation_table(x0);
+    sleeper_terms_fast(sleeper_displacement, sleeper_velocity, sleeper_force);
   } else {
     convolve_general(time, speed);
     sleeper_terms_general(time, speed, sleeper_displacement, sleeper_velocity, sleeper_force);

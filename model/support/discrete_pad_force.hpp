@@ -20,10 +20,14 @@
 /// classes {n ≡ ±r (mod S)}, r = 0 … S/2: the fast path builds these real blocks once (by
 /// probing the congruent convolution, one unit input per class at a time) and per call only
 /// rotates each pair by k_n x_0, multiplies the small blocks and rotates back; the sleeper
-/// coupling is a length-S DFT over the sleepers.
+/// coupling is a length-S DFT over the sleepers (SleeperDft). Rotated to x_0 = 0 the pads are
+/// symmetric about a sleeper, so cos and sin families do not couple (one block per parity), and
+/// for 0 < r < S/2 the sin block is D K_cos D (D = ±1): one stored block serves both families
+/// (RotatedPadBlocks, which also holds the tiled SIMD product).
 /// General path: K(Δ) for every Δ (any factors κ_s, positions, voided pads). No allocation
 /// in add_forces().
 #include <complex>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -31,6 +35,8 @@
 
 #include "model/rail/cyclic_rail_basis.hpp"
 #include "model/support/foot_line.hpp"
+#include "model/support/rotated_pad_blocks.hpp"
+#include "model/support/sleeper_dft.hpp"
 #include "model/support/support_parameters.hpp"
 
 namespace wtsim::support {
@@ -53,7 +59,7 @@ class DiscretePadForce {
   [[nodiscard]] int sleeper_count() const { return sleepers_; }
   [[nodiscard]] int mode_count() const { return modes_; }
   [[nodiscard]] bool uses_fast_path() const { return blocks_; }
-  /// Σ over the classes of (rows × columns) of the fast-path blocks (cost measure)
+  /// doubles stored in the fast-path class blocks (cost measure)
   [[nodiscard]] long block_entries() const;
   [[nodiscard]] const FootLine& foot_line() const { return foot_; }
   /// material position X_s of sleeper s, m
@@ -76,12 +82,14 @@ class DiscretePadForce {
   void convolve_fast(double x0);
   void convolve_general(double time, double speed);
   void foot_integrated_field_from_g();
-  void sleeper_terms_fast(double x0, std::span<const double> d, std::span<const double> v, std::span<double> sleeper_force);
+  void rotation_table(double x0);
+  void sleeper_terms_fast(std::span<const double> d, std::span<const double> v, std::span<double> sleeper_force);
   void sleeper_terms_general(double time, double speed, std::span<const double> d, std::span<const double> v,
                              std::span<double> sleeper_force);
   void project(std::span<double> modal_force) const;
   void build_blocks();
-  void apply_blocks(double x0, double speed, std::span<const double> q, std::span<const double> qdot, std::span<double> modal_force);
+  void rotate_into_blocks(double speed, std::span<const double> q, std::span<const double> qdot);
+  void add_block_forces(std::span<double> modal_force);
 
   int modes_ = 0, pairs_ = 0, sleepers_ = 0, n_max_ = 0, nf_ = 0, channels_ = 0;
   double length_ = 0.0, bay_ = 0.0, footprint_ = 0.0, k1_ = 0.0, width_ = 0.0;
@@ -91,30 +99,27 @@ class DiscretePadForce {
   FootLine foot_;
   std::vector<double> foot_weight_;       // b_i = Σ_j B_ij, m
   std::vector<int> pair_n_, pair_mode_;   // harmonic and first mode of each pair
+  std::vector<int> harmonic_first_pair_;  // n = 0 … n_max + 1: pairs of harmonic n are [first(n), first(n + 1))
   std::vector<double> shape_, shape_b_;   // pairs × channels: s_{c,p,i} and (B s)_{c,p,i}
   std::vector<double> sinc_;              // sinc(Δ k_1 ℓ/2), Δ = 0 … 2 n_max
   std::vector<double> sleeper_x_, kappa_k_, kappa_c_;
-  std::vector<Complex> twiddle_;          // e^{−2πi r s / S}, r, s < S (fast path)
   // work buffers (sized once)
   std::vector<Complex> g_k_, g_c_;        // two-sided fields (2 n_max + 1) × channels (stiffness / damping part)
   std::vector<Complex> f_;                // (n_max + 1) × channels: −∫Σ κχ(g − h) e^{−ik_n x}
   std::vector<Complex> kernel_k_, kernel_c_;  // general: K(Δ), Δ = 0 … 2 n_max
-  std::vector<Complex> h_hat_, a_hat_;    // fast: per residue r and component
-  std::vector<double> h_work_;            // fast: β d_s + η ḋ_s, component-major (3 × S)
+  SleeperDft dft_;                        // fast: sleeper coupling
+  std::vector<double> h_re_, h_im_, a_re_, a_im_;  // fast: Ĥ(r), Â(r), component-major (3 × (S/2 + 1))
+  std::vector<double> h_work_, reaction_work_;     // fast: β d_s + η ḋ_s and pad reactions, component-major (3 × S)
   std::vector<Complex> hs_;               // (n_max + 1) × 3 sleeper term
   std::vector<Complex> e_;                // (n_max + 1) × 3 one-sided foot-integrated field Σ_i b_i W_{c,i}(n)
   std::vector<double> pair_foot_sum_;     // pairs × 3: Σ_i (B s)_{c,p,i}
-  struct ModeClass {
-    std::vector<int> modes;               // modes whose harmonic n ≡ ±r (mod S)
-    // Rotated to x_0 = 0 the pads are symmetric about x = 0, so the cos family (even under
-    // x → −x with u_x → −u_x) and the sin family (odd) do not couple: one block per parity,
-    // each (modes of that parity) × 2·(same): [rotated q | rotated material rate] → rotated Q.
-    Eigen::MatrixXd block[2];
-    Eigen::VectorXd in[2], out[2];
-  };
-  std::vector<ModeClass> classes_;
-  std::vector<int> class_of_mode_, slot_of_mode_;  // class and index within its parity block (cos: even, sin: odd)
-  std::vector<double> cos_, sin_;         // cos/sin(k_n x_0), n = 0 … n_max
+  // fast path: the class blocks (time-invariant and read-only: copies of the force share them)
+  // and, per mode, its slot in the rotated vectors and the sign D of its family there
+  std::shared_ptr<const RotatedPadBlocks> rotated_blocks_;
+  std::vector<int> rotated_slot_;
+  std::vector<double> rotated_sign_;
+  std::vector<double> rotated_q_, rotated_v_, rotated_force_;  // q̃, ṽ, Q̃ (work)
+  std::vector<double> cos_, sin_;         // fast: cos/sin(k_n x_0), n = 0 … n_max
 };
 
 }  // namespace wtsim::support

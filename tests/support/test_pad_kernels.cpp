@@ -1,0 +1,82 @@
+// Building blocks of the fast pad force: the sleeper DFT and the rotated class-block products
+// against direct sums.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model/support/rotated_pad_blocks.hpp"
+#include "model/support/sleeper_dft.hpp"
+
+using namespace wtsim;
+
+TEST_CASE("pad kernels: sleeper DFT equals the direct sums (even and odd sleeper counts)") {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int S : {1, 2, 3, 7, 10, 80, 81}) {
+    const int signals = 3, nr = S / 2 + 1;
+    support::SleeperDft dft(S, signals);
+    CHECK(dft.residues() == nr);
+    std::vector<double> x(static_cast<std::size_t>(signals * S)), re(static_cast<std::size_t>(signals * nr)), im(re.size()), y(x.size());
+    for (double& v : x) v = u(gen);
+    dft.forward(x.data(), re.data(), im.data());
+    std::vector<double> a_re(re.size()), a_im(re.size());
+    for (double& v : a_re) v = u(gen);
+    for (double& v : a_im) v = u(gen);
+    dft.synthesise(a_re.data(), a_im.data(), y.data());
+    double err_f = 0.0, err_s = 0.0;
+    for (int c = 0; c < signals; ++c) {
+      for (int r = 0; r < nr; ++r) {
+        std::complex<double> X = 0.0;
+        for (int s = 0; s < S; ++s) X += x[static_cast<std::size_t>(c * S + s)] * std::polar(1.0, -2.0 * std::numbers::pi * r * s / S);
+        err_f = std::max(err_f, std::abs(X - std::complex<double>(re[static_cast<std::size_t>(c * nr + r)], im[static_cast<std::size_t>(c * nr + r)])));
+      }
+      for (int s = 0; s < S; ++s) {
+        double ys = 0.0;
+        for (int r = 0; r < nr; ++r)
+          ys += (std::complex<double>(a_re[static_cast<std::size_t>(c * nr + r)], a_im[static_cast<std::size_t>(c * nr + r)]) *
+                 std::polar(1.0, 2.0 * std::numbers::pi * r * s / S)).real();
+        err_s = std::max(err_s, std::abs(ys - y[static_cast<std::size_t>(c * S + s)]));
+      }
+    }
+    CHECK_MESSAGE(err_f < 1e-12, "S = " << S);
+    CHECK_MESSAGE(err_s < 1e-12, "S = " << S);
+  }
+}
+
+TEST_CASE("pad kernels: rotated pad blocks equal dense products (all tile sizes, both kernels)") {
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (bool fma : {false, true}) {
+    support::RotatedPadBlocks blocks(fma);
+    std::vector<Eigen::MatrixXd> K, C;
+    std::vector<int> columns;
+    std::vector<std::size_t> offsets;
+    for (int n = 1; n <= 37; ++n)
+      for (int cols = 1; cols <= 2; ++cols) {
+        K.push_back(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }));
+        C.push_back(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }));
+        columns.push_back(cols);
+        offsets.push_back(blocks.add(K.back(), C.back(), cols));
+      }
+    std::vector<double> q(blocks.vector_size()), v(q.size()), out(q.size(), 7.0);
+    for (double& x : q) x = u(gen);
+    for (double& x : v) x = u(gen);
+    blocks.apply(q.data(), v.data(), out.data());
+    double err = 0.0;
+    for (std::size_t b = 0; b < K.size(); ++b) {
+      const Eigen::Index n = K[b].rows();
+      for (int k = 0; k < columns[b]; ++k) {
+        const std::size_t o = offsets[b] + static_cast<std::size_t>(k * n);
+        const Eigen::VectorXd ref = K[b] * Eigen::Map<const Eigen::VectorXd>(q.data() + o, n) + C[b] * Eigen::Map<const Eigen::VectorXd>(v.data() + o, n);
+        err = std::max(err, (ref - Eigen::Map<const Eigen::VectorXd>(out.data() + o, n)).cwiseAbs().maxCoeff());
+      }
+    }
+    MESSAGE("kernel " << std::string(blocks.uses_fused_multiply_add() ? "AVX2/FMA" : "SSE2") << ": max error " << err);
+    CHECK(err < 1e-13);
+  }
+}
