@@ -202,11 +202,11 @@ std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vecto
   explicit_rhs(t0, y.data(), base.data());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].position < track_->size()) continue;
-    const double h = 1e-8;
-    y[pairs[i].position] += h;
+    const double dq = 1e-8;
+    y[pairs[i].position] += dq;
     explicit_rhs(t0, y.data(), pert.data());
-    y[pairs[i].position] -= h;
-    diag[i] -= (pert[pairs[i].velocity] - base[pairs[i].velocity]) / h;
+    y[pairs[i].position] -= dq;
+    diag[i] -= (pert[pairs[i].velocity] - base[pairs[i].velocity]) / dq;
   }
   return diag;
 }
