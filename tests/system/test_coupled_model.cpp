@@ -352,14 +352,15 @@ TEST_CASE("coupled model: J is a conservative operator and the wheel side of the
 }
 
 // KNOWN FAILURE (marked should_fail: the suite passes while it fails and flags the day it is
-// fixed). The approach δ depends on Δy through the contact-geometry table (contact angle, rigid
-// roll/rise, contact points on the rolled rail, Hertz curvatures), and Δy moves with the rail
-// roll under the varying vertical force; the generalized forces carry N n only, not
-// N ∂δ/∂Δy ∂Δy/∂q (nor the C_H(Δy) part), so the coupling is not a potential force and H drifts
-// by ~1 % of the perturbation energy per ms. Exact conservation needs these terms (or a contact
-// point that makes δ stationary). Expected: undamped, H = const to the integrator tolerance
-// (rtol 1e-8: ≲ 1e-5 E); with rail modal damping (on the moving-frame rate, −q̇ᵀ C̃ q̇ ≤ 0) H
-// must not rise by more than that between outputs.
+// fixed). The contact energy U(δ, Δy) depends on Δy (wheel centre minus rail crown lateral
+// displacement, which moves with the rail roll under the varying vertical force) through the
+// contact stiffness at the moving contact point (Hertz C_H from the curvatures, the EKP patch);
+// the generalized forces carry N n only, not ∂U/∂Δy ∂Δy/∂q, so the coupling is not a potential
+// force and H drifts by ~1 % of the perturbation energy per ms. (The approach itself is
+// stationary in Δy: rigid_contact_path.hpp.) Exact conservation needs that lateral force (the
+// resultant of the pressure over a patch whose normal turns across its width). Expected:
+// undamped, H = const to the integrator tolerance (rtol 1e-8: ≲ 1e-5 E); with rail modal damping
+// (on the moving-frame rate, −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
 TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping" * doctest::should_fail()) {
   const auto t0 = std::chrono::steady_clock::now();
   const double v0 = 0.02;  // m/s bounce of the wheelset (laterally symmetric)
