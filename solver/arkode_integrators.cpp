@@ -55,6 +55,9 @@ class ArkImexIntegrator final : public Integrator {
     c_.check(ARKStepSetLinearSolver(m, c_.linear_solver.get(), c_.jacobian.get()), "ARKStepSetLinearSolver");
     c_.check(ARKStepSetJacFn(m, constant_jacobian), "ARKStepSetJacFn");
     c_.check(ARKStepSetLinear(m, 0), "ARKStepSetLinear");  // 0: J does not depend on time
+    // The implicit part is linear and solved exactly in one Newton iteration, so f_I at a stage
+    // follows from the stage equation instead of another J·z product (one product per stage less).
+    c_.check(ARKStepSetDeduceImplicitRhs(m, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
     if (sys.event_count() > 0) c_.check(ARKStepRootInit(m, sys.event_count(), event_functions), "ARKStepRootInit");
     configure_steps(o);
   }

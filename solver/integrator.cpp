@@ -62,6 +62,9 @@ SundialsCommon::SundialsCommon(system::FirstOrderSystem& system, double t0, std:
   if (compat::create_context(&ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   context.reset(ctx);
   state.reset(N_VNew_Serial(static_cast<sunindextype>(y0.size()), context.get()));
+  // Fused vector operations: a stage's linear combination of many vectors is one pass over
+  // memory instead of a chain of pairwise sums (the integrator's vectors are cloned from this one).
+  if (state) N_VEnableFusedOps_Serial(state.get(), SUNTRUE);
   std::memcpy(N_VGetArrayPointer(state.get()), y0.data(), y0.size() * sizeof(double));
   adapter.system = &system;
   adapter.check_state(y0.data(), t0);
