@@ -18,10 +18,14 @@ import time
 import netCDF4
 import numpy as np
 
+# the case's own integration settings are overridden by every run (default table ARK436L2SA)
 RUNS = [
     ("fixed 2e-5 s", ["solver.step_control=\"fixed\"", "solver.fixed_step=2e-5"]),
     ("fixed 1e-5 s", ["solver.step_control=\"fixed\"", "solver.fixed_step=1e-5"]),
     ("fixed 5e-6 s", ["solver.step_control=\"fixed\"", "solver.fixed_step=5e-6"]),
+    ("ARK548L2SA fixed 2e-5 s", ["solver.imex_table=\"ARK548L2SA\"", "solver.step_control=\"fixed\"", "solver.fixed_step=2e-5"]),
+    ("ARK324L2SA fixed 5e-6 s", ["solver.imex_table=\"ARK324L2SA\"", "solver.step_control=\"fixed\"", "solver.fixed_step=5e-6"]),
+    ("rail f_max 7 kHz, fixed 1e-5 s", ["track.rail.f_max=7000", "solver.step_control=\"fixed\"", "solver.fixed_step=1e-5"]),
     ("adaptive rtol 1e-3", ["solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-3", "solver.absolute_tolerance=1e-7"]),
     ("adaptive rtol 1e-4", ["solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-4", "solver.absolute_tolerance=1e-8"]),
     ("adaptive rtol 1e-5", ["solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-5", "solver.absolute_tolerance=1e-9"]),
@@ -31,7 +35,7 @@ RUNS = [
 
 def run(wtsim, case, end_time, sets, out):
     cmd = [wtsim, "run", case, "--progress", "none", "--overwrite", "-o", out, "--set", "solver.end_time=" + end_time,
-           "--set", "solver.run_in_distance=0"]
+           "--set", "solver.run_in_distance=0", "--set", "solver.imex_table=\"ARK436L2SA\""]
     for s in sets:
         cmd += ["--set", s]
     t0 = time.monotonic()

@@ -37,9 +37,12 @@ def main():
     p.add_argument("--set", action="append", default=[], help="extra case overrides for every run")
     p.add_argument("--only", default="", help="comma-separated case names")
     p.add_argument("-o", "--output", default="")
+    p.add_argument("--keep", default="", help="keep the run files in this folder (e.g. for paper_figures.py --reuse)")
     a = p.parse_args()
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as scratch:
+        tmp = a.keep or scratch
+        os.makedirs(tmp, exist_ok=True)
         for name, label, minutes in CASES:
             if a.only and name not in a.only.split(","):
                 continue
