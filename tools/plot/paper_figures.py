@@ -101,6 +101,8 @@ def coupled_figures(a, out):
                      ("rail_normal_velocity_foot", "fig18_foot")):
         specs = [spectrum(r, var, f"{fig}_{os.path.basename(r)[:-3]}_spectrum.nc") for r in rnd]
         plot("plot_spectrum.py", *specs, "--title", var, "-o", out(f"{fig}_spectrum.png"))
+    with open(out("numbers.md"), "w") as f:  # the numbers docs/results.md quotes
+        subprocess.run([sys.executable, os.path.join(HERE, "paper_numbers.py"), a.output], check=True, stdout=f)
 
 
 if __name__ == "__main__":
