@@ -58,6 +58,11 @@ class ArkImexIntegrator final : public Integrator {
     // The implicit part is linear and solved exactly in one Newton iteration, so f_I at a stage
     // follows from the stage equation instead of another J·z product (one product per stage less).
     c_.check(ARKStepSetDeduceImplicitRhs(m, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
+    // ARKStepSetLinear makes every change of γ = h·a_ii beyond 100 round-offs refactor I − γJ.
+    // Fixed steps that land on the output grid differ from h by ulp(t) (relative 1e-13 at
+    // t ≈ 0.1 s), which then refactored on almost every step; a stale γ off by 1e-8 costs a
+    // relative error of that order in one linear solve, far below the step's truncation error.
+    c_.check(ARKStepSetDeltaGammaMax(m, 1e-8), "ARKStepSetDeltaGammaMax");
     if (sys.event_count() > 0) c_.check(ARKStepRootInit(m, sys.event_count(), event_functions), "ARKStepRootInit");
     configure_steps(o);
   }
