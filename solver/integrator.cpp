@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/blocked_vector_ops.hpp"
 #include "solver/integrator_impl.hpp"
 
 namespace wtsim::solver {
@@ -64,7 +65,10 @@ SundialsCommon::SundialsCommon(system::FirstOrderSystem& system, double t0, std:
   state.reset(N_VNew_Serial(static_cast<sunindextype>(y0.size()), context.get()));
   // Fused vector operations: a stage's linear combination of many vectors is one pass over
   // memory instead of a chain of pairwise sums (the integrator's vectors are cloned from this one).
-  if (state) N_VEnableFusedOps_Serial(state.get(), SUNTRUE);
+  if (state) {
+    N_VEnableFusedOps_Serial(state.get(), SUNTRUE);
+    install_blocked_vector_ops(state.get());
+  }
   std::memcpy(N_VGetArrayPointer(state.get()), y0.data(), y0.size() * sizeof(double));
   adapter.system = &system;
   adapter.check_state(y0.data(), t0);
