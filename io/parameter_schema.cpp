@@ -233,6 +233,9 @@ std::vector<ParameterSpec> build_schema() {
 
       // [output]
       text("output.file", "", "Output NetCDF file (empty: <case.name>.nc in the working directory)"),
+      text("output.patch_snapshot_times", "",
+           "Flexible track: comma-separated times in s at which the contact patches of both wheels (pressure, "
+           "traction, slip maps) are written to <output stem>_patch_<wheel>_<time>.nc, at the nearest record"),
       real("output.rate", "Hz", 50e3, above(0.0), at_most(10e6), "Output sampling rate (fixed grid, dense output)"),
       {"output.rail_velocities", ParameterType::boolean, "", true, {}, {}, {},
        "Flexible track: write the rail normal velocity at the railhead, web and foot points (paper Fig. 15) under "

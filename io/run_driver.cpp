@@ -5,14 +5,17 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 
 #include "io/build_info.hpp"
+#include "io/contact_patch_output.hpp"
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
 #include "io/model_factory.hpp"
 #include "io/netcdf_writer.hpp"
 #include "io/sha256.hpp"
+#include "model/system/coupled_model.hpp"
 
 namespace wtsim::io {
 namespace {
@@ -43,6 +46,51 @@ std::vector<ScalarVariable> case_scalars(const CaseParameters& c) {
   return out;
 }
 
+/// output.patch_snapshot_times: "t1, t2, ..." in s, each within [0, end_time].
+std::vector<double> patch_snapshot_times(const CaseParameters& c) {
+  std::vector<double> times;
+  const std::string& text = c.text("output.patch_snapshot_times");
+  if (text.empty()) return times;
+  if (c.text("track.model") != "flexible")
+    c.reject("output.patch_snapshot_times", "contact-patch snapshots need track.model = \"flexible\"");
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    char* stop = nullptr;
+    const double t = std::strtod(item.c_str(), &stop);
+    if (stop == item.c_str() || !std::isfinite(t) || t < 0.0 || t > c.real("solver.end_time") ||
+        std::string(stop).find_first_not_of(" \t") != std::string::npos)
+      c.reject("output.patch_snapshot_times", "'" + item + "' is not a time in [0, solver.end_time = " +
+                                                  std::to_string(c.real("solver.end_time")) + "] s");
+    times.push_back(t);
+    start = end + 1;
+  }
+  return times;
+}
+
+/// Snapshots due at the record time t (each requested time goes to its nearest record).
+void write_patch_snapshots(system::SimulationModel& model, const std::vector<double>& times, double t, double half_interval,
+                           const double* y, const std::string& output_path, bool overwrite) {
+  auto* coupled = dynamic_cast<system::CoupledModel*>(&model);
+  if (coupled == nullptr) return;
+  for (double ts : times) {
+    const double d = ts - t;  // nearest record: −half < d ≤ half
+    if (!(d > -half_interval && d <= half_interval)) continue;
+    const std::string stem = output_path.size() > 3 && output_path.substr(output_path.size() - 3) == ".nc"
+                                 ? output_path.substr(0, output_path.size() - 3)
+                                 : output_path;
+    char when[32];
+    std::snprintf(when, sizeof when, "%.6f", t);
+    for (int w = 0; w < 2; ++w) {
+      const char* wheel = w == 0 ? "left" : "right";
+      write_contact_patch(coupled->contact_patch(w, t, y), stem + "_patch_" + wheel + "_" + when + ".nc", overwrite,
+                          std::string("contact patch of the ") + wheel + " wheel at t = " + when + " s (" +
+                              model.description() + ")");
+    }
+  }
+}
+
 }  // namespace
 
 std::string output_path_for(const CaseParameters& c, const RunOptions& options) {
@@ -71,6 +119,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
                    "spectra above %g Hz will be aliased\n",
                    rate, band, 0.5 * rate);
   }
+  const std::vector<double> snapshot_times = patch_snapshot_times(c);
   std::vector<double> y = model->static_equilibrium(t_start);
   auto integrator = solver::make_integrator(*model, integ_options, t_start, y);
 
@@ -129,6 +178,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
       }
       model->evaluate_outputs(t, y.data(), record.data());
       writer.append(t, record.data());
+      write_patch_snapshots(*model, snapshot_times, t, 0.5 / rate, y.data(), result.output_path, options.overwrite);
       for (std::size_t i = 0; i < width; ++i) {
         sum[i] += record[i];
         sum_sq[i] += record[i] * record[i];

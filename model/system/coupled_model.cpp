@@ -87,6 +87,11 @@ const WheelRailContactState& CoupledModel::contact_state(int w, double t, const 
   return wheels_[std::size_t(w)]->evaluate(t, y, nullptr);
 }
 
+const contact::ContactPatchField& CoupledModel::contact_patch(int w, double t, const double* y) {
+  wheels_[std::size_t(w)]->evaluate(t, y, nullptr);
+  return wheels_[std::size_t(w)]->patch();
+}
+
 std::vector<PositionVelocityPair> CoupledModel::position_pairs() const {
   std::vector<PositionVelocityPair> pairs;
   for (int r = 0; r < track_->rail_count(); ++r) {

@@ -78,6 +78,8 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::size_t wheelset_v_offset() const { return track_->size() + std::size_t(wheelset_->dof_count()); }
   /// Contact of wheel w (0 left, 1 right) at (t, y), without adding forces.
   const WheelRailContactState& contact_state(int w, double t, const double* y);
+  /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
+  const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
 
  private:

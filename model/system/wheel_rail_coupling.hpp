@@ -95,6 +95,8 @@ class WheelRailCoupling {
   /// δ only (kinematics and geometry, no contact solve): the event function.
   double approach(double t, const double* y);
   [[nodiscard]] const WheelRailContactState& state() const { return state_; }
+  /// The patch (strips, cells, pressure, tractions, slip) of the last evaluate().
+  [[nodiscard]] const contact::ContactPatchField& patch() const { return solver_.field(); }
   [[nodiscard]] const WheelRailCouplingSettings& settings() const { return settings_; }
   /// Displacement map P (3 × wheelset DOFs) of the wheel contact point of the last evaluation.
   [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic>& wheel_contact_map() const { return wheel_point_.P; }

@@ -75,3 +75,26 @@ TEST_CASE("wtsim mesh wheelset --export writes a revolved Abaqus mesh") {
   CHECK(text.find("*ELEMENT") != std::string::npos);
   CHECK(text.find("C3D20") != std::string::npos);
 }
+
+TEST_CASE("wtsim run: contact-patch snapshots of the coupled model at chosen times") {
+  // Timoshenko rails (fast), rigid wheelset, Hertz: the snapshot of each wheel at the record
+  // nearest to each requested time carries the Hertz load of the static start (±10 %: 1 ms of
+  // sleeper-passing dynamics) and the patch maps; a bad time is refused naming the key.
+  const auto out = in_build("cli_patch_run.nc");
+  const std::string c = " --set track.model=\\\"flexible\\\" --set track.rail.section=\\\"timoshenko\\\""
+                        " --set track.rail.f_max=1500 --set track.window_length=24 --set solver.end_time=0.001"
+                        " --set output.rate=20000 --progress none --overwrite";
+  REQUIRE(run_wtsim("run" + c + " --set output.patch_snapshot_times=\\\"0.0005,0.00099\\\" -o " + out).exit_code == 0);
+  for (const char* name : {"cli_patch_run_patch_left_0.000500.nc", "cli_patch_run_patch_right_0.001000.nc"}) {
+    CAPTURE(name);
+    wtsim::io::NetcdfReader r(in_build(name));
+    const auto p = r.read("pressure");
+    double p_max = 0.0;
+    for (double v : p) p_max = std::max(p_max, v);
+    CHECK(p_max > 3e8);  // Hertz p0 at 60 kN on S1002/UIC60 ≈ 650 MPa
+    CHECK(p_max < 1e9);
+  }
+  const auto bad = run_wtsim("run" + c + " --set output.patch_snapshot_times=\\\"0.5\\\" -o " + out);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("output.patch_snapshot_times") != std::string::npos);
+}
