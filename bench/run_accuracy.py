@@ -10,13 +10,13 @@ contact force (track axes, left wheel) to the reference, relative to the rms of 
 dynamic part (its deviation from the mean)."""
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
-import time
 
 import netCDF4
 import numpy as np
+
+from wtsim_runs import report, timed_run
 
 # the case's own integration settings are overridden by every run (default table ARK436L2SA)
 RUNS = [
@@ -34,15 +34,10 @@ RUNS = [
 
 
 def run(wtsim, case, end_time, sets, out):
-    cmd = [wtsim, "run", case, "--progress", "none", "--overwrite", "-o", out, "--set", "solver.end_time=" + end_time,
-           "--set", "solver.run_in_distance=0", "--set", "solver.imex_table=\"ARK436L2SA\""]
-    for s in sets:
-        cmd += ["--set", s]
-    t0 = time.monotonic()
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r, wall = timed_run(wtsim, case, out, ["solver.end_time=" + end_time, "solver.run_in_distance=0",
+                                           "solver.imex_table=\"ARK436L2SA\"", *sets])
     if r.returncode != 0:
         raise SystemExit(r.stderr)
-    wall = time.monotonic() - t0
     with netCDF4.Dataset(out) as ds:
         fz = np.asarray(ds["vertical_force"][:, 0])
         fy = np.asarray(ds["lateral_force"][:, 0])
@@ -74,12 +69,7 @@ def main():
             lines.append(f"| {label} | {wall:.1f} | {np.sqrt(np.mean(ez**2)) / sz:.2e} | {np.max(np.abs(ez)) / sz:.2e} | "
                          f"{np.sqrt(np.mean(ey**2)) / sy:.2e} | {np.max(np.abs(ey)) / sy:.2e} | {stats} |")
             print(lines[-1], file=sys.stderr)
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if a.output:
-        with open(a.output, "w") as f:
-            f.write(text)
-
+    report(lines, a.output)
 
 if __name__ == "__main__":
     main()

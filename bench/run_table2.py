@@ -10,12 +10,12 @@ The wall time of the integration is the `wall_time_s` attribute of the output (m
 static start and output included)."""
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
-import time
 
 import netCDF4
+
+from wtsim_runs import report, timed_run
 
 # (case file, paper label, paper CPU minutes) — paper Table 2
 CASES = [
@@ -48,13 +48,7 @@ def main():
                 continue
             case = os.path.join(root, "cases", "paper", name + ".toml")
             out = os.path.join(tmp, name + ".nc")
-            cmd = [a.wtsim, "run", case, "--progress", "none", "--overwrite", "-o", out,
-                   "--set", "solver.end_time=" + a.end_time]
-            for s in a.set:
-                cmd += ["--set", s]
-            t0 = time.monotonic()
-            r = subprocess.run(cmd, capture_output=True, text=True)
-            wall = time.monotonic() - t0
+            r, wall = timed_run(a.wtsim, case, out, ["solver.end_time=" + a.end_time, *a.set])
             if r.returncode != 0:
                 print(r.stderr, file=sys.stderr)
                 rows.append((label, minutes, float("nan"), "failed", ""))
@@ -68,12 +62,7 @@ def main():
              "|---|---|---|---|---|"]
     for label, minutes, wall, stats, _ in rows:
         lines.append(f"| {label} | {minutes} | {wall:.1f} | {minutes * 60 / wall:.0f}x | {stats} |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if a.output:
-        with open(a.output, "w") as f:
-            f.write(text)
-
+    report(lines, a.output)
 
 if __name__ == "__main__":
     main()

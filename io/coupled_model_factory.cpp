@@ -38,7 +38,7 @@ std::vector<OutlineCrossing> crossings(const std::vector<Eigen::Vector2d>& outli
 
 std::vector<system::RailOutputPoint> rail_output_points(const CaseParameters& c) {
   const auto outline = rail_outline(c);
-  double z_min = 0, z_max = -1e9, y_max = 0;
+  double z_min = HUGE_VAL, z_max = -HUGE_VAL, y_max = -HUGE_VAL;
   for (const auto& p : outline) z_min = std::min(z_min, p.y()), z_max = std::max(z_max, p.y()), y_max = std::max(y_max, p.x());
   const double height = z_max - z_min;
   std::vector<system::RailOutputPoint> points;

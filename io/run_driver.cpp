@@ -72,6 +72,7 @@ std::vector<double> patch_snapshot_times(const CaseParameters& c) {
 /// Snapshots due at the record time t (each requested time goes to its nearest record).
 void write_patch_snapshots(system::SimulationModel& model, const std::vector<double>& times, double t, double half_interval,
                            const double* y, const std::string& output_path, bool overwrite) {
+  if (times.empty()) return;
   auto* coupled = dynamic_cast<system::CoupledModel*>(&model);
   if (coupled == nullptr) return;
   for (double ts : times) {

@@ -296,7 +296,7 @@ std::vector<OutputChannel> CoupledModel::output_channels() const {
 
 void CoupledModel::evaluate_outputs(double t, const double* y, double* out) {
   const WheelRailContactState* s[2];
-  // copy: evaluate() of the second wheel does not touch the first one's state
+  // each wheel keeps its own state, so both stay valid while the record is filled
   for (int w = 0; w < 2; ++w) s[w] = &wheels_[std::size_t(w)]->evaluate(t, y, nullptr);
   std::size_t k = 0;
   out[k++] = track_->speed() * t;

@@ -8,12 +8,12 @@
 namespace wtsim::system {
 
 RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head,
-                               contact::WheelSide side, double rail_y_min, double rail_y_max, double step)
+                               contact::WheelSide side, std::pair<double, double> range, double margin, double step)
     : head_(&head), sign_(side == contact::WheelSide::left ? 1.0 : -1.0) {
+  const double rail_y_min = std::max(range.first - margin, head.y_min());
+  const double rail_y_max = std::min(range.second + margin, head.y_max());
   if (!(step > 0.0) || !(rail_y_max > rail_y_min))
-    throw std::invalid_argument("railhead probes: need rail_y_max > rail_y_min and step > 0");
-  rail_y_min = std::max(rail_y_min, head.y_min());
-  rail_y_max = std::min(rail_y_max, head.y_max());
+    throw std::invalid_argument("railhead probes: need a non-empty lateral range on the head and step > 0");
   const int intervals = std::max(1, int(std::ceil((rail_y_max - rail_y_min) / step)));
   y0_ = rail_y_min;
   step_ = (rail_y_max - rail_y_min) / intervals;

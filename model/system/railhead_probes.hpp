@@ -6,6 +6,7 @@
 /// table's rail_y: uncanted rail frame, crown at 0, + toward the field side) and placed on the
 /// head surface z = −depth(rail_y); `interpolate` blends the two neighbours into a work probe
 /// without allocation.
+#include <utility>
 #include <vector>
 
 #include "model/contact/wheel_side.hpp"
@@ -17,11 +18,12 @@ namespace wtsim::system {
 
 class RailheadProbes {
  public:
-  /// Grid over rail_y ∈ [rail_y_min, rail_y_max] (m) with spacing ≤ step (m). `head` is the rail
-  /// head profile in its local convention (z = depth, down). The section frame has y along track
-  /// +Y, so the field side is +y on the left rail and −y on the right one.
+  /// Grid over rail_y ∈ [range.first − margin, range.second + margin] (m, clipped to the profile)
+  /// with spacing ≤ step (m). `head` is the rail head profile in its local convention (z = depth,
+  /// down). The section frame has y along track +Y, so the field side is +y on the left rail and
+  /// −y on the right one.
   RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head, contact::WheelSide side,
-                 double rail_y_min, double rail_y_max, double step);
+                 std::pair<double, double> range, double margin, double step);
 
   /// Work probe := linear interpolation at rail_y (clamped to the grid). No allocation.
   void interpolate(double rail_y, rail::RailPointProbe& work) const;

@@ -17,16 +17,16 @@ using Vector = Eigen::VectorXd;
 class Residual {
  public:
   Residual(FirstOrderSystem& s, double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y)
-      : s_(s), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()) {}
+      : s_(s), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()), fe_(y.size()) {}
   /// R(x): accelerations at positions x, velocities zero.
   Vector operator()(const Vector& x) {
     for (std::size_t i = 0; i < pairs_.size(); ++i) y_[pairs_[i].position] = x[Eigen::Index(i)];
     std::fill(ydot_.begin(), ydot_.end(), 0.0);
     s_.implicit_operator().multiply_add(y_.data(), ydot_.data());
-    std::vector<double> fe(y_.size(), 0.0);
-    s_.explicit_rhs(t0_, y_.data(), fe.data());
+    std::fill(fe_.begin(), fe_.end(), 0.0);
+    s_.explicit_rhs(t0_, y_.data(), fe_.data());
     Vector r(Eigen::Index(pairs_.size()));
-    for (std::size_t i = 0; i < pairs_.size(); ++i) r[Eigen::Index(i)] = ydot_[pairs_[i].velocity] + fe[pairs_[i].velocity];
+    for (std::size_t i = 0; i < pairs_.size(); ++i) r[Eigen::Index(i)] = ydot_[pairs_[i].velocity] + fe_[pairs_[i].velocity];
     ++evaluations;
     return r;
   }
@@ -37,7 +37,7 @@ class Residual {
   double t0_;
   const std::vector<PositionVelocityPair>& pairs_;
   std::vector<double>& y_;
-  std::vector<double> ydot_;
+  std::vector<double> ydot_, fe_;
 };
 
 /// Restarted GMRES for A z = b with A given as a function (right preconditioning is folded

@@ -54,9 +54,8 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
       wheel_ref_bottom_(wheelset.dof_count()),
       rail_crown_(track.make_probe(settings.rail, 0.0, -inside_offset)),
       wheel_point_(wheelset.dof_count()),
-      rail_grid_(track.basis(settings.rail), *rail_head_, settings.side,
-                 column_range(table_->side(settings.side).rail_y).first - 2e-3,
-                 column_range(table_->side(settings.side).rail_y).second + 2e-3, settings.grid_step),
+      rail_grid_(track.basis(settings.rail), *rail_head_, settings.side, column_range(table_->side(settings.side).rail_y),
+                 2e-3, settings.grid_step),
       rail_point_(rail_grid_.make_work_probe()),
       rigid_path_(*table_, settings.side),
       lookup_ws_(table_->make_workspace()),
@@ -139,11 +138,11 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
       track_.material_velocity(rail, rail_point_, x, y) + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
   relative_velocity_ = v_wheel - v_rail;
   // 4. approach along the normal from the rigid contact configuration of the table
-  const contact::ContactFrame frame = contact::contact_frame(s.contact_angle, settings_.side);
+  frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const Eigen::Vector3d u_rigid = rigid_path_.displacement(s.lateral_shift);
   const double X = settings_.speed * t;
   s.roughness = settings_.roughness_extent.weight(s.rail_y) * roughness_->height(X);
-  s.approach = frame.normal.dot(u_rigid - (s.wheel_displacement - s.rail_displacement)) + s.roughness * frame.normal.z();
+  s.approach = frame_.normal.dot(u_rigid - (s.wheel_displacement - s.rail_displacement)) + s.roughness * frame_.normal.z();
 }
 
 double WheelRailCoupling::approach(double t, const double* y) {
@@ -199,8 +198,7 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
     s.adhesion_fraction = 1.0;
   }
-  const contact::ContactFrame frame = contact::contact_frame(s.contact_angle, settings_.side);
-  s.force_track = frame.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  s.force_track = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
   if (ydot != nullptr && s.normal_force > 0.0) {
     wheel_point_.add_acceleration(s.force_track, ydot + settings_.wheelset_v_offset);
     track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -s.force_track, ydot);

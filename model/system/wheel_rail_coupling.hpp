@@ -130,6 +130,7 @@ class WheelRailCoupling {
   contact::WheelRailContactSolver solver_;
   // kinematics of the last evaluation
   Eigen::Vector3d relative_velocity_ = Eigen::Vector3d::Zero();
+  contact::ContactFrame frame_{};
   WheelRailContactState state_;
 };
 

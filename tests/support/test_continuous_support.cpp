@@ -3,40 +3,15 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
-#include <Eigen/SparseLU>
 #include <cmath>
 #include <numbers>
 
 #include "model/system/track_system.hpp"
 #include "solver/integrator.hpp"
 #include "tests/support/support_test_setup.hpp"
+#include "tests/support/track_steady_state.hpp"
 
 using namespace wtsim;
-
-namespace {
-
-Eigen::SparseMatrix<double> to_eigen(const system::CscMatrix& a) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int c = 0; c < a.cols; ++c)
-    for (int k = a.col_ptr[static_cast<std::size_t>(c)]; k < a.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
-      t.emplace_back(a.row_index[static_cast<std::size_t>(k)], c, a.values[static_cast<std::size_t>(k)]);
-  Eigen::SparseMatrix<double> m(a.rows, a.cols);
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
-}
-
-// steady state of ẏ = J y + f: y = −J⁻¹ f
-std::vector<double> steady_state(system::TrackSystem& track) {
-  const Eigen::SparseMatrix<double> J = to_eigen(track.implicit_operator());
-  std::vector<double> zero(track.size(), 0.0), f(track.size(), 0.0);
-  track.explicit_rhs(0.0, zero.data(), f.data());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(J);
-  REQUIRE(lu.info() == Eigen::Success);
-  const Eigen::VectorXd y = lu.solve(-Eigen::Map<Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size())));
-  return {y.data(), y.data() + y.size()};
-}
-
-}  // namespace
 
 TEST_CASE("continuous support: static deflection equals the beam on a two-layer foundation, harmonic by harmonic") {
   const double L = 14.4, F = 60e3, xf = 0.3;
@@ -50,7 +25,7 @@ TEST_CASE("continuous support: static deflection equals the beam on a two-layer 
   load.x = xf;
   load.force = {0, 0, -F};
   system::TrackSystem track({rail}, 0.0, {load});
-  const std::vector<double> y = steady_state(track);
+  const std::vector<double> y = test::moving_frame_steady_state(track);
   const double w_modal = track.displacement(0, track.make_probe(0, 0.0, 0.0), xf, y.data()).z();
 
   // Reference: per harmonic n, the Timoshenko section's own K(k) restricted to (u, w, θ_y) plus
@@ -97,7 +72,7 @@ TEST_CASE("continuous support: constant moving load gives a time-independent res
   const double V = 300.0 / 3.6;
   system::TrackSystem track({rail}, V, {load});
   CHECK(track.state_name(track.sleeper_offset(0)) == "rail.left.layer(n=0,cos).x");
-  const std::vector<double> ys = steady_state(track);
+  const std::vector<double> ys = test::moving_frame_steady_state(track);
   solver::IntegratorOptions opt;
   opt.relative_tolerance = 1e-8;
   opt.absolute_tolerance = 1e-13;
@@ -121,7 +96,7 @@ TEST_CASE("continuous support: constant moving load gives a time-independent res
   CHECK(std::abs(0.5 * (wmin + wmax) - ws) < 1e-6 * std::abs(ws));
   // and it is the moving-frame solution: at V = 0 the static deflection differs (convective terms)
   system::TrackSystem track0({rail}, 0.0, {load});
-  const std::vector<double> y0 = steady_state(track0);
+  const std::vector<double> y0 = test::moving_frame_steady_state(track0);
   const double w0 = track0.displacement(0, crown, 3.0, y0.data()).z();
   MESSAGE("static (V = 0) " << w0 << " m vs moving " << ws << " m");
   CHECK(std::abs(ws - w0) > 1e-6 * std::abs(w0));

@@ -12,7 +12,6 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -25,6 +24,7 @@
 #include "model/system/track_system.hpp"
 #include "solver/integrator.hpp"
 #include "tests/support/support_test_setup.hpp"
+#include "tests/support/track_steady_state.hpp"
 
 using namespace wtsim;
 
@@ -238,27 +238,6 @@ CriticalSpeed critical_speed(const TwoLayerTrack& t) {
 
 // ---------------------------------------------------------------------------------------------
 // Modal side
-Eigen::SparseMatrix<double> to_eigen(const system::CscMatrix& a) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int c = 0; c < a.cols; ++c)
-    for (int k = a.col_ptr[static_cast<std::size_t>(c)]; k < a.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
-      t.emplace_back(a.row_index[static_cast<std::size_t>(k)], c, a.values[static_cast<std::size_t>(k)]);
-  Eigen::SparseMatrix<double> m(a.rows, a.cols);
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
-}
-
-// steady state in the moving frame, ẏ = 0: J y = −f_E (continuous support is entirely in J and
-// the load is constant in the moving frame, so this is the exact periodic-window steady state)
-std::vector<double> direct_steady_state(system::TrackSystem& track) {
-  const Eigen::SparseMatrix<double> J = to_eigen(track.implicit_operator());
-  std::vector<double> zero(track.size(), 0.0), f(track.size(), 0.0);
-  track.explicit_rhs(0.0, zero.data(), f.data());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(J);
-  REQUIRE(lu.info() == Eigen::Success);
-  const Eigen::VectorXd y = lu.solve(-Eigen::Map<Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size())));
-  return {y.data(), y.data() + y.size()};
-}
 
 // The rail's modal damping (loss factor 0.012) acts on the moving-frame q̇ (paper eq. 33,
 // damping_on_material_rate = false), which is zero in the steady state: the analytic beam is
@@ -380,7 +359,7 @@ TEST_CASE("moving load analytic: continuously supported Timoshenko rail reaches 
     CAPTURE(speed);
     REQUIRE(speed < 0.8 * vc.speed);
     system::TrackSystem track = s.track(speed);
-    const std::vector<double> y = direct_steady_state(track);
+    const std::vector<double> y = test::moving_frame_steady_state(track);
     std::vector<double> modal(r.size());
     for (std::size_t j = 0; j < r.size(); ++j) modal[j] = track.displacement(0, crown, s.load_x + r[j], y.data()).z();
 
@@ -455,8 +434,8 @@ TEST_CASE("moving load analytic: time integration from the static state decays t
   const double speed = 300.0 / 3.6;
   system::TrackSystem moving = s.track(speed);
   system::TrackSystem resting = s.track(0.0);
-  const std::vector<double> y_ss = direct_steady_state(moving);
-  std::vector<double> y = direct_steady_state(resting);
+  const std::vector<double> y_ss = test::moving_frame_steady_state(moving);
+  std::vector<double> y = test::moving_frame_steady_state(resting);
   const rail::RailPointProbe crown = s.basis->probe(0.0, 0.0);
   const std::vector<double> r = {-1.0, 0.0, 1.0};
   auto deviation = [&](const std::vector<double>& state) {
