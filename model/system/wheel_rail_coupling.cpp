@@ -199,11 +199,15 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.adhesion_fraction = 1.0;
   }
   s.force_track = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
-  if (ydot != nullptr && s.normal_force > 0.0) {
-    wheel_point_.add_acceleration(s.force_track, ydot + settings_.wheelset_v_offset);
-    track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -s.force_track, ydot);
-  }
+  if (ydot != nullptr) apply_forces(ydot);
   return s;
+}
+
+void WheelRailCoupling::apply_forces(double* ydot) const {
+  const auto& s = state_;
+  if (!(s.normal_force > 0.0)) return;
+  wheel_point_.add_acceleration(s.force_track, ydot + settings_.wheelset_v_offset);
+  track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -s.force_track, ydot);
 }
 
 double WheelRailCoupling::approach_for_normal_load(double normal_force) {

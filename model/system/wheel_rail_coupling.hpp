@@ -92,6 +92,9 @@ class WheelRailCoupling {
   /// Contact at (t, y); if ydot is given, adds the forces to the wheelset and rail rows of ydot.
   /// Throws RecoverableError when Δy leaves the table (the step is retried smaller).
   const WheelRailContactState& evaluate(double t, const double* y, double* ydot);
+  /// Adds the forces of the last evaluate() to the wheelset and rail rows of ydot (evaluate with
+  /// ydot = nullptr and apply_forces later lets the two contacts be evaluated concurrently).
+  void apply_forces(double* ydot) const;
   /// δ only (kinematics and geometry, no contact solve): the event function.
   double approach(double t, const double* y);
   [[nodiscard]] const WheelRailContactState& state() const { return state_; }
