@@ -1,5 +1,6 @@
 #include "io/coupled_model_factory.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/input_error.hpp"
@@ -168,7 +169,10 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
       (contact.normal == system::NormalContactModel::ekp ? "EKP" : "Hertz") + " normal contact, " +
       (contact.tangential ? "FASTSIM" : "no") + " tangential contact";
   try {
-    return std::make_unique<system::CoupledModel>(std::move(track), std::move(ws), contact, out, description);
+    auto model = std::make_unique<system::CoupledModel>(std::move(track), std::move(ws), contact, out, description);
+    const int threads = int(c.integer("solver.threads"));
+    model->set_threads(threads == 0 ? std::min(2, core::ForkJoin::available_threads()) : threads);
+    return model;
   } catch (const std::invalid_argument& e) {
     c.reject("track.model", e.what());
   }

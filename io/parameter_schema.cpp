@@ -230,6 +230,10 @@ std::vector<ParameterSpec> build_schema() {
       real("solver.end_time", "s", 0.05, above(0.0), at_most(1e4), "Simulated time written to the output"),
       real("solver.run_in_distance", "m", 0.0, at_least(0.0), at_most(1e5),
            "Distance run before t = 0 that is not written (lets transients decay)"),
+      integer("solver.threads", 0, at_least(0), at_most(2),
+              "Flexible track: threads of the run (0: as many as the machine offers, at most 2). The left and the "
+              "right rail with their contacts, the block solves and the vector operations run in two halves; "
+              "results are bitwise the same for 1 and 2"),
 
       // [output]
       text("output.file", "", "Output NetCDF file (empty: <case.name>.nc in the working directory)"),

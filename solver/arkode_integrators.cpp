@@ -74,6 +74,7 @@ class ArkImexIntegrator final : public Integrator {
       c_.check(ARKStepSetStopTime(mem_.get(), tout), "ARKStepSetStopTime");
     }
     for (;;) {  // a located event returns early: record it and go on to tout
+      const VectorOpsScope vector_ops(c_.adapter.system->fork_join());
       const int flag = ARKStepEvolve(mem_.get(), tout, c_.state.get(), &c_.t, ARK_NORMAL);
       c_.check(flag, "ARKStepEvolve");
       if (flag != ARK_ROOT_RETURN) break;
@@ -161,6 +162,7 @@ class ErkIntegrator final : public Integrator {
   void advance_to(double tout, std::span<double> y, std::vector<Event>* events) override {
     if (fixed_step_ > 0.0) c_.check(ERKStepSetStopTime(mem_.get(), tout), "ERKStepSetStopTime");
     for (;;) {
+      const VectorOpsScope vector_ops(c_.adapter.system->fork_join());
       const int flag = ERKStepEvolve(mem_.get(), tout, c_.state.get(), &c_.t, ARK_NORMAL);
       c_.check(flag, "ERKStepEvolve");
       if (flag != ARK_ROOT_RETURN) break;

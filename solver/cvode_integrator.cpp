@@ -43,6 +43,7 @@ class CvodeIntegrator final : public Integrator {
 
   void advance_to(double tout, std::span<double> y, std::vector<Event>* events) override {
     for (;;) {
+      const VectorOpsScope vector_ops(c_.adapter.system->fork_join());
       const int flag = CVode(mem_.get(), tout, c_.state.get(), &c_.t, CV_NORMAL);
       c_.check(flag, "CVode");
       if (flag != CV_ROOT_RETURN) break;

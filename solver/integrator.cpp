@@ -1,6 +1,5 @@
 #include "solver/integrator.hpp"
 
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
@@ -8,7 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "solver/blocked_vector_ops.hpp"
+#include "solver/block_klu_solver.hpp"
+#include "solver/parallel_vector_ops.hpp"
 #include "solver/integrator_impl.hpp"
 
 namespace wtsim::solver {
@@ -64,13 +64,14 @@ SundialsCommon::SundialsCommon(system::FirstOrderSystem& system, double t0, std:
   context.reset(ctx);
   state.reset(N_VNew_Serial(static_cast<sunindextype>(y0.size()), context.get()));
   // Fused vector operations: a stage's linear combination of many vectors is one pass over
-  // memory instead of a chain of pairwise sums (the integrator's vectors are cloned from this one).
+  // memory instead of a chain of pairwise sums; all operations split in halves for the model's
+  // fork-join (the integrator's vectors are cloned from this one).
   if (state) {
     N_VEnableFusedOps_Serial(state.get(), SUNTRUE);
-    install_blocked_vector_ops(state.get());
+    install_parallel_vector_ops(state.get());
   }
   std::memcpy(N_VGetArrayPointer(state.get()), y0.data(), y0.size() * sizeof(double));
-  adapter.system = &system;
+  adapter.attach(system);
   adapter.check_state(y0.data(), t0);
   roots_found.assign(std::size_t(std::max(0, system.event_count())), 0);
 }
@@ -81,7 +82,8 @@ void SundialsCommon::make_sparse_linear_solver() {
   if (J.rows != n || J.cols != n) throw std::invalid_argument("implicit operator has the wrong size");
   jacobian.reset(SUNSparseMatrix(n, n, static_cast<sunindextype>(std::max<std::size_t>(J.nnz(), 1)), CSC_MAT,
                                  context.get()));
-  linear_solver.reset(SUNLinSol_KLU(state.get(), jacobian.get(), context.get()));
+  // One KLU factorisation per independent block of J (rails, wheelset), solved on both threads.
+  linear_solver.reset(make_block_klu_solver(context.get(), adapter.system->fork_join()));
   if (!jacobian || !linear_solver) throw std::runtime_error("could not create the sparse KLU linear solver");
 }
 

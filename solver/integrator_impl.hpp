@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the concrete integrators behind make_integrator().
 #include "solver/integrator.hpp"
+#include "solver/parallel_vector_ops.hpp"
 #include "solver/rhs_adapter.hpp"
 #include "solver/sundials_handles.hpp"
 

@@ -25,6 +25,11 @@ int guarded(void* user_data, double t, N_Vector ydot, F&& body) {
   }
   const double* d = N_VGetArrayPointer(ydot);
   const std::size_t n = a->system->size();
+  // x·0 is 0 for finite x and NaN for NaN/Inf, so one vectorisable sum screens the whole
+  // right-hand side; only a hit pays for the element-by-element search that names the component.
+  double screen = 0.0;
+  for (std::size_t i = 0; i < n; ++i) screen += d[i] * 0.0;
+  if (screen == 0.0) return 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(d[i])) {
       if (a->nonfinite.empty())
@@ -46,6 +51,28 @@ void RhsAdapter::rethrow_pending() {
   }
 }
 
+void RhsAdapter::attach(system::FirstOrderSystem& s) {
+  system = &s;
+  const auto& J = s.implicit_operator();
+  blocks = find_diagonal_blocks(std::int64_t(J.cols), J.col_ptr.data(), J.row_index.data());
+}
+
+void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_first) const {
+  const auto& J = system->implicit_operator();
+  auto side = [&](int s) {
+    for (int b : blocks.side[std::size_t(s)]) {
+      const auto c0 = blocks.begin[std::size_t(b)], c1 = blocks.end[std::size_t(b)];
+      if (zero_first) std::fill(d + c0, d + c1, 0.0);
+      J.multiply_add_columns(int(c0), int(c1), y, d);  // rows of a block's columns stay in the block
+    }
+  };
+  core::ForkJoin* fj = system->fork_join();
+  if (fj != nullptr)
+    fj->run([&] { side(0); }, [&] { side(1); });
+  else
+    side(0), side(1);
+}
+
 void RhsAdapter::check_state(const double* y, double t) const {
   const std::size_t n = system->size();
   for (std::size_t i = 0; i < n; ++i)
@@ -65,9 +92,7 @@ int explicit_part(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
 
 int implicit_part(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, t, ydot, [&](RhsAdapter& a) {
-    double* d = N_VGetArrayPointer(ydot);
-    std::fill(d, d + a.system->size(), 0.0);
-    a.system->implicit_operator().multiply_add(N_VGetArrayPointer(y), d);
+    a.apply_implicit_operator(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), true);
   });
 }
 
@@ -75,7 +100,7 @@ int full_rhs(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, t, ydot, [&](RhsAdapter& a) {
     double* d = N_VGetArrayPointer(ydot);
     a.system->explicit_rhs(t, N_VGetArrayPointer(y), d);
-    a.system->implicit_operator().multiply_add(N_VGetArrayPointer(y), d);
+    a.apply_implicit_operator(N_VGetArrayPointer(y), d, false);
   });
 }
 

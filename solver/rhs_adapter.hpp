@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/system/first_order_system.hpp"
+#include "solver/diagonal_blocks.hpp"
 #include "solver/sundials_compat.hpp"
 
 namespace wtsim::solver {
@@ -19,9 +20,14 @@ struct RhsAdapter {
   std::exception_ptr pending;   ///< first non-recoverable error from a callback
   std::string nonfinite;        ///< description of the first NaN/Inf seen
   std::string solver_message;   ///< last error message of SUNDIALS itself (kept, not printed)
+  DiagonalBlocks blocks;        ///< of J, see attach()
 
   /// Rethrows a stored callback error (call after every SUNDIALS integrator call).
   void rethrow_pending();
+  /// Binds the system and finds the independent blocks of its J (for the split J·y).
+  void attach(system::FirstOrderSystem& s);
+  /// d = J y (zero_first) or d += J y, block by block on the system's fork–join.
+  void apply_implicit_operator(const double* y, double* d, bool zero_first) const;
   /// Throws IntegrationError naming the first non-finite component of y.
   void check_state(const double* y, double t) const;
 };

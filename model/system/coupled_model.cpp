@@ -67,12 +67,20 @@ std::string CoupledModel::state_name(std::size_t i) const {
 }
 
 void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) {
-  track_->explicit_rhs(t, y, ydot);  // zeroes the track rows, adds pad forces
+  // Wheel w runs on rail w. Each half zeroes its rail's rows and adds the pad forces there, and
+  // computes its contact without writing ydot, so the halves touch disjoint memory and can run
+  // on two threads; the contact forces are added afterwards in a fixed order.
+  auto rail_and_contact = [&](int side) {
+    track_->explicit_rhs_of_rail(side, t, y, ydot);
+    wheels_[std::size_t(side)]->evaluate(t, y, nullptr);
+  };
+  fork_join_->run([&] { rail_and_contact(0); }, [&] { rail_and_contact(1); });
+  track_->add_point_loads(ydot);
   const auto& a0 = wheelset_->constant_acceleration();
   const std::size_t nw = std::size_t(wheelset_->dof_count());
   std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
   for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
-  for (auto& w : wheels_) w->evaluate(t, y, ydot);
+  for (const auto& w : wheels_) w->apply_forces(ydot);
 }
 
 void CoupledModel::event_functions(double t, const double* y, double* g) {

@@ -81,6 +81,10 @@ class CoupledModel final : public SimulationModel {
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
+  /// 1 (default) or 2 threads: the left rail with its contact and the right rail with its
+  /// contact are evaluated concurrently; results do not depend on the count.
+  void set_threads(int threads) { fork_join_ = std::make_unique<core::ForkJoin>(threads); }
+  [[nodiscard]] core::ForkJoin* fork_join() override { return fork_join_.get(); }
 
  private:
   std::vector<PositionVelocityPair> position_pairs() const;
@@ -97,6 +101,7 @@ class CoupledModel final : public SimulationModel {
   std::size_t size_ = 0;
   CscMatrix operator_;
   StaticSolveReport static_report_;
+  std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 
 }  // namespace wtsim::system

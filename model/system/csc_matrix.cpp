@@ -5,8 +5,10 @@
 
 namespace wtsim::system {
 
-void CscMatrix::multiply_add(const double* x, double* y) const {
-  for (int c = 0; c < cols; ++c) {
+void CscMatrix::multiply_add(const double* x, double* y) const { multiply_add_columns(0, cols, x, y); }
+
+void CscMatrix::multiply_add_columns(int c0, int c1, const double* x, double* y) const {
+  for (int c = c0; c < c1; ++c) {
     const double xc = x[c];
     for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) y[row_index[k]] += values[k] * xc;
   }

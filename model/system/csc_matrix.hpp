@@ -22,6 +22,8 @@ struct CscMatrix {
   [[nodiscard]] std::size_t nnz() const { return values.size(); }
   /// y += A x  (x length cols, y length rows)
   void multiply_add(const double* x, double* y) const;
+  /// y += A(:, c0:c1) x(c0:c1): the product restricted to the columns [c0, c1)
+  void multiply_add_columns(int c0, int c1, const double* x, double* y) const;
   /// Value at (row, col), 0 if not stored.
   [[nodiscard]] double coeff(int row, int col) const;
 };

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/core/fork_join.hpp"
 #include "model/system/csc_matrix.hpp"
 
 namespace wtsim::system {
@@ -40,6 +41,11 @@ class FirstOrderSystem {
   virtual void event_functions(double /*t*/, const double* /*y*/, double* /*g*/) {}
   /// Names of a falling and a rising crossing of g_i, e.g. "contact loss" / "contact regain".
   [[nodiscard]] virtual std::string event_name(int /*i*/, bool /*rising*/) const { return ""; }
+
+  /// The two-way fork–join the model evaluates its right-hand side with; the integrator uses the
+  /// same one for its vector operations and the block solves of I − γJ, so a process has one
+  /// worker thread. nullptr: the model is serial (the integrator then is too).
+  [[nodiscard]] virtual core::ForkJoin* fork_join() { return nullptr; }
 };
 
 }  // namespace wtsim::system

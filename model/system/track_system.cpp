@@ -24,6 +24,7 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
       auto t = r.continuous->implicit_triplets(speed, static_cast<int>(size_), static_cast<int>(size_) + 2 * r.modes);
       triplets.insert(triplets.end(), t.begin(), t.end());
       size_ += static_cast<std::size_t>(2 * r.modes + 2 * nl);
+      r.end = size_;
       r.setup = std::move(setup);
       rails_.push_back(std::move(r));
       continue;
@@ -45,6 +46,7 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
         triplets.push_back({v0 + i, v0 + i, -ballast[c].damping / ms});
       }
     size_ += static_cast<std::size_t>(2 * r.modes + 6 * ns);
+    r.end = size_;
     r.setup = std::move(setup);
     rails_.push_back(std::move(r));
   }
@@ -142,25 +144,38 @@ void TrackSystem::add_point_force(int rail, const rail::RailPointProbe& probe, d
   probe.add_modal_forces(x, force, {ydot + r.offset + m, m});
 }
 
+std::size_t TrackSystem::rail_end(int rail) const { return rails_[static_cast<std::size_t>(rail)].end; }
+
+void TrackSystem::add_pad_forces(Rail& r, double t, const double* y, double* ydot) {
+  if (!r.pads) return;  // continuous support lives in J
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  const std::size_t ns3 = static_cast<std::size_t>(3 * r.pads->sleeper_count());
+  const double* q = y + r.offset;
+  const double* d = q + 2 * m;
+  std::fill(r.sleeper_force.begin(), r.sleeper_force.end(), 0.0);
+  r.pads->add_forces(t, speed_, {q, m}, {q + m, m}, {d, ns3}, {d + ns3, ns3}, {ydot + r.offset + m, m}, r.sleeper_force);
+  const double inv_mass = 1.0 / r.setup.supports.sleeper_mass;
+  double* a = ydot + r.offset + 2 * m + ns3;
+  for (std::size_t i = 0; i < ns3; ++i) a[i] += inv_mass * r.sleeper_force[i];
+}
+
 void TrackSystem::add_support_forces(double t, const double* y, double* ydot) {
-  for (Rail& r : rails_) {
-    if (!r.pads) continue;  // continuous support lives in J
-    const std::size_t m = static_cast<std::size_t>(r.modes);
-    const std::size_t ns3 = static_cast<std::size_t>(3 * r.pads->sleeper_count());
-    const double* q = y + r.offset;
-    const double* d = q + 2 * m;
-    std::fill(r.sleeper_force.begin(), r.sleeper_force.end(), 0.0);
-    r.pads->add_forces(t, speed_, {q, m}, {q + m, m}, {d, ns3}, {d + ns3, ns3}, {ydot + r.offset + m, m}, r.sleeper_force);
-    const double inv_mass = 1.0 / r.setup.supports.sleeper_mass;
-    double* a = ydot + r.offset + 2 * m + ns3;
-    for (std::size_t i = 0; i < ns3; ++i) a[i] += inv_mass * r.sleeper_force[i];
-  }
+  for (Rail& r : rails_) add_pad_forces(r, t, y, ydot);
+}
+
+void TrackSystem::explicit_rhs_of_rail(int rail, double t, const double* y, double* ydot) {
+  Rail& r = rails_[static_cast<std::size_t>(rail)];
+  std::fill(ydot + r.offset, ydot + r.end, 0.0);
+  add_pad_forces(r, t, y, ydot);
+}
+
+void TrackSystem::add_point_loads(double* ydot) const {
+  for (const Load& l : loads_) add_point_force(l.load.rail, l.probe, l.load.x, l.load.force, ydot);
 }
 
 void TrackSystem::explicit_rhs(double t, const double* y, double* ydot) {
-  std::fill(ydot, ydot + size_, 0.0);
-  add_support_forces(t, y, ydot);
-  for (const Load& l : loads_) add_point_force(l.load.rail, l.probe, l.load.x, l.load.force, ydot);
+  for (int r = 0; r < rail_count(); ++r) explicit_rhs_of_rail(r, t, y, ydot);
+  add_point_loads(ydot);
 }
 
 }  // namespace wtsim::system

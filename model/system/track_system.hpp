@@ -83,13 +83,20 @@ class TrackSystem final : public FirstOrderSystem {
   void add_point_force(int rail, const rail::RailPointProbe& probe, double x, const Eigen::Vector3d& force, double* ydot) const;
   /// ydot += discrete-support forces on all rails and sleepers at time t (the explicit support part)
   void add_support_forces(double t, const double* y, double* ydot);
+  /// One rail's share of explicit_rhs: zeroes the rows of `rail` (modes, sleepers or layer) and
+  /// adds its pad forces; touches no other rows, so the rails can be evaluated concurrently.
+  void explicit_rhs_of_rail(int rail, double t, const double* y, double* ydot);
+  /// ydot += the moving point loads (after the rails' explicit_rhs_of_rail)
+  void add_point_loads(double* ydot) const;
+  /// state rows of `rail`: [q_offset(rail), rail_end(rail))
+  [[nodiscard]] std::size_t rail_end(int rail) const;
 
  private:
   struct Rail {
     TrackRailSetup setup;
     std::unique_ptr<support::DiscretePadForce> pads;           // discrete
     std::unique_ptr<support::ContinuousSupport> continuous;    // continuous
-    std::size_t offset = 0;
+    std::size_t offset = 0, end = 0;  // state rows [offset, end)
     int modes = 0;
     std::vector<double> sleeper_force;  // work buffer 3·S
   };
@@ -102,6 +109,7 @@ class TrackSystem final : public FirstOrderSystem {
     rail::RailPointProbe probe;
   };
   std::vector<Load> loads_;
+  void add_pad_forces(Rail& r, double t, const double* y, double* ydot);
 };
 
 }  // namespace wtsim::system

@@ -1,0 +1,76 @@
+// The coupled model on two threads (left rail + left contact | right rail + right contact, the
+// block solves, the vector operations) gives bitwise the same run as on one thread.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "io/case_file.hpp"
+#include "io/model_factory.hpp"
+#include "model/system/coupled_model.hpp"
+#include "solver/integrator.hpp"
+
+using namespace wtsim;
+
+namespace {
+
+// Rigid wheelset on Timoshenko rails on discrete pads (the time-varying explicit support), EKP
+// + FASTSIM, independent random roughness on the two rails so the two halves differ.
+std::vector<double> run_on(int threads, std::vector<double>* forces) {
+  const std::string text = R"([wheelset]
+model = "rigid"
+[track]
+model = "flexible"
+support = "discrete"
+window_length = 24.0
+rail.section = "timoshenko"
+rail.f_max = 2500.0
+[contact]
+normal = "ekp"
+[excitation]
+type = "random"
+rails = "independent"
+[solver]
+step_control = "fixed"
+fixed_step = 1e-5
+)";
+  auto c = io::parse_case_text(text, "threads-test", {"solver.threads=" + std::to_string(threads)});
+  auto model = io::build_model(c);
+  auto* m = dynamic_cast<system::CoupledModel*>(model.get());
+  REQUIRE(m != nullptr);
+  REQUIRE(m->fork_join()->threads() == threads);
+  auto y = m->static_equilibrium(0.0);
+  auto integ = solver::make_integrator(*m, io::integrator_options(c), 0.0, y);
+  for (int k = 1; k <= 20; ++k) {  // 2 ms
+    integ->advance_to(k * 1e-4, y);
+    for (int w = 0; w < 2; ++w) {
+      const auto& s = m->contact_state(w, k * 1e-4, y.data());
+      forces->push_back(s.normal_force);
+      forces->push_back(s.lateral_force);
+    }
+  }
+  return y;
+}
+
+}  // namespace
+
+TEST_CASE("coupled model: one and two threads give bitwise the same run") {
+  std::vector<double> f1, f2;
+  const auto y1 = run_on(1, &f1);
+  const auto y2 = run_on(2, &f2);
+  CHECK(y1 == y2);
+  CHECK(f1 == f2);
+  // the run is not trivial: the roughness drives both wheels, differently
+  double left = 0, right = 0, differ = 0;
+  for (std::size_t k = 4; k < f1.size(); k += 4) {
+    left = std::max(left, std::abs(f1[k] - f1[0]));
+    right = std::max(right, std::abs(f1[k + 2] - f1[2]));
+    differ = std::max(differ, std::abs(f1[k] - f1[k + 2]));
+  }
+  MESSAGE("normal force fluctuation left " << left << " N, right " << right << " N, max left-right " << differ << " N");
+  CHECK(left > 100.0);
+  CHECK(right > 100.0);
+  CHECK(differ > 100.0);
+}
