@@ -71,6 +71,11 @@ int analyse(Content& c, SUNMatrix A) {
     }
     blk->values.resize(blk->source.size());
     if (klu_l_defaults(&blk->common) != 1) return -1;
+    // No block-triangular pre-ordering: a rail block falls apart into one small strongly
+    // connected piece per harmonic (~4 × 7 unknowns), and KLU's per-piece bookkeeping in the
+    // solve cost more than the arithmetic (measured: the solves take 30 % less time without it,
+    // same results); AMD on the whole block keeps the fill inside the pieces anyway.
+    blk->common.btf = 0;
     blk->symbolic = klu_l_analyze(blk->size, blk->col_ptr.data(), blk->row_index.data(), &blk->common);
     if (!blk->symbolic) return -1;
     c.blocks.push_back(std::move(blk));
