@@ -2,7 +2,13 @@
 """Paper Table 2 side by side: wall time of a 0.2 s run with ISO 3095 random roughness for the six
 wheelset x track combinations of cases/paper/, on this machine, against the paper's CPU minutes.
 
-usage: bench/run_table2.py [--wtsim build/wtsim] [--end-time 0.2] [--set key=value ...] [-o table.md]
+usage: bench/run_table2.py [--wtsim build/wtsim] [--end-time 0.2] [--resolution cases|paper]
+                           [--threads 0|1|2] [--set key=value ...] [-o table.md]
+
+--resolution paper runs the rails to 7 kHz as the paper does (its Table 2 models: ~1000 rail modes
+and 200 wheelset modes to 7 kHz, 19 strips; here 2550 SAFE / 1763 Timoshenko modes per rail and
+278 wheelset modes), which is what the issue's <= 60 s target for the full model refers to;
+--resolution cases (default) keeps the cases' 10 kHz rails (docs/performance.md says why).
 
 Each case runs once as a whole process (modal bases from the cache: run `wtsim check` on the
 cases first, or let the first run build them; build time is reported separately by wtsim).
@@ -34,6 +40,9 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--wtsim", default=os.path.join(root, "build", "wtsim"))
     p.add_argument("--end-time", default="0.2")
+    p.add_argument("--resolution", choices=["cases", "paper"], default="cases",
+                   help="paper: rails to 7 kHz as in the paper's Table 2 models")
+    p.add_argument("--threads", default="0", help="solver.threads for every run (0: all, at most 2)")
     p.add_argument("--set", action="append", default=[], help="extra case overrides for every run")
     p.add_argument("--only", default="", help="comma-separated case names")
     p.add_argument("-o", "--output", default="")
@@ -48,7 +57,10 @@ def main():
                 continue
             case = os.path.join(root, "cases", "paper", name + ".toml")
             out = os.path.join(tmp, name + ".nc")
-            r, wall = timed_run(a.wtsim, case, out, ["solver.end_time=" + a.end_time, *a.set])
+            sets = ["solver.end_time=" + a.end_time, "solver.threads=" + a.threads]
+            if a.resolution == "paper":
+                sets.append("track.rail.f_max=7000")
+            r, wall = timed_run(a.wtsim, case, out, sets + a.set)
             if r.returncode != 0:
                 print(r.stderr, file=sys.stderr)
                 rows.append((label, minutes, float("nan"), "failed", ""))
@@ -58,10 +70,10 @@ def main():
                 model = ds.getncattr("model")
             rows.append((label, minutes, wall, stats, model))
             print(f"{label}: {wall:.1f} s ({minutes * 60 / wall:.0f}x faster than the paper)", file=sys.stderr)
-    lines = ["| model options | paper CPU time (min) | wtsim wall time (s) | speed-up | solver statistics |",
-             "|---|---|---|---|---|"]
-    for label, minutes, wall, stats, _ in rows:
-        lines.append(f"| {label} | {minutes} | {wall:.1f} | {minutes * 60 / wall:.0f}x | {stats} |")
+    lines = ["| model options | paper CPU time (min) | wtsim wall time (s) | speed-up | model | solver statistics |",
+             "|---|---|---|---|---|---|"]
+    for label, minutes, wall, stats, model in rows:
+        lines.append(f"| {label} | {minutes} | {wall:.1f} | {minutes * 60 / wall:.0f}x | {model} | {stats} |")
     report(lines, a.output)
 
 if __name__ == "__main__":
