@@ -25,11 +25,17 @@ int guarded(void* user_data, double t, N_Vector ydot, F&& body) {
   }
   const double* d = N_VGetArrayPointer(ydot);
   const std::size_t n = a->system->size();
-  // x·0 is 0 for finite x and NaN for NaN/Inf, so one vectorisable sum screens the whole
-  // right-hand side; only a hit pays for the element-by-element search that names the component.
-  double screen = 0.0;
-  for (std::size_t i = 0; i < n; ++i) screen += d[i] * 0.0;
-  if (screen == 0.0) return 0;
+  // x·0 is ±0 for finite x and NaN for NaN/Inf, so sums of x·0 screen the whole right-hand side;
+  // eight independent partial sums (no reassociation needed) let the compiler use vector
+  // instructions. Only a hit pays for the search that names the component.
+  double screen[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i0 = 0;
+  for (; i0 + 8 <= n; i0 += 8)
+    for (std::size_t k = 0; k < 8; ++k) screen[k] += d[i0 + k] * 0.0;
+  for (; i0 < n; ++i0) screen[0] += d[i0] * 0.0;
+  double total = 0.0;
+  for (double x : screen) total += x;
+  if (total == 0.0) return 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(d[i])) {
       if (a->nonfinite.empty())
