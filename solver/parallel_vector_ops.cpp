@@ -61,13 +61,36 @@ realtype reduce_sum(sunindextype n, const Term& term) {
 inline realtype* data(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
 
-void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+// z_i = f(x_i) and z_i = f(x_i, y_i), split in halves
+template <class F>
+void elementwise(N_Vector x, N_Vector z, const F& f) {
+  const realtype* xd = data(x);
+  realtype* zd = data(z);
+  for_halves(length(z), [&](sunindextype s, sunindextype e) {
+    for (sunindextype i = s; i < e; ++i) zd[i] = f(xd[i]);
+  });
+}
+template <class F>
+void elementwise(N_Vector x, N_Vector y, N_Vector z, const F& f) {
   const realtype *xd = data(x), *yd = data(y);
   realtype* zd = data(z);
   for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = a * xd[i] + b * yd[i];
+    for (sunindextype i = s; i < e; ++i) zd[i] = f(xd[i], yd[i]);
   });
 }
+
+void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+  elementwise(x, y, z, [=](realtype u, realtype v) { return a * u + b * v; });
+}
+void product(N_Vector x, N_Vector y, N_Vector z) {
+  elementwise(x, y, z, [](realtype u, realtype v) { return u * v; });
+}
+void divide(N_Vector x, N_Vector y, N_Vector z) {
+  elementwise(x, y, z, [](realtype u, realtype v) { return u / v; });
+}
+void absolute(N_Vector x, N_Vector z) { elementwise(x, z, [](realtype u) { return std::abs(u); }); }
+void inverse(N_Vector x, N_Vector z) { elementwise(x, z, [](realtype u) { return 1.0 / u; }); }
+void add_constant(N_Vector x, realtype b, N_Vector z) { elementwise(x, z, [=](realtype u) { return u + b; }); }
 
 void set_constant(realtype c, N_Vector z) {
   realtype* zd = data(z);
@@ -75,55 +98,13 @@ void set_constant(realtype c, N_Vector z) {
 }
 
 void scale(realtype c, N_Vector x, N_Vector z) {
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    if (c == 1.0) {
-      if (xd != zd) std::copy(xd + s, xd + e, zd + s);
-    } else {
-      for (sunindextype i = s; i < e; ++i) zd[i] = c * xd[i];
-    }
-  });
-}
-
-void product(N_Vector x, N_Vector y, N_Vector z) {
-  const realtype *xd = data(x), *yd = data(y);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = xd[i] * yd[i];
-  });
-}
-
-void divide(N_Vector x, N_Vector y, N_Vector z) {
-  const realtype *xd = data(x), *yd = data(y);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = xd[i] / yd[i];
-  });
-}
-
-void absolute(N_Vector x, N_Vector z) {
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = std::abs(xd[i]);
-  });
-}
-
-void inverse(N_Vector x, N_Vector z) {
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = 1.0 / xd[i];
-  });
-}
-
-void add_constant(N_Vector x, realtype b, N_Vector z) {
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) {
-    for (sunindextype i = s; i < e; ++i) zd[i] = xd[i] + b;
-  });
+  if (c == 1.0) {  // the copy SUNDIALS uses everywhere
+    const realtype* xd = data(x);
+    realtype* zd = data(z);
+    if (xd != zd) for_halves(length(z), [&](sunindextype s, sunindextype e) { std::copy(xd + s, xd + e, zd + s); });
+    return;
+  }
+  elementwise(x, z, [=](realtype u) { return c * u; });
 }
 
 realtype weighted_square_sum(N_Vector x, N_Vector w) {
