@@ -550,6 +550,21 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   } else {
     out.second_s = out.second_gap = out.second_contact_angle = 0.0;
   }
+  out.piece_constant = c.contact_jump[i1] != 0;
+  const double d = out.piece_constant ? 0.0 : 1.0 / (dy_[i1] - dy_[i0]);
+  auto slope = [&](const std::vector<double>& v) { return d * (v[i1] - v[i0]); };
+  out.slope.contact_angle = slope(c.contact_angle);
+  out.slope.wheel_y = slope(c.wheel_y);
+  out.slope.rail_y = slope(c.rail_y);
+  out.slope.longitudinal_curvature = slope(c.longitudinal_curvature);
+  out.slope.transverse_curvature = slope(c.transverse_curvature);
+  if (!out.piece_constant) {
+    out.piece_lower = dy_[i0], out.piece_upper = dy_[i1];
+  } else if (u < 0.5) {
+    out.piece_lower = dy_[i0], out.piece_upper = 0.5 * (dy_[i0] + dy_[i1]);
+  } else {
+    out.piece_lower = 0.5 * (dy_[i0] + dy_[i1]), out.piece_upper = dy_[i1];
+  }
 }
 
 ContactTableSummary ContactGeometryTable::summary() const {

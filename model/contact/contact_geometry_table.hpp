@@ -96,6 +96,17 @@ struct ContactSample {
   double second_s = 0.0;    ///< m (only if has_second)
   double second_gap = 0.0;  ///< m
   double second_contact_angle = 0.0;  ///< rad
+  /// The sample is linear in Δy between two rows (constant across a flagged jump, where the
+  /// nearer row is used): its derivatives d/dΔy there, per m of Δy (0 across a jump), and the
+  /// Δy interval of that piece, so that difference quotients can stay inside it.
+  struct Slopes {
+    double contact_angle = 0.0;           ///< rad/m
+    double wheel_y = 0.0, rail_y = 0.0;   ///< m/m
+    double longitudinal_curvature = 0.0;  ///< 1/m²
+    double transverse_curvature = 0.0;    ///< 1/m²
+  } slope;
+  double piece_lower = 0.0, piece_upper = 0.0;  ///< m
+  bool piece_constant = false;  ///< true across a flagged jump (the nearer row is used)
 };
 
 /// Preallocated buffers for lookups (one per concurrent caller); make with table.make_workspace().

@@ -252,8 +252,10 @@ std::vector<OutputChannel> CoupledModel::output_channels() const {
       per_wheel("lateral_contact_force", "lateral creep force on the wheel (contact frame y, in the tangent plane)", "N"),
       per_wheel("spin_moment", "spin creep moment on the wheel about the contact normal", "N m"),
       per_wheel("vertical_force", "contact force on the wheel, track Z (up)", "N"),
-      per_wheel("lateral_force", "contact force on the wheel, track Y (+left)", "N"),
+      per_wheel("lateral_force", "contact force on the wheel, track Y (+left), including lateral_potential_force", "N"),
       per_wheel("longitudinal_force", "contact force on the wheel, track X (travel)", "N"),
+      per_wheel("lateral_potential_force",
+                "-dU/d(lateral_shift) of the normal contact energy, on the wheel, track Y (part of lateral_force)", "N"),
       per_wheel("longitudinal_creepage", "longitudinal creepage xi", "1"),
       per_wheel("lateral_creepage", "lateral creepage eta", "1"),
       per_wheel("spin_creepage", "spin creepage phi", "m-1"),
@@ -310,6 +312,7 @@ void CoupledModel::evaluate_outputs(double t, const double* y, double* out) {
   put([](const auto& c) { return c.force_track.z(); });
   put([](const auto& c) { return c.force_track.y(); });
   put([](const auto& c) { return c.force_track.x(); });
+  put([](const auto& c) { return c.potential_lateral_force; });
   put([](const auto& c) { return c.creepages.longitudinal; });
   put([](const auto& c) { return c.creepages.lateral; });
   put([](const auto& c) { return c.creepages.spin; });

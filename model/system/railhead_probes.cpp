@@ -32,10 +32,16 @@ RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometr
 
 double RailheadProbes::section_z(double rail_y) const { return -head_->height(rail_y); }
 
-void RailheadProbes::interpolate(double rail_y, rail::RailPointProbe& work) const {
-  const double u = std::clamp((rail_y - y0_) / step_, 0.0, double(probes_.size() - 1));
+RailheadProbes::Bracket RailheadProbes::bracket(double rail_y) const {
+  const double x = (rail_y - y0_) / step_;
+  const double u = std::clamp(x, 0.0, double(probes_.size() - 1));
   const std::size_t i = std::min(std::size_t(u), probes_.size() - 2);
-  work.assign_interpolated(probes_[i], probes_[i + 1], u - double(i));
+  return {&probes_[i], &probes_[i + 1], u - double(i), x == u};
+}
+
+void RailheadProbes::interpolate(double rail_y, rail::RailPointProbe& work) const {
+  const Bracket b = bracket(rail_y);
+  work.assign_interpolated(*b.lower, *b.upper, b.weight);
 }
 
 }  // namespace wtsim::system

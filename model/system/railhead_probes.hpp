@@ -25,6 +25,17 @@ class RailheadProbes {
   RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head, contact::WheelSide side,
                  std::pair<double, double> range, double margin, double step);
 
+  /// The two grid probes around rail_y and the weight of the upper one (rail_y clamped to the
+  /// grid; `inside` = false when it was clamped, so the interpolant does not move with rail_y).
+  struct Bracket {
+    const rail::RailPointProbe* lower;
+    const rail::RailPointProbe* upper;
+    double weight;
+    bool inside;
+  };
+  [[nodiscard]] Bracket bracket(double rail_y) const;
+  /// Grid spacing, m.
+  [[nodiscard]] double step() const { return step_; }
   /// Work probe := linear interpolation at rail_y (clamped to the grid). No allocation.
   void interpolate(double rail_y, rail::RailPointProbe& work) const;
   /// A probe usable as the `work` argument (allocates; call once).

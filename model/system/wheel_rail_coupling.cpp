@@ -34,6 +34,13 @@ double RoughnessLateralExtent::weight(double rail_y) const {
   return 0.5 * (1.0 + std::cos(pi * outside / taper));
 }
 
+double RoughnessLateralExtent::weight_slope(double rail_y) const {
+  if (!(width > 0.0)) return 0.0;
+  const double outside = std::abs(rail_y - centre) - 0.5 * width;
+  if (outside <= 0.0 || outside >= taper) return 0.0;
+  return -0.5 * pi / taper * std::sin(pi * outside / taper) * (rail_y >= centre ? 1.0 : -1.0);
+}
+
 WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
                                      std::shared_ptr<const contact::ContactGeometryTable> table,
                                      const TrackSystem& track, const wheelset::WheelsetModel& wheelset,
@@ -58,6 +65,7 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
                  2e-3, settings.grid_step),
       rail_point_(rail_grid_.make_work_probe()),
       rigid_path_(*table_, settings.side),
+      potential_(*table_, settings.side, settings.solver),
       lookup_ws_(table_->make_workspace()),
       solver_(settings.solver) {
   if (!(settings.speed > 0.0))
@@ -92,14 +100,16 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
   wheel_point_ = wheel_grid_.front();
 }
 
-void WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
-  const double u = std::clamp((wheel_y - wheel_y0_) / wheel_step_, 0.0, double(wheel_grid_.size() - 1));
+WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
+  const double x = (wheel_y - wheel_y0_) / wheel_step_;
+  const double u = std::clamp(x, 0.0, double(wheel_grid_.size() - 1));
   const std::size_t i = std::min(std::size_t(u), wheel_grid_.size() - 2);
   const double w = u - double(i);
   const auto& a = wheel_grid_[i];
   const auto& b = wheel_grid_[i + 1];
   wheel_point_.P = (1.0 - w) * a.P + w * b.P;
   wheel_point_.P_theta = (1.0 - w) * a.P_theta + w * b.P_theta;
+  return {i, w, x == u};
 }
 
 void WheelRailCoupling::kinematics(double t, const double* y) {
@@ -126,11 +136,17 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   s.wheel_y = sample_.wheel_y;
   s.rail_y = sample_.rail_y;
   s.track_y = sample_.track_y;
-  // 3. surface points
-  interpolate_wheel_point(sample_.wheel_y);
-  rail_grid_.interpolate(sample_.rail_y, rail_point_);
-  s.wheel_displacement = wheel_point_.displacement(q);
-  s.rail_displacement = track_.displacement(rail, rail_point_, x, y);
+  // 3. surface points; the displacements from the two grid neighbours, whose difference is the
+  // derivative along the profile of the (piecewise-linear) sampled displacement (step 6)
+  const WheelBracket wb = interpolate_wheel_point(sample_.wheel_y);
+  const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
+  rail_point_.assign_interpolated(*rb.lower, *rb.upper, rb.weight);
+  const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
+  const Eigen::Vector3d ur0 = track_.displacement(rail, *rb.lower, x, y), ur1 = track_.displacement(rail, *rb.upper, x, y);
+  s.wheel_displacement = (1.0 - wb.weight) * uw0 + wb.weight * uw1;
+  s.rail_displacement = (1.0 - rb.weight) * ur0 + rb.weight * ur1;
+  const Eigen::Vector3d duw_dS = wb.inside ? Eigen::Vector3d((uw1 - uw0) / wheel_step_) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d dur_dR = rb.inside ? Eigen::Vector3d((ur1 - ur0) / rail_grid_.step()) : Eigen::Vector3d::Zero();
   const double omega = wheelset_.spin_speed();
   const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
                                   Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
@@ -141,8 +157,18 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const Eigen::Vector3d u_rigid = rigid_path_.displacement(s.lateral_shift);
   const double X = settings_.speed * t;
-  s.roughness = settings_.roughness_extent.weight(s.rail_y) * roughness_->height(X);
-  s.approach = frame_.normal.dot(u_rigid - (s.wheel_displacement - s.rail_displacement)) + s.roughness * frame_.normal.z();
+  const double r = roughness_->height(X);
+  s.roughness = settings_.roughness_extent.weight(s.rail_y) * r;
+  const Eigen::Vector3d separation = u_rigid - (s.wheel_displacement - s.rail_displacement);
+  s.approach = frame_.normal.dot(separation) + s.roughness * frame_.normal.z();
+  // dδ/dΔy at fixed modal state (step 6): the normal turns with γ (dn/dγ = −σ e_lateral), the
+  // sampled points move along the profiles, the roughness band weight moves with rail_y.
+  // n·du_g/dΔy = 0 by construction of the rigid path (rigid_contact_path.hpp).
+  const auto& sl = sample_.slope;
+  const Eigen::Vector3d dn_dgamma = -sigma_ * frame_.lateral;
+  s.approach_slope = sl.contact_angle * (dn_dgamma.dot(separation) + s.roughness * dn_dgamma.z()) -
+                     sl.wheel_y * frame_.normal.dot(duw_dS) + sl.rail_y * frame_.normal.dot(dur_dR) +
+                     sl.rail_y * settings_.roughness_extent.weight_slope(s.rail_y) * r * frame_.normal.z();
 }
 
 double WheelRailCoupling::approach(double t, const double* y) {
@@ -198,7 +224,16 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
     s.adhesion_fraction = 1.0;
   }
-  s.force_track = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  contact_force_ = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy)
+  s.potential_lateral_force = 0.0;
+  if (s.normal_force > 0.0) {
+    const double dU_dy_at_delta = settings_.normal == NormalContactModel::ekp
+                                      ? potential_.ekp(s.lateral_shift, sample_, s.approach, s.normal_force)
+                                      : potential_.hertz(sample_, s.approach);
+    s.potential_lateral_force = -(dU_dy_at_delta + s.normal_force * s.approach_slope);
+  }
+  s.force_track = contact_force_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
   if (ydot != nullptr) apply_forces(ydot);
   return s;
 }
@@ -206,8 +241,15 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
 void WheelRailCoupling::apply_forces(double* ydot) const {
   const auto& s = state_;
   if (!(s.normal_force > 0.0)) return;
-  wheel_point_.add_acceleration(s.force_track, ydot + settings_.wheelset_v_offset);
-  track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -s.force_track, ydot);
+  double* qddot = ydot + settings_.wheelset_v_offset;
+  wheel_point_.add_acceleration(contact_force_, qddot);
+  track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -contact_force_, ydot);
+  // the potential force acts on Δy = mean of the two tape-circle points − rail crown
+  const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
+  wheel_ref_top_.add_acceleration(half, qddot);
+  wheel_ref_bottom_.add_acceleration(half, qddot);
+  track_.add_point_force(settings_.rail, rail_crown_, settings_.contact_x,
+                         Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0), ydot);
 }
 
 double WheelRailCoupling::approach_for_normal_load(double normal_force) {

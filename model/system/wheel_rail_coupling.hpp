@@ -16,7 +16,14 @@
 ///     along the tangent plane, so δ is stationary in Δy and N n is the gradient of the contact
 ///     energy) and r the roughness at X = V t (positive = material on the rail);
 ///  5. creepages from v_w − v_r and the wheel spin (creepage.hpp), normal problem (EKP or Hertz)
-///     and FASTSIM → force F on the wheel, in track axes; −F on the rail at the same point.
+///     and FASTSIM → force F on the wheel, in track axes; −F on the rail at the same point;
+///  6. the lateral gradient of the contact energy U(δ, Δy) (not in the paper; needed for energy
+///     consistency, docs/model.md): F_Δy = −dU/dΔy at fixed modal state, through the contact
+///     stiffness at the moving contact point (contact_potential_gradient.hpp) and through δ
+///     (elastic displacements sampled at contact points that move with Δy, the turning normal,
+///     the roughness band). Applied where Δy is measured: F_Δy e_Y on the wheel, half at each
+///     tape-circle reference point, −F_Δy e_Y on the rail at the crown probe. With it the
+///     normal contact is a potential force: the generalized forces are −∂U/∂q.
 /// Not included: the spin moment M_z (no point moment on the modal bodies), wheelset yaw in the
 /// EKP patch shape (yaw = 0), the small rail cant (1:40) of the upright section.
 #include <memory>
@@ -29,6 +36,7 @@
 #include "model/contact/creepage.hpp"
 #include "model/excitation/roughness.hpp"
 #include "model/geometry/profile_curve.hpp"
+#include "model/system/contact_potential_gradient.hpp"
 #include "model/system/railhead_probes.hpp"
 #include "model/system/rigid_contact_path.hpp"
 #include "model/system/track_system.hpp"
@@ -45,6 +53,7 @@ struct RoughnessLateralExtent {
   double width = 0.0;   ///< m, 0 = whole head
   double taper = 2e-3;  ///< m
   [[nodiscard]] double weight(double rail_y) const;
+  [[nodiscard]] double weight_slope(double rail_y) const;  ///< d weight / d rail_y, 1/m
 };
 
 struct WheelRailCouplingSettings {
@@ -72,7 +81,12 @@ struct WheelRailContactState {
   contact::Creepages creepages{};
   double normal_force = 0, longitudinal_force = 0, lateral_force = 0;  ///< N, contact frame (N, Fx, Fy)
   double spin_moment = 0;       ///< N m
-  Eigen::Vector3d force_track = Eigen::Vector3d::Zero();  ///< N on the wheel, track axes
+  /// N on the wheel, track axes: the contact force (N, Fx, Fy rotated) plus the lateral
+  /// potential force F_Δy along Y (the total force between wheel and rail).
+  Eigen::Vector3d force_track = Eigen::Vector3d::Zero();
+  /// F_Δy = −dU/dΔy, N on the wheel along track Y (step 6 above; included in force_track.y()).
+  double potential_lateral_force = 0;
+  double approach_slope = 0;    ///< dδ/dΔy at fixed modal state, m/m
   double area = 0, max_pressure = 0, semi_axis_x = 0, semi_axis_y = 0;  ///< m², Pa, m, m
   double wear_number = 0;       ///< Tγ, N
   double adhesion_fraction = 0;
@@ -108,7 +122,12 @@ class WheelRailCoupling {
 
  private:
   void kinematics(double t, const double* y);
-  void interpolate_wheel_point(double wheel_y);
+  struct WheelBracket {
+    std::size_t lower;  // grid index
+    double weight;      // of lower + 1
+    bool inside;        // false when wheel_y was clamped to the grid
+  };
+  WheelBracket interpolate_wheel_point(double wheel_y);
 
   WheelRailCouplingSettings settings_;
   std::shared_ptr<const contact::ContactGeometryTable> table_;
@@ -127,6 +146,7 @@ class WheelRailCoupling {
   RailheadProbes rail_grid_;
   rail::RailPointProbe rail_point_;
   RigidContactPath rigid_path_;
+  ContactPotentialGradient potential_;
   // lookup
   contact::ContactLookupWorkspace lookup_ws_;
   contact::ContactSample sample_;
@@ -134,6 +154,7 @@ class WheelRailCoupling {
   // kinematics of the last evaluation
   Eigen::Vector3d relative_velocity_ = Eigen::Vector3d::Zero();
   contact::ContactFrame frame_{};
+  Eigen::Vector3d contact_force_ = Eigen::Vector3d::Zero();  // contact solver's force on the wheel, track axes
   WheelRailContactState state_;
 };
 

@@ -325,43 +325,48 @@ TEST_CASE("coupled model: J is a conservative operator and the wheel side of the
     const auto& s = b.m->contact_state(w, t, yy.data());
     return s.approach > 0 ? 0.4 * s.normal_force * s.approach : 0.0;
   };
-  double dU_ws = 0, dU_rail = 0, predicted = 0;
+  double dU_ws = 0, dU_rail = 0, lateral_power = 0;
   for (int w = 0; w < 2; ++w) {
     dU_ws += (U(wp, w) - U(wm, w)) / (2 * eps);
     dU_rail += (U(rp, w) - U(rm, w)) / (2 * eps);
-    // Diagnosis of the rail-side mismatch: U also depends on the rails through Δy (rail crown
-    // lateral motion, here mostly rail roll), via the table's contact geometry (approach and
-    // Hertz constant C_H at Δy); that gradient has no force in the model. ∂U/∂Δy|_explicit from
-    // a lateral shift h of the wheelset: dU/dq_lat + F_y (the force the model applies).
+    // The lateral potential force F_dy = -dU/d(dy) (wheel_rail_coupling.hpp, step 6) against a
+    // central difference of U in a lateral shift h of the wheelset, which moves dy by h and the
+    // contact point rigidly: dU/dq_lat = -(F_y of the contact solver) - F_dy. Error bound: the
+    // round-off of U (the approach is a difference of ~1e-4 m displacements: ~1e-19 m, i.e.
+    // N·1e-19 m of U) over h, plus the O((h/0.1 mm)²) truncation inside a table row, plus the
+    // coupling's own central difference of C_H (1e-8 relative).
     const double h = 1e-9;
     auto lp = y, lm = y;
     lp[wq + wheelset::RigidWheelset::lateral] += h, lm[wq + wheelset::RigidWheelset::lateral] -= h;
-    const double dU_dy = (U(lp, w) - U(lm, w)) / (2 * h) + b.m->contact_state(w, t, y.data()).force_track.y();
+    const auto& s = b.m->contact_state(w, t, y.data());
+    const double F_dy = s.potential_lateral_force, N = s.normal_force, F_contact_y = s.force_track.y() - F_dy;
+    const double dU_dy = (U(lp, w) - U(lm, w)) / (2 * h) + F_contact_y;
     const double ddy_dt =
         (b.m->contact_state(w, t, rp.data()).lateral_shift - b.m->contact_state(w, t, rm.data()).lateral_shift) / (2 * eps);
-    predicted += dU_dy * ddy_dt;
-    MESSAGE("wheel " << w << ": dy = " << b.m->contact_state(w, t, y.data()).lateral_shift * 1e6
-            << " um, dU/d(dy) without force " << dU_dy << " N, d(dy)/dt from rail motion " << ddy_dt * 1e3 << " mm/s");
+    lateral_power += F_dy * ddy_dt;
+    MESSAGE("wheel " << w << ": dy = " << s.lateral_shift * 1e6 << " um, dU/d(dy) from U " << dU_dy
+            << " N, lateral potential force " << F_dy << " N (d delta/d dy = " << s.approach_slope
+            << "), d(dy)/dt from rail motion " << ddy_dt * 1e3 << " mm/s");
+    CHECK(std::abs(dU_dy + F_dy) < N * 1e-19 / h + 1e-6 * std::abs(F_dy));
   }
   MESSAGE("contact power on the wheelset " << P_ws << " W vs -dU/dt " << -dU_ws << " W; on the rails " << P_rail
-          << " W vs -dU/dt " << -dU_rail << " W: mismatch " << P_rail + dU_rail << " W, explained by the dy terms "
-          << predicted << " W (" << seconds_since(t0) << " s)");
-  CHECK(std::abs(P_ws + dU_ws) < 1e-6 * std::abs(P_ws));
-  // rail side: exact up to the Δy-dependence of the table geometry (see the known-failure case below)
-  CHECK(std::abs(P_rail + dU_rail - predicted) < 0.02 * std::abs(P_rail + dU_rail) + 1e-6 * std::abs(P_rail));
+          << " W vs -dU/dt " << -dU_rail << " W: mismatch " << P_rail + dU_rail << " W (the lateral potential force "
+          << "does " << lateral_power << " W through the rail's dy motion) (" << seconds_since(t0) << " s)");
+  // Both sides exact to the central difference: truncation eps²/6 d³U/dt³ ≲ (ω eps)²/6 |dU/dt|
+  // with ω = 2π × 2.5 kHz, the highest rail mode: 4e-7 relative.
+  const double fd_bound = std::pow(2 * pi * 2500.0 * eps, 2) / 6.0;
+  CHECK(std::abs(P_ws + dU_ws) < fd_bound * std::abs(P_ws));
+  CHECK(std::abs(P_rail + dU_rail) < fd_bound * std::abs(P_rail));
 }
 
-// KNOWN FAILURE (marked should_fail: the suite passes while it fails and flags the day it is
-// fixed). The contact energy U(δ, Δy) depends on Δy (wheel centre minus rail crown lateral
-// displacement, which moves with the rail roll under the varying vertical force) through the
-// contact stiffness at the moving contact point (Hertz C_H from the curvatures, the EKP patch);
-// the generalized forces carry N n only, not ∂U/∂Δy ∂Δy/∂q, so the coupling is not a potential
-// force and H drifts by ~1 % of the perturbation energy per ms. (The approach itself is
-// stationary in Δy: rigid_contact_path.hpp.) Exact conservation needs that lateral force (the
-// resultant of the pressure over a patch whose normal turns across its width). Expected:
-// undamped, H = const to the integrator tolerance (rtol 1e-8: ≲ 1e-5 E); with rail modal damping
-// (on the moving-frame rate, −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
-TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping" * doctest::should_fail()) {
+// The normal contact is a potential force (wheel_rail_coupling.hpp, step 6: the lateral force
+// −dU/dΔy of the contact energy U(δ, Δy) at the Δy reference points), the rest of the undamped
+// model is conservative (previous test), so H is constant up to the integrator's error: with rtol
+// 1e-8 the local error per step in each state component is ≲ 1e-8 of its size, which is worth
+// ≲ 1e-8 of the energy stored in it; over the record the accumulated error must stay ≲ 1e-5 E
+// (E the kinetic energy of the perturbation, ~1000 steps at 1e-8). With rail modal damping (on
+// the moving-frame rate: −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
+TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping") {
   const auto t0 = std::chrono::steady_clock::now();
   const double v0 = 0.02;  // m/s bounce of the wheelset (laterally symmetric)
   solver::IntegratorOptions o;

@@ -1,0 +1,52 @@
+#include "model/system/contact_potential_gradient.hpp"
+
+#include <cmath>
+
+#include "model/contact/hertz.hpp"
+
+namespace wtsim::system {
+namespace {
+
+// Difference step as a fraction of the table piece (0.1 mm rows): the curvatures and the gap
+// change by O(1) over a piece at most, so truncation is O(1e-8) (central) / O(1e-4) (one-sided)
+// of the gradient, and round-off of N (~1e-14 N relative) stays ≪ the gradient.
+constexpr double step_fraction = 1e-4;
+
+}  // namespace
+
+ContactPotentialGradient::ContactPotentialGradient(const contact::ContactGeometryTable& table, contact::WheelSide side,
+                                                   const contact::ContactSolverSettings& s)
+    : table_(table),
+      side_(side),
+      youngs_modulus_(s.youngs_modulus),
+      poisson_ratio_(s.poisson_ratio),
+      ekp_(contact::EkpSettings{s.youngs_modulus, s.poisson_ratio, s.virtual_penetration_factor}),
+      field_(s.max_patches, s.strips, s.cells_per_strip),
+      workspace_(table.make_workspace()) {}
+
+double ContactPotentialGradient::hertz(const contact::ContactSample& sample, double approach) const {
+  if (!(approach > 0.0) || sample.piece_constant) return 0.0;
+  // A, B continued linearly along the current table piece: the derivative of this piece's C_H.
+  const double h = step_fraction * (sample.piece_upper - sample.piece_lower);
+  const double A = 0.5 * sample.longitudinal_curvature, dA = 0.5 * sample.slope.longitudinal_curvature;
+  const double B = 0.5 * sample.gap.transverse_curvature, dB = 0.5 * sample.slope.transverse_curvature;
+  if (dA == 0.0 && dB == 0.0) return 0.0;
+  const double cp = contact::HertzContact(A + h * dA, B + h * dB, youngs_modulus_, poisson_ratio_).force_coefficient();
+  const double cm = contact::HertzContact(A - h * dA, B - h * dB, youngs_modulus_, poisson_ratio_).force_coefficient();
+  // U = (2/5) C_H δ^{5/2}
+  return 0.4 * approach * approach * std::sqrt(approach) * (cp - cm) / (2.0 * h);
+}
+
+double ContactPotentialGradient::ekp(double dy, const contact::ContactSample& sample, double approach,
+                                     double normal_force) {
+  if (!(approach > 0.0) || sample.piece_constant) return 0.0;
+  // one-sided, pointing into the piece (the gap is linear in Δy there, kinked at the rows)
+  double h = step_fraction * (sample.piece_upper - sample.piece_lower);
+  if (dy + h > sample.piece_upper) h = -h;
+  table_.lookup(side_, dy + h, workspace_, shifted_);
+  ekp_.solve(shifted_.gap, approach, 0.0, side_, field_);
+  // U = ∫₀^δ N ds ≈ (2/5) N δ for N ∝ δ^{3/2}
+  return 0.4 * approach * (field_.normal_force - normal_force) / h;
+}
+
+}  // namespace wtsim::system
