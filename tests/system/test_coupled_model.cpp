@@ -404,6 +404,46 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
   }
 }
 
+TEST_CASE("coupled model: energy stays constant over a wheel revolution with the contact sweeping across table rows") {
+  // The same check on a smaller track (3 m window, modes to 800 Hz) over a whole wheel revolution
+  // (2π r0 / V = 34.7 ms), with a lateral wheelset velocity as well (5 mm/s, no creep forces:
+  // the wheelset oscillates on the gravitational stiffness), so that Δy crosses a row of the
+  // contact table, where the force −dU/dΔy has a kink. Δy stays below the S1002/UIC60 contact
+  // jump at |Δy| ≈ 0.2–0.3 mm, across which U is discontinuous (the table switches to the
+  // nearer row) and H jumps.
+  const auto t0 = std::chrono::steady_clock::now();
+  const double revolution = 2 * pi * 0.46 / speed;
+  const int revolutions = 1;  // ~8700 steps per revolution at rtol 1e-8: several are not affordable here
+  solver::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-13;
+  auto ov = undamped();
+  ov.push_back("track.window_length=3.0");
+  ov.push_back("track.rail.f_max=800.0");
+  auto b = build(ov);
+  EnergyForm H(*b.m, b.c);
+  auto y = b.m->static_equilibrium(0.0);
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::lateral] += 0.005;
+  const double E = H.kinetic(y), H0 = H(0.0, y);
+  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+  const int per_revolution = 20;
+  const double dt = revolution / per_revolution;
+  double worst = 0.0, dy_min = HUGE_VAL, dy_max = -HUGE_VAL;
+  for (int k = 1; k <= revolutions * per_revolution; ++k) {
+    integ->advance_to(k * dt, y);
+    worst = std::max(worst, std::abs(H(k * dt, y) - H0) / E);
+    const double dy = b.m->contact_state(0, k * dt, y.data()).lateral_shift;
+    dy_min = std::min(dy_min, dy), dy_max = std::max(dy_max, dy);
+  }
+  const double row = contact::ContactTableOptions{}.dy_step;  // the case builds the default table rows
+  REQUIRE(std::floor(dy_min / row) != std::floor(dy_max / row));  // a row boundary was crossed
+  MESSAGE("undamped, " << revolutions << " wheel revolutions (" << revolutions * revolution * 1e3 << " ms): E = " << E
+          << " J, max |H - H0|/E = " << worst << ", left dy in [" << dy_min * 1e6 << ", " << dy_max * 1e6 << "] um ("
+          << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
+  CHECK(worst < 1e-5);
+}
+
 namespace {
 
 // Short roughness case: 0.06 m / 1 µm corrugation (1389 Hz at 300 km/h, near the P1 resonance of
