@@ -508,6 +508,15 @@ ContactLookupWorkspace ContactGeometryTable::make_workspace() const {
   return ws;
 }
 
+ContactGeometryTable::TangentWeights ContactGeometryTable::row_tangent(WheelSide w, std::size_t i) const {
+  const auto& jump = side_[static_cast<int>(w)].contact_jump;
+  const std::size_t n = dy_.size();
+  if ((i > 0 && jump[i]) || (i + 1 < n && jump[i + 1])) return {};
+  if (i == 0) return {0.0, -1.0, 1.0};
+  if (i + 1 == n) return {-1.0, 1.0, 0.0};
+  return {-0.5, 0.0, 0.5};
+}
+
 void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace& ws, ContactSample& out) const {
   if (!(dy >= dy_.front() && dy <= dy_.back())) throw OutOfTableRange(dy, dy_.front(), dy_.back());
   if (ws.separation.size() != s_.size() || ws.longitudinal_curvature.size() != s_.size()) {
@@ -516,30 +525,59 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   const ContactTableSide& c = side_[static_cast<int>(w)];
   const double x = std::clamp(std::floor((dy - dy_.front()) / options_.dy_step), 0.0, static_cast<double>(dy_.size() - 2));
   const std::size_t i0 = static_cast<std::size_t>(x);
-  double u = (dy - dy_[i0]) / (dy_[i0 + 1] - dy_[i0]);
-  u = std::clamp(u, 0.0, 1.0);
-  if (c.contact_jump[i0 + 1]) u = (u < 0.5) ? 0.0 : 1.0;
   const std::size_t i1 = i0 + 1;
+  const double step = dy_[i1] - dy_[i0];
+  double u = (dy - dy_[i0]) / step;
+  u = std::clamp(u, 0.0, 1.0);
+  out.piece_constant = c.contact_jump[i1] != 0;
+  if (out.piece_constant) u = (u < 0.5) ? 0.0 : 1.0;
+  // Cubic Hermite on rows i0 − 1 … i1 + 1: value weights W and d/dΔy weights D (per m).
+  //   v(u) = h00 v0 + h10 Δ m0 + h01 v1 + h11 Δ m1,  Δ m = the row tangent's combination.
+  double W[4] = {0.0, 1.0 - u, u, 0.0}, D[4] = {0.0, 0.0, 0.0, 0.0};
+  if (!out.piece_constant) {
+    const double u2 = u * u, u3 = u2 * u;
+    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    const double d00 = (6 * u2 - 6 * u) / step, d10 = (3 * u2 - 4 * u + 1) / step, d01 = -d00,
+                 d11 = (3 * u2 - 2 * u) / step;
+    const TangentWeights t0 = row_tangent(w, i0), t1 = row_tangent(w, i1);
+    W[0] = h10 * t0.wm;
+    W[1] = h00 + h10 * t0.w0 + h11 * t1.wm;
+    W[2] = h01 + h10 * t0.wp + h11 * t1.w0;
+    W[3] = h11 * t1.wp;
+    D[0] = d10 * t0.wm;
+    D[1] = d00 + d10 * t0.w0 + d11 * t1.wm;
+    D[2] = d01 + d10 * t0.wp + d11 * t1.w0;
+    D[3] = d11 * t1.wp;
+  }
+  // rows outside the table carry zero weight (one-sided tangents there)
+  const std::size_t im = i0 > 0 ? i0 - 1 : i0, i2 = i1 + 1 < dy_.size() ? i1 + 1 : i1;
+  auto cub = [&](const std::vector<double>& v) { return W[0] * v[im] + W[1] * v[i0] + W[2] * v[i1] + W[3] * v[i2]; };
+  auto der = [&](const std::vector<double>& v) { return D[0] * v[im] + D[1] * v[i0] + D[2] * v[i1] + D[3] * v[i2]; };
   auto lin = [&](const std::vector<double>& v) { return (1.0 - u) * v[i0] + u * v[i1]; };
   const std::size_t ns = s_.size();
+  const double* sm = c.separation.data() + im * ns;
   const double* s0 = c.separation.data() + i0 * ns;
   const double* s1 = c.separation.data() + i1 * ns;
+  const double* s2 = c.separation.data() + i2 * ns;
+  const double* km = c.longitudinal_curvature_s.data() + im * ns;
   const double* k0 = c.longitudinal_curvature_s.data() + i0 * ns;
   const double* k1 = c.longitudinal_curvature_s.data() + i1 * ns;
-  for (std::size_t j = 0; j < ns; ++j) {
-    ws.separation[j] = (1.0 - u) * s0[j] + u * s1[j];
-    ws.longitudinal_curvature[j] = (1.0 - u) * k0[j] + u * k1[j];
-  }
-  out.gap.contact_angle = lin(c.contact_angle);
-  out.gap.rolling_radius = lin(c.rolling_radius);
+  const double* k2 = c.longitudinal_curvature_s.data() + i2 * ns;
+  double* __restrict so = ws.separation.data();
+  double* __restrict ko = ws.longitudinal_curvature.data();
+  const double w0 = W[0], w1 = W[1], w2 = W[2], w3 = W[3];
+  for (std::size_t j = 0; j < ns; ++j) so[j] = w0 * sm[j] + w1 * s0[j] + w2 * s1[j] + w3 * s2[j];
+  for (std::size_t j = 0; j < ns; ++j) ko[j] = w0 * km[j] + w1 * k0[j] + w2 * k1[j] + w3 * k2[j];
+  out.gap.contact_angle = cub(c.contact_angle);
+  out.gap.rolling_radius = cub(c.rolling_radius);
   out.gap.s = s_;
   out.gap.separation = ws.separation;
   out.gap.longitudinal_curvature = ws.longitudinal_curvature;
-  out.gap.transverse_curvature = lin(c.transverse_curvature);
-  out.wheel_y = lin(c.wheel_y);
-  out.rail_y = lin(c.rail_y);
-  out.track_y = lin(c.track_y);
-  out.longitudinal_curvature = lin(c.longitudinal_curvature);
+  out.gap.transverse_curvature = cub(c.transverse_curvature);
+  out.wheel_y = cub(c.wheel_y);
+  out.rail_y = cub(c.rail_y);
+  out.track_y = cub(c.track_y);
+  out.longitudinal_curvature = cub(c.longitudinal_curvature);
   const std::size_t inear = (u < 0.5) ? i0 : i1;
   out.has_second = c.has_second[inear] != 0;
   if (out.has_second) {
@@ -550,14 +588,11 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   } else {
     out.second_s = out.second_gap = out.second_contact_angle = 0.0;
   }
-  out.piece_constant = c.contact_jump[i1] != 0;
-  const double d = out.piece_constant ? 0.0 : 1.0 / (dy_[i1] - dy_[i0]);
-  auto slope = [&](const std::vector<double>& v) { return d * (v[i1] - v[i0]); };
-  out.slope.contact_angle = slope(c.contact_angle);
-  out.slope.wheel_y = slope(c.wheel_y);
-  out.slope.rail_y = slope(c.rail_y);
-  out.slope.longitudinal_curvature = slope(c.longitudinal_curvature);
-  out.slope.transverse_curvature = slope(c.transverse_curvature);
+  out.slope.contact_angle = der(c.contact_angle);
+  out.slope.wheel_y = der(c.wheel_y);
+  out.slope.rail_y = der(c.rail_y);
+  out.slope.longitudinal_curvature = der(c.longitudinal_curvature);
+  out.slope.transverse_curvature = der(c.transverse_curvature);
   if (!out.piece_constant) {
     out.piece_lower = dy_[i0], out.piece_upper = dy_[i1];
   } else if (u < 0.5) {

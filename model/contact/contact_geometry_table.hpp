@@ -96,9 +96,9 @@ struct ContactSample {
   double second_s = 0.0;    ///< m (only if has_second)
   double second_gap = 0.0;  ///< m
   double second_contact_angle = 0.0;  ///< rad
-  /// The sample is linear in Δy between two rows (constant across a flagged jump, where the
-  /// nearer row is used): its derivatives d/dΔy there, per m of Δy (0 across a jump), and the
-  /// Δy interval of that piece, so that difference quotients can stay inside it.
+  /// The sample is a C¹ cubic in Δy between two rows (constant across a flagged jump, where the
+  /// nearer row is used): its derivatives d/dΔy at Δy, per m of Δy (0 across a jump, continuous
+  /// elsewhere), and the Δy interval of that piece.
   struct Slopes {
     double contact_angle = 0.0;           ///< rad/m
     double wheel_y = 0.0, rail_y = 0.0;   ///< m/m
@@ -154,11 +154,21 @@ class ContactGeometryTable {
   /// Allocates buffers of the s-grid size (call once, outside the time loop).
   ContactLookupWorkspace make_workspace() const;
 
-  /// Interpolate wheel `w` at Δy (m): linear between rows; across a row interval flagged as a
-  /// contact jump the nearer row is used (no fictitious intermediate contact point). No heap
-  /// allocation. Throws OutOfTableRange outside [dy_min, dy_max] or for non-finite Δy, and
-  /// std::invalid_argument if the workspace does not match the s-grid.
+  /// Interpolate wheel `w` at Δy (m): cubic Hermite between rows with the tangents of
+  /// row_tangent (C¹ in Δy, so the contact energy's gradient, i.e. the lateral potential force,
+  /// is continuous); across a row interval flagged as a contact jump the nearer row is used (no
+  /// fictitious intermediate contact point). The second-contact entries stay linear / nearer
+  /// row. No heap allocation. Throws OutOfTableRange outside [dy_min, dy_max] or for non-finite
+  /// Δy, and std::invalid_argument if the workspace does not match the s-grid.
   void lookup(WheelSide w, double dy, ContactLookupWorkspace& ws, ContactSample& out) const;
+
+  /// Tangent weights of row i for wheel `w`: the interpolation's d/dΔy at row i is
+  /// (wm v[i−1] + w0 v[i] + wp v[i+1]) / dy_step for any column v. Central difference; one-sided
+  /// at the table ends; zero next to a flagged jump (the nearer-row constant continues C¹).
+  struct TangentWeights {
+    double wm = 0.0, w0 = 0.0, wp = 0.0;
+  };
+  [[nodiscard]] TangentWeights row_tangent(WheelSide w, std::size_t i) const;
 
   /// Equivalent conicity at 2/3/4 mm and flange/second-contact onsets.
   ContactTableSummary summary() const;

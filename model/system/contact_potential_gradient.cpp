@@ -8,8 +8,8 @@ namespace wtsim::system {
 namespace {
 
 // Difference step as a fraction of the table piece (0.1 mm rows): the curvatures and the gap
-// change by O(1) over a piece at most, so truncation is O(1e-8) (central) / O(1e-4) (one-sided)
-// of the gradient, and round-off of N (~1e-14 N relative) stays ≪ the gradient.
+// change by O(1) over a piece at most, so truncation is O(1e-8) (central, along the tangent) /
+// O(1e-4) (one-sided) of the gradient, and round-off of N (~1e-14 N relative) stays ≪ the gradient.
 constexpr double step_fraction = 1e-4;
 
 }  // namespace
@@ -26,7 +26,7 @@ ContactPotentialGradient::ContactPotentialGradient(const contact::ContactGeometr
 
 double ContactPotentialGradient::hertz(const contact::ContactSample& sample, double approach) const {
   if (!(approach > 0.0) || sample.piece_constant) return 0.0;
-  // A, B continued linearly along the current table piece: the derivative of this piece's C_H.
+  // A, B continued along their tangent at Δy: the central difference is dC_H/dΔy to O(h²).
   const double h = step_fraction * (sample.piece_upper - sample.piece_lower);
   const double A = 0.5 * sample.longitudinal_curvature, dA = 0.5 * sample.slope.longitudinal_curvature;
   const double B = 0.5 * sample.gap.transverse_curvature, dB = 0.5 * sample.slope.transverse_curvature;
@@ -40,9 +40,13 @@ double ContactPotentialGradient::hertz(const contact::ContactSample& sample, dou
 double ContactPotentialGradient::ekp(double dy, const contact::ContactSample& sample, double approach,
                                      double normal_force) {
   if (!(approach > 0.0) || sample.piece_constant) return 0.0;
-  // one-sided, pointing into the piece (the gap is linear in Δy there, kinked at the rows)
+  // Always forward (the table is C¹, so the quotient is continuous in Δy also where Δy + h passes
+  // a row; a flagged jump's nearer row starts only at the interval's midpoint). Switching to a
+  // backward difference at each row, as for linear rows, made the gradient jump by its O(h)
+  // truncation (~1e-4 relative) there, which the static solver's J·v differences (~1e-11 m)
+  // amplify into spurious stiffnesses. Backward only at the table's upper end.
   double h = step_fraction * (sample.piece_upper - sample.piece_lower);
-  if (dy + h > sample.piece_upper) h = -h;
+  if (dy + h > table_.dy().back()) h = -h;
   table_.lookup(side_, dy + h, workspace_, shifted_);
   ekp_.solve(shifted_.gap, approach, 0.0, side_, field_);
   // U = ∫₀^δ N ds ≈ (2/5) N δ for N ∝ δ^{3/2}

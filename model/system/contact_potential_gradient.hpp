@@ -8,14 +8,15 @@
 /// solver are ∂U/∂δ ∂δ/∂q only; the remaining ∂U/∂Δy|_δ ∂Δy/∂q is the part computed here:
 ///
 ///   Hertz: U = (2/5) C_H(Δy) δ^{5/2} = (2/5) N δ exactly, ∂U/∂Δy|_δ = (2/5) δ ∂N/∂Δy|_δ, with
-///          C_H(A(Δy), B(Δy)) differentiated by a central difference along the table piece
-///          (A, B are linear in Δy there, so the difference is of a smooth function).
+///          dC_H/dΔy = ∂C_H/∂A A' + ∂C_H/∂B B' by a central difference of C_H along the tangent
+///          (A + h A', B + h B') of the table's C¹ cubic A(Δy), B(Δy) (O(h²), h = 1e-4 row).
 ///   EKP:   N(s) ∝ s^{3/2} at fixed Δy up to the discretisation and the non-quadratic gap
 ///          (docs/contact.md: local exponent 1.5 ± 0.4 %), so ∂U/∂Δy|_δ ≈ (2/5) δ ∂N/∂Δy|_δ as
 ///          well; ∂N/∂Δy|_δ is a one-sided difference of one extra EKP normal solve on the table
-///          gap at Δy + h inside the same table piece (the gap is linear in Δy there).
-/// Both are zero across a flagged contact jump (the table uses the nearer row: U does not move
-/// with Δy there; the jump itself is a discontinuity of U).
+///          gap at Δy + h (forward, h = 1e-4 row: truncation ~1e-4 relative; continuous in Δy).
+/// The table is C¹ in Δy (cubic Hermite rows), so both are continuous in Δy; both are zero across
+/// a flagged contact jump (the table uses the nearer row: U does not move with Δy there; the jump
+/// itself is a discontinuity of U).
 #include "model/contact/contact_geometry_table.hpp"
 #include "model/contact/contact_patch.hpp"
 #include "model/contact/contact_solver.hpp"

@@ -14,9 +14,14 @@ RigidContactPath::RigidContactPath(const contact::ContactGeometryTable& table, c
   const auto roll = table.roll();
   const std::size_t n = table.rows();
   rows_.resize(n - 1);
+  auto tangent = [&](std::size_t i) {
+    const auto t = table.row_tangent(side, i);
+    const double m = i > 0 ? c.contact_angle[i - 1] : 0.0, p = i + 1 < n ? c.contact_angle[i + 1] : 0.0;
+    return t.wm * m + t.w0 * c.contact_angle[i] + t.wp * p;
+  };
   for (std::size_t i = 0; i + 1 < n; ++i)
-    rows_[i] = {c.contact_angle[i], c.contact_angle[i + 1], roll[i], (roll[i + 1] - roll[i]) / step_,
-                c.contact_jump[i + 1] != 0, 0.0};
+    rows_[i] = {c.contact_angle[i], c.contact_angle[i + 1], tangent(i), tangent(i + 1), roll[i],
+                (roll[i + 1] - roll[i]) / step_, c.contact_jump[i + 1] != 0, 0.0};
   // rise at the row starts by integrating h' from the row of Δy = 0, where h = the table's rise of
   // the contact point (centre rise + roll × lateral position of the contact on the wheelset)
   std::vector<double> H(n, 0.0);
@@ -33,9 +38,19 @@ double RigidContactPath::integral_of_tan(const Interval& iv, double s) const {
     const double half = 0.5 * step_;
     return s < half ? std::tan(iv.gamma0) * s : std::tan(iv.gamma0) * half + std::tan(iv.gamma1) * (s - half);
   }
-  const double a = (iv.gamma1 - iv.gamma0) / step_;
-  if (std::abs(a * step_) < 1e-9) return std::tan(iv.gamma0) * s;
-  return (std::log(std::cos(iv.gamma0)) - std::log(std::cos(iv.gamma0 + a * s))) / a;
+  // γ(u) on the row, u = Δy offset / step: the table's cubic Hermite (contact_geometry_table.cpp)
+  static constexpr double node[6] = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                     0.2386191860831969, 0.6612093864662645, 0.9324695142031521};
+  static constexpr double weight[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                       0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+  double sum = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double u = 0.5 * (1.0 + node[k]) * s / step_, u2 = u * u, u3 = u2 * u;
+    const double gamma = (2 * u3 - 3 * u2 + 1) * iv.gamma0 + (u3 - 2 * u2 + u) * iv.tangent0 +
+                         (-2 * u3 + 3 * u2) * iv.gamma1 + (u3 - u2) * iv.tangent1;
+    sum += weight[k] * std::tan(gamma);
+  }
+  return 0.5 * s * sum;
 }
 
 Eigen::Vector3d RigidContactPath::displacement(double dy) const {

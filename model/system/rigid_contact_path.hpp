@@ -5,7 +5,8 @@
 /// table's interpolated contact angle. With the table's roll φ_g(Δy) (linear per row) the
 /// contact point also moves laterally by φ_g r0, so
 ///   u_g = (0, Δy + φ_g r0, h(Δy)),   h' = σ tan γ(Δy) (1 + r0 φ_g'),   σ = +1 left, −1 right,
-/// integrated in closed form row by row (γ linear: ∫tan = −ln cos / slope), with the nearer row
+/// integrated row by row (γ is the table's C¹ cubic Hermite: 6-point Gauss–Legendre on [0, s],
+/// exact to round-off for the smooth tan γ over a 0.1 mm row), with the nearer row
 /// used across a flagged contact jump as in the table lookup, and h(0) = the table's rise of the
 /// contact point at Δy = 0. This keeps the contact forces N n the gradient of the contact energy
 /// (up to terms of the order of γ' times the tangential mismatch), which the table's own
@@ -27,6 +28,7 @@ class RigidContactPath {
  private:
   struct Interval {
     double gamma0, gamma1;  // contact angle at the row ends, rad
+    double tangent0, tangent1;  // dγ/dΔy × row step at the row ends (the table's Hermite tangents), rad
     double roll0, roll_slope;  // φ_g at the start, rad, and dφ_g/dΔy, rad/m
     bool jump;                 // nearer row across the interval
     double rise0;              // h at the start, m

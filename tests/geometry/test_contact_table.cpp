@@ -257,18 +257,34 @@ TEST_CASE("Contact table: interpolated lookup and out-of-range errors") {
   auto ws = t.make_workspace();
   contact::ContactSample a, b, m;
   const auto& L = t.side(WheelSide::left);
-  // pick an interval without a jump
+  // pick an interval with no jump in it or next to it (central tangents at both rows)
   std::size_t i = 10;
-  while (L.contact_jump[i + 1]) ++i;
+  while (L.contact_jump[i - 1] || L.contact_jump[i] || L.contact_jump[i + 1] || L.contact_jump[i + 2]) ++i;
   const double dy0 = t.dy()[i], dy1 = t.dy()[i + 1];
   t.lookup(WheelSide::left, 0.5 * (dy0 + dy1), ws, m);
-  CHECK(m.gap.rolling_radius == doctest::Approx(0.5 * (L.rolling_radius[i] + L.rolling_radius[i + 1])).epsilon(1e-14));
-  CHECK(m.gap.contact_angle == doctest::Approx(0.5 * (L.contact_angle[i] + L.contact_angle[i + 1])).epsilon(1e-12));
+  // cubic Hermite with central-difference tangents: the midpoint is (9 (v0 + v1) − v−1 − v2) / 16
+  auto mid = [&](const std::vector<double>& v, std::size_t stride = 1, std::size_t j = 0) {
+    return (9.0 * (v[i * stride + j] + v[(i + 1) * stride + j]) - v[(i - 1) * stride + j] - v[(i + 2) * stride + j]) / 16.0;
+  };
+  CHECK(m.gap.rolling_radius == doctest::Approx(mid(L.rolling_radius)).epsilon(1e-14));
+  CHECK(m.gap.contact_angle == doctest::Approx(mid(L.contact_angle)).epsilon(1e-12));
   const std::size_t ns = t.s_grid().size();
   CHECK(m.gap.separation.size() == ns);
-  CHECK(m.gap.separation[ns / 2 + 7] ==
-        doctest::Approx(0.5 * (L.separation[i * ns + ns / 2 + 7] + L.separation[(i + 1) * ns + ns / 2 + 7])));
+  CHECK(m.gap.separation[ns / 2 + 7] == doctest::Approx(mid(L.separation, ns, ns / 2 + 7)));
   CHECK(m.gap.separation[(ns - 1) / 2] == 0.0);
+  // C¹: the slope is continuous across row i + 1 and is the derivative of the values
+  contact::ContactSample lo, hi, p, q;
+  const double eps = 1e-9 * (dy1 - dy0), dyr = dy1;
+  t.lookup(WheelSide::left, dyr - eps, ws, lo);
+  t.lookup(WheelSide::left, dyr + eps, ws, hi);
+  CHECK(lo.slope.transverse_curvature == doctest::Approx(hi.slope.transverse_curvature).epsilon(1e-6));
+  CHECK(lo.slope.contact_angle == doctest::Approx(hi.slope.contact_angle).epsilon(1e-6));
+  const double h = 1e-3 * (dy1 - dy0), at = dy0 + 0.3 * (dy1 - dy0);
+  t.lookup(WheelSide::left, at + h, ws, p);
+  const double kp = p.gap.transverse_curvature;
+  t.lookup(WheelSide::left, at - h, ws, q);
+  t.lookup(WheelSide::left, at, ws, m);
+  CHECK(m.slope.transverse_curvature == doctest::Approx((kp - q.gap.transverse_curvature) / (2 * h)).epsilon(1e-6));
   // at a row: exact row values
   t.lookup(WheelSide::right, t.dy()[i], ws, a);
   CHECK(a.gap.rolling_radius == t.side(WheelSide::right).rolling_radius[i]);
