@@ -96,6 +96,17 @@ struct ContactSample {
   double second_s = 0.0;    ///< m (only if has_second)
   double second_gap = 0.0;  ///< m
   double second_contact_angle = 0.0;  ///< rad
+  /// The sample is a C¹ cubic in Δy between two rows (constant across a flagged jump, where the
+  /// nearer row is used): its derivatives d/dΔy at Δy, per m of Δy (0 across a jump, continuous
+  /// elsewhere), and the Δy interval of that piece.
+  struct Slopes {
+    double contact_angle = 0.0;           ///< rad/m
+    double wheel_y = 0.0, rail_y = 0.0;   ///< m/m
+    double longitudinal_curvature = 0.0;  ///< 1/m²
+    double transverse_curvature = 0.0;    ///< 1/m²
+  } slope;
+  double piece_lower = 0.0, piece_upper = 0.0;  ///< m
+  bool piece_constant = false;  ///< true across a flagged jump (the nearer row is used)
 };
 
 /// Preallocated buffers for lookups (one per concurrent caller); make with table.make_workspace().
@@ -143,11 +154,21 @@ class ContactGeometryTable {
   /// Allocates buffers of the s-grid size (call once, outside the time loop).
   ContactLookupWorkspace make_workspace() const;
 
-  /// Interpolate wheel `w` at Δy (m): linear between rows; across a row interval flagged as a
-  /// contact jump the nearer row is used (no fictitious intermediate contact point). No heap
-  /// allocation. Throws OutOfTableRange outside [dy_min, dy_max] or for non-finite Δy, and
-  /// std::invalid_argument if the workspace does not match the s-grid.
+  /// Interpolate wheel `w` at Δy (m): cubic Hermite between rows with the tangents of
+  /// row_tangent (C¹ in Δy, so the contact energy's gradient, i.e. the lateral potential force,
+  /// is continuous); across a row interval flagged as a contact jump the nearer row is used (no
+  /// fictitious intermediate contact point). The second-contact entries stay linear / nearer
+  /// row. No heap allocation. Throws OutOfTableRange outside [dy_min, dy_max] or for non-finite
+  /// Δy, and std::invalid_argument if the workspace does not match the s-grid.
   void lookup(WheelSide w, double dy, ContactLookupWorkspace& ws, ContactSample& out) const;
+
+  /// Tangent weights of row i for wheel `w`: the interpolation's d/dΔy at row i is
+  /// (wm v[i−1] + w0 v[i] + wp v[i+1]) / dy_step for any column v. Central difference; one-sided
+  /// at the table ends; zero next to a flagged jump (the nearer-row constant continues C¹).
+  struct TangentWeights {
+    double wm = 0.0, w0 = 0.0, wp = 0.0;
+  };
+  [[nodiscard]] TangentWeights row_tangent(WheelSide w, std::size_t i) const;
 
   /// Equivalent conicity at 2/3/4 mm and flange/second-contact onsets.
   ContactTableSummary summary() const;

@@ -325,43 +325,48 @@ TEST_CASE("coupled model: J is a conservative operator and the wheel side of the
     const auto& s = b.m->contact_state(w, t, yy.data());
     return s.approach > 0 ? 0.4 * s.normal_force * s.approach : 0.0;
   };
-  double dU_ws = 0, dU_rail = 0, predicted = 0;
+  double dU_ws = 0, dU_rail = 0, lateral_power = 0;
   for (int w = 0; w < 2; ++w) {
     dU_ws += (U(wp, w) - U(wm, w)) / (2 * eps);
     dU_rail += (U(rp, w) - U(rm, w)) / (2 * eps);
-    // Diagnosis of the rail-side mismatch: U also depends on the rails through Δy (rail crown
-    // lateral motion, here mostly rail roll), via the table's contact geometry (approach and
-    // Hertz constant C_H at Δy); that gradient has no force in the model. ∂U/∂Δy|_explicit from
-    // a lateral shift h of the wheelset: dU/dq_lat + F_y (the force the model applies).
+    // The lateral potential force F_dy = -dU/d(dy) (wheel_rail_coupling.hpp, step 6) against a
+    // central difference of U in a lateral shift h of the wheelset, which moves dy by h and the
+    // contact point rigidly: dU/dq_lat = -(F_y of the contact solver) - F_dy. Error bound: the
+    // round-off of U (the approach is a difference of ~1e-4 m displacements: ~1e-19 m, i.e.
+    // N·1e-19 m of U) over h, plus the O((h/0.1 mm)²) truncation inside a table row, plus the
+    // coupling's own central difference of C_H (1e-8 relative).
     const double h = 1e-9;
     auto lp = y, lm = y;
     lp[wq + wheelset::RigidWheelset::lateral] += h, lm[wq + wheelset::RigidWheelset::lateral] -= h;
-    const double dU_dy = (U(lp, w) - U(lm, w)) / (2 * h) + b.m->contact_state(w, t, y.data()).force_track.y();
+    const auto& s = b.m->contact_state(w, t, y.data());
+    const double F_dy = s.potential_lateral_force, N = s.normal_force, F_contact_y = s.force_track.y() - F_dy;
+    const double dU_dy = (U(lp, w) - U(lm, w)) / (2 * h) + F_contact_y;
     const double ddy_dt =
         (b.m->contact_state(w, t, rp.data()).lateral_shift - b.m->contact_state(w, t, rm.data()).lateral_shift) / (2 * eps);
-    predicted += dU_dy * ddy_dt;
-    MESSAGE("wheel " << w << ": dy = " << b.m->contact_state(w, t, y.data()).lateral_shift * 1e6
-            << " um, dU/d(dy) without force " << dU_dy << " N, d(dy)/dt from rail motion " << ddy_dt * 1e3 << " mm/s");
+    lateral_power += F_dy * ddy_dt;
+    MESSAGE("wheel " << w << ": dy = " << s.lateral_shift * 1e6 << " um, dU/d(dy) from U " << dU_dy
+            << " N, lateral potential force " << F_dy << " N (d delta/d dy = " << s.approach_slope
+            << "), d(dy)/dt from rail motion " << ddy_dt * 1e3 << " mm/s");
+    CHECK(std::abs(dU_dy + F_dy) < N * 1e-19 / h + 1e-6 * std::abs(F_dy));
   }
   MESSAGE("contact power on the wheelset " << P_ws << " W vs -dU/dt " << -dU_ws << " W; on the rails " << P_rail
-          << " W vs -dU/dt " << -dU_rail << " W: mismatch " << P_rail + dU_rail << " W, explained by the dy terms "
-          << predicted << " W (" << seconds_since(t0) << " s)");
-  CHECK(std::abs(P_ws + dU_ws) < 1e-6 * std::abs(P_ws));
-  // rail side: exact up to the Δy-dependence of the table geometry (see the known-failure case below)
-  CHECK(std::abs(P_rail + dU_rail - predicted) < 0.02 * std::abs(P_rail + dU_rail) + 1e-6 * std::abs(P_rail));
+          << " W vs -dU/dt " << -dU_rail << " W: mismatch " << P_rail + dU_rail << " W (the lateral potential force "
+          << "does " << lateral_power << " W through the rail's dy motion) (" << seconds_since(t0) << " s)");
+  // Both sides exact to the central difference: truncation eps²/6 d³U/dt³ ≲ (ω eps)²/6 |dU/dt|
+  // with ω = 2π × 2.5 kHz, the highest rail mode: 4e-7 relative.
+  const double fd_bound = std::pow(2 * pi * 2500.0 * eps, 2) / 6.0;
+  CHECK(std::abs(P_ws + dU_ws) < fd_bound * std::abs(P_ws));
+  CHECK(std::abs(P_rail + dU_rail) < fd_bound * std::abs(P_rail));
 }
 
-// KNOWN FAILURE (marked should_fail: the suite passes while it fails and flags the day it is
-// fixed). The contact energy U(δ, Δy) depends on Δy (wheel centre minus rail crown lateral
-// displacement, which moves with the rail roll under the varying vertical force) through the
-// contact stiffness at the moving contact point (Hertz C_H from the curvatures, the EKP patch);
-// the generalized forces carry N n only, not ∂U/∂Δy ∂Δy/∂q, so the coupling is not a potential
-// force and H drifts by ~1 % of the perturbation energy per ms. (The approach itself is
-// stationary in Δy: rigid_contact_path.hpp.) Exact conservation needs that lateral force (the
-// resultant of the pressure over a patch whose normal turns across its width). Expected:
-// undamped, H = const to the integrator tolerance (rtol 1e-8: ≲ 1e-5 E); with rail modal damping
-// (on the moving-frame rate, −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
-TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping" * doctest::should_fail()) {
+// The normal contact is a potential force (wheel_rail_coupling.hpp, step 6: the lateral force
+// −dU/dΔy of the contact energy U(δ, Δy) at the Δy reference points), the rest of the undamped
+// model is conservative (previous test), so H is constant up to the integrator's error: with rtol
+// 1e-8 the local error per step in each state component is ≲ 1e-8 of its size, which is worth
+// ≲ 1e-8 of the energy stored in it; over the record the accumulated error must stay ≲ 1e-5 E
+// (E the kinetic energy of the perturbation, ~1000 steps at 1e-8). With rail modal damping (on
+// the moving-frame rate: −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
+TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping") {
   const auto t0 = std::chrono::steady_clock::now();
   const double v0 = 0.02;  // m/s bounce of the wheelset (laterally symmetric)
   solver::IntegratorOptions o;
@@ -397,6 +402,46 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
     else
       CHECK(rise < 1e-5);
   }
+}
+
+TEST_CASE("coupled model: energy stays constant over a wheel revolution with the contact sweeping across table rows") {
+  // The same check on a smaller track (3 m window, modes to 800 Hz) over a whole wheel revolution
+  // (2π r0 / V = 34.7 ms), with a lateral wheelset velocity as well (5 mm/s, no creep forces:
+  // the wheelset oscillates on the gravitational stiffness), so that Δy crosses a row of the
+  // contact table, where the force −dU/dΔy has a kink. Δy stays below the S1002/UIC60 contact
+  // jump at |Δy| ≈ 0.2–0.3 mm, across which U is discontinuous (the table switches to the
+  // nearer row) and H jumps.
+  const auto t0 = std::chrono::steady_clock::now();
+  const double revolution = 2 * pi * 0.46 / speed;
+  const int revolutions = 1;  // ~8700 steps per revolution at rtol 1e-8: several are not affordable here
+  solver::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-13;
+  auto ov = undamped();
+  ov.push_back("track.window_length=3.0");
+  ov.push_back("track.rail.f_max=800.0");
+  auto b = build(ov);
+  EnergyForm H(*b.m, b.c);
+  auto y = b.m->static_equilibrium(0.0);
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::lateral] += 0.005;
+  const double E = H.kinetic(y), H0 = H(0.0, y);
+  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+  const int per_revolution = 20;
+  const double dt = revolution / per_revolution;
+  double worst = 0.0, dy_min = HUGE_VAL, dy_max = -HUGE_VAL;
+  for (int k = 1; k <= revolutions * per_revolution; ++k) {
+    integ->advance_to(k * dt, y);
+    worst = std::max(worst, std::abs(H(k * dt, y) - H0) / E);
+    const double dy = b.m->contact_state(0, k * dt, y.data()).lateral_shift;
+    dy_min = std::min(dy_min, dy), dy_max = std::max(dy_max, dy);
+  }
+  const double row = contact::ContactTableOptions{}.dy_step;  // the case builds the default table rows
+  REQUIRE(std::floor(dy_min / row) != std::floor(dy_max / row));  // a row boundary was crossed
+  MESSAGE("undamped, " << revolutions << " wheel revolutions (" << revolutions * revolution * 1e3 << " ms): E = " << E
+          << " J, max |H - H0|/E = " << worst << ", left dy in [" << dy_min * 1e6 << ", " << dy_max * 1e6 << "] um ("
+          << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
+  CHECK(worst < 1e-5);
 }
 
 namespace {
