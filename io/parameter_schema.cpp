@@ -159,6 +159,9 @@ std::vector<ParameterSpec> build_schema() {
       choice("contact.tangential", "fastsim", {"fastsim", "none"},
              "Flexible track: tangential contact by FASTSIM on the strips, or none (frictionless, for "
              "verification)"),
+      {"contact.lateral_potential_force", ParameterType::boolean, "", true, {}, {}, {},
+       "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the coupling "
+       "conserves energy (not in the paper; false gives the paper's coupling: normal and creep forces only)"},
       real("contact.friction_coefficient", "1", 0.3, above(0.0), at_most(1.0),
            "Flexible track: Coulomb friction coefficient of the traction bound"),
       integer("contact.strips", 19, at_least(3), at_most(200),

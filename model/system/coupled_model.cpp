@@ -40,6 +40,7 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     s.rail = w;
     s.normal = contact_.normal;
     s.tangential = contact_.tangential;
+    s.lateral_potential_force = contact_.lateral_potential_force;
     s.solver = contact_.solver;
     s.friction_coefficient = contact_.friction_coefficient;
     s.speed = track_->speed();

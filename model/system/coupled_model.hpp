@@ -32,6 +32,7 @@ struct RailOutputPoint {
 struct CoupledContactSetup {
   NormalContactModel normal = NormalContactModel::ekp;
   bool tangential = true;  ///< FASTSIM creep forces (false: frictionless, for verification)
+  bool lateral_potential_force = true;  ///< −dU/dΔy (WheelRailCouplingSettings)
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails

@@ -227,7 +227,7 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
   contact_force_ = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
   // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy)
   s.potential_lateral_force = 0.0;
-  if (s.normal_force > 0.0) {
+  if (settings_.lateral_potential_force && s.normal_force > 0.0) {
     const double dU_dy_at_delta = settings_.normal == NormalContactModel::ekp
                                       ? potential_.ekp(s.lateral_shift, sample_, s.approach, s.normal_force)
                                       : potential_.hertz(sample_, s.approach);
@@ -244,6 +244,7 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   double* qddot = ydot + settings_.wheelset_v_offset;
   wheel_point_.add_acceleration(contact_force_, qddot);
   track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -contact_force_, ydot);
+  if (s.potential_lateral_force == 0.0) return;
   // the potential force acts on Δy = mean of the two tape-circle points − rail crown
   const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
   wheel_ref_top_.add_acceleration(half, qddot);

@@ -61,6 +61,9 @@ struct WheelRailCouplingSettings {
   int rail = 0;                ///< rail index in the TrackSystem
   NormalContactModel normal = NormalContactModel::ekp;
   bool tangential = true;      ///< false: creep forces are dropped (frictionless contact)
+  /// the lateral potential force −dU/dΔy (energy-consistent coupling); false: the paper's
+  /// coupling (N n and creep forces only), whose energy is not conserved
+  bool lateral_potential_force = true;
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   double speed = 0.0;          ///< V, m/s

@@ -404,6 +404,35 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
   }
 }
 
+// contact.lateral_potential_force = false is the paper's coupling (N n and creep forces only):
+// the potential force is absent, and the energy drift measured before it existed (1.2e-2 E in
+// 2 ms, docs/verification.md) comes back — far above the 1e-5 E the conservative coupling keeps.
+TEST_CASE("coupled model: without the lateral potential force (the paper's coupling) energy is not conserved") {
+  solver::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-13;
+  auto ov = undamped();
+  ov.push_back("contact.lateral_potential_force=false");
+  auto b = build(ov);
+  EnergyForm H(*b.m, b.c);
+  auto y = b.m->static_equilibrium(0.0);
+  for (int w = 0; w < 2; ++w) {
+    const auto& s = b.m->contact_state(w, 0.0, y.data());
+    CHECK(s.potential_lateral_force == 0.0);
+    CHECK(std::abs(s.force_track.z() - wheel_load) < 0.031);  // the static-start bound of the first test
+  }
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
+  const double E = H.kinetic(y), H0 = H(0.0, y);
+  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+  double worst = 0.0;
+  for (int k = 1; k <= 10; ++k) {
+    integ->advance_to(k * 2e-4, y);
+    worst = std::max(worst, std::abs(H(k * 2e-4, y) - H0) / E);
+  }
+  MESSAGE("paper coupling: max |H - H0|/E over 2 ms = " << worst);
+  CHECK(worst > 1e-3);
+}
+
 TEST_CASE("coupled model: energy stays constant over a wheel revolution with the contact sweeping across table rows") {
   // The same check on a smaller track (3 m window, modes to 800 Hz) over a whole wheel revolution
   // (2π r0 / V = 34.7 ms), with a lateral wheelset velocity as well (5 mm/s, no creep forces:
