@@ -22,11 +22,11 @@ constexpr double refactor_rcond_limit = 1e-12;
 // a_pp x_p + a_pv v_{π(p)} = b_p (ẋ = v: a_pp = 1, a_pv = −γ; rows with a diagonal only count
 // too), so x_p = (b_p − a_pv v_π) / a_pp and the velocity rows leave
 //   S v = b_V − A_VP w,  S = A_VV − A_VP R,  w_p = b_p / a_pp,  R_{p,π(p)} = a_pv / a_pp,
-// a system of half the size (S = I + γD + γ²K for the modal blocks). Its LU has about a quarter
-// of the fill of the full block's (the harmonics' blocks are nearly dense), which is what the
-// solves cost.
+// a system of half the size (S = I + γD + γ²K for the modal blocks) whose LU has about a quarter
+// of the fill of the full block's (the harmonics' blocks are nearly dense). The product A_VP w
+// costs back part of that: measured, the solves take ~10 % less time on discrete support and
+// the KLU part falls from ~50 % to ~30 % of a continuous-support run.
 struct Block {
-  std::int64_t begin = 0, size = 0;
   // positions: global row, index of a_pp and of a_pv in A's data (−1: diagonal only), partner's
   // velocity number
   std::vector<std::int64_t> position, position_diagonal, position_partner_value;
@@ -138,8 +138,6 @@ int analyse(Content& c, SUNMatrix A) {
   std::vector<int> number(std::size_t(n), -1);  // position or velocity number within its block
   for (std::size_t b = 0; b < found.begin.size(); ++b) {
     auto blk = std::make_unique<Block>();
-    blk->begin = found.begin[b];
-    blk->size = found.end[b] - found.begin[b];
     for (std::int64_t i = found.begin[b]; i < found.end[b]; ++i) {
       auto& list = kind[std::size_t(i)] == 1 ? blk->position : blk->velocity;
       number[std::size_t(i)] = int(list.size());
@@ -228,10 +226,7 @@ int for_each_block(Content& c, const PerBlock& per_block) {
       if (f != 0 && flags[s] == 0) flags[s] = f;
     }
   };
-  if (c.fork_join)
-    c.fork_join->run([&] { run_side(0); }, [&] { run_side(1); });
-  else
-    run_side(0), run_side(1);
+  core::run_pair(c.fork_join, [&] { run_side(0); }, [&] { run_side(1); });
   return flags[0] != 0 ? flags[0] : flags[1];
 }
 

@@ -20,14 +20,10 @@ sunindextype split_point(sunindextype n) { return n >= split_length ? (n / 2) & 
 template <class Body>
 void for_halves(sunindextype n, const Body& body) {
   const sunindextype mid = split_point(n);
-  if (mid == n) {
+  if (mid == n)
     body(sunindextype(0), n);
-  } else if (executor != nullptr) {
-    executor->run([&] { body(sunindextype(0), mid); }, [&] { body(mid, n); });
-  } else {
-    body(sunindextype(0), mid);
-    body(mid, n);
-  }
+  else
+    core::run_pair(executor, [&] { body(sunindextype(0), mid); }, [&] { body(mid, n); });
 }
 
 // Σ term(i) over [0, n), the halves' sums (each with four interleaved partial sums) added last.
@@ -47,14 +43,10 @@ realtype reduce_sum(sunindextype n, const Term& term) {
     for (; i < e; ++i) s[0] += term(i);
     half_sum[b == 0 ? 0 : 1] = (s[0] + s[1]) + (s[2] + s[3]);
   };
-  if (mid == n) {
+  if (mid == n)
     sum_range(0, n);
-  } else if (executor != nullptr) {
-    executor->run([&] { sum_range(0, mid); }, [&] { sum_range(mid, n); });
-  } else {
-    sum_range(0, mid);
-    sum_range(mid, n);
-  }
+  else
+    core::run_pair(executor, [&] { sum_range(0, mid); }, [&] { sum_range(mid, n); });
   return half_sum[0] + half_sum[1];
 }
 

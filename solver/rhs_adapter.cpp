@@ -72,11 +72,7 @@ void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_f
       J.multiply_add_columns(int(c0), int(c1), y, d);  // rows of a block's columns stay in the block
     }
   };
-  core::ForkJoin* fj = system->fork_join();
-  if (fj != nullptr)
-    fj->run([&] { side(0); }, [&] { side(1); });
-  else
-    side(0), side(1);
+  core::run_pair(system->fork_join(), [&] { side(0); }, [&] { side(1); });
 }
 
 void RhsAdapter::check_state(const double* y, double t) const {

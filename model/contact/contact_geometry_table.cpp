@@ -535,8 +535,8 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   //   v(u) = h00 v0 + h10 Δ m0 + h01 v1 + h11 Δ m1,  Δ m = the row tangent's combination.
   double W[4] = {0.0, 1.0 - u, u, 0.0}, D[4] = {0.0, 0.0, 0.0, 0.0};
   if (!out.piece_constant) {
-    const double u2 = u * u, u3 = u2 * u;
-    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    const double u2 = u * u;
+    const auto [h00, h10, h01, h11] = hermite_basis(u);
     const double d00 = (6 * u2 - 6 * u) / step, d10 = (3 * u2 - 4 * u + 1) / step, d01 = -d00,
                  d11 = (3 * u2 - 2 * u) / step;
     const TangentWeights t0 = row_tangent(w, i0), t1 = row_tangent(w, i1);

@@ -109,6 +109,16 @@ struct ContactSample {
   bool piece_constant = false;  ///< true across a flagged jump (the nearer row is used)
 };
 
+/// Cubic Hermite basis on u ∈ [0, 1]: v(u) = h00 v0 + h10 m0 + h01 v1 + h11 m1, with the end
+/// tangents m per unit of u (the table's interpolation in Δy between two rows).
+struct HermiteBasis {
+  double h00, h10, h01, h11;
+};
+inline HermiteBasis hermite_basis(double u) {
+  const double u2 = u * u, u3 = u2 * u;
+  return {2 * u3 - 3 * u2 + 1, u3 - 2 * u2 + u, -2 * u3 + 3 * u2, u3 - u2};
+}
+
 /// Preallocated buffers for lookups (one per concurrent caller); make with table.make_workspace().
 struct ContactLookupWorkspace {
   std::vector<double> separation;

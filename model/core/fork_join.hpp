@@ -19,6 +19,7 @@
 #include <exception>
 #include <thread>
 #include <type_traits>
+#include <utility>
 
 namespace wtsim::core {
 
@@ -84,5 +85,14 @@ class ForkJoin {
   std::atomic<std::uint32_t> finished_{0};  // set by the worker to the number of the task it finished
   std::atomic<bool> stop_{false};
 };
+
+/// a() and b() on `fork_join`, or one after the other when it is nullptr (a serial caller).
+template <class A, class B>
+void run_pair(ForkJoin* fork_join, A&& a, B&& b) {
+  if (fork_join != nullptr)
+    fork_join->run(std::forward<A>(a), std::forward<B>(b));
+  else
+    a(), b();
+}
 
 }  // namespace wtsim::core

@@ -45,9 +45,8 @@ double RigidContactPath::integral_of_tan(const Interval& iv, double s) const {
                                        0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
   double sum = 0.0;
   for (int k = 0; k < 6; ++k) {
-    const double u = 0.5 * (1.0 + node[k]) * s / step_, u2 = u * u, u3 = u2 * u;
-    const double gamma = (2 * u3 - 3 * u2 + 1) * iv.gamma0 + (u3 - 2 * u2 + u) * iv.tangent0 +
-                         (-2 * u3 + 3 * u2) * iv.gamma1 + (u3 - u2) * iv.tangent1;
+    const auto h = contact::hermite_basis(0.5 * (1.0 + node[k]) * s / step_);
+    const double gamma = h.h00 * iv.gamma0 + h.h10 * iv.tangent0 + h.h01 * iv.gamma1 + h.h11 * iv.tangent1;
     sum += weight[k] * std::tan(gamma);
   }
   return 0.5 * s * sum;
