@@ -38,6 +38,7 @@ add_custom_target(wtsim_version_header
 add_subdirectory(model)
 add_subdirectory(solver)
 add_subdirectory(io)
+add_subdirectory(runner)
 add_subdirectory(tools/wtsim)
 
 if(WTSIM_BUILD_TESTS)

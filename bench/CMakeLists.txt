@@ -2,5 +2,5 @@ file(GLOB WTSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benc
 foreach(src ${WTSIM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE wtsim_io wtsim_solver wtsim_model benchmark::benchmark wtsim_warnings)
+  target_link_libraries(${name} PRIVATE wtsim_runner wtsim_io wtsim_solver wtsim_model benchmark::benchmark wtsim_warnings)
 endforeach()

@@ -8,7 +8,7 @@
 #include "io/case_file.hpp"
 #include "io/model_factory.hpp"
 #include "io/netcdf_writer.hpp"
-#include "io/run_driver.hpp"
+#include "runner/run_driver.hpp"
 
 using namespace wtsim;
 
@@ -21,14 +21,14 @@ io::CaseParameters lumped_case(const std::string& method) {
 
 static void lumped_run_1s_100kHz(benchmark::State& state, const char* method) {
   const auto c = lumped_case(method);
-  io::RunOptions o;
+  runner::RunOptions o;
   o.output_path = (std::filesystem::temp_directory_path() / "wtsim_bench_lumped.nc").string();
   o.overwrite = true;
   o.progress = io::ProgressMode::none;
   o.command_line = "bench";
   double simulated = 0;
   for (auto _ : state) {
-    const auto r = io::run_case(c, o);
+    const auto r = runner::run_case(c, o);
     simulated += r.simulated_time;
     state.counters["steps"] = double(r.statistics.steps);
   }

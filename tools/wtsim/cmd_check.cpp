@@ -5,7 +5,7 @@
 
 #include "io/json.hpp"
 #include "io/model_factory.hpp"
-#include "io/run_driver.hpp"
+#include "runner/run_driver.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
 
@@ -51,7 +51,7 @@ Command add_check_command(CLI::App& app) {
               w.key("integrator").value(solver::method_name(opt.method) + " " + opt.table);
               w.key("output_records").value(static_cast<long long>(records));
               w.key("output_bytes_uncompressed").value(bytes);
-              w.key("output_file").value(io::output_path_for(c, {}));
+              w.key("output_file").value(runner::output_path_for(c, {}));
               w.key("resolved_case").value(c.canonical_toml());
               w.end_object();
               std::cout << "\n";
@@ -67,7 +67,7 @@ Command add_check_command(CLI::App& app) {
                       << " with " << J.nnz() << " nonzeros\n";
             std::cout << "integrator: " << solver::method_name(opt.method) << " " << opt.table
                       << (opt.fixed_step ? ", fixed step " + std::to_string(opt.step) + " s" : ", adaptive") << "\n";
-            std::cout << "output: " << io::output_path_for(c, {}) << ", " << static_cast<long long>(records)
+            std::cout << "output: " << runner::output_path_for(c, {}) << ", " << static_cast<long long>(records)
                       << " records, ~" << bytes / 1e6 << " MB before compression\n";
             std::cout << "case OK\n";
             return 0;

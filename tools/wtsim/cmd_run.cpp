@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "io/progress.hpp"
-#include "io/run_driver.hpp"
+#include "runner/run_driver.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
 #include "tools/wtsim/run_summary.hpp"
@@ -26,7 +26,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");
   return {sub, [a] {
             const auto c = a->c.load();
-            io::RunOptions o;
+            runner::RunOptions o;
             o.output_path = a->output;
             o.overwrite = a->overwrite;
             o.progress = io::parse_progress_mode(a->progress);
@@ -34,7 +34,7 @@ Command add_run_command(CLI::App& app) {
             if (!a->c.case_file.empty()) o.command_line += " " + a->c.case_file;
             for (const auto& s : a->c.overrides) o.command_line += " --set " + s;
             if (!a->output.empty()) o.command_line += " -o " + a->output;
-            const auto r = io::run_case(c, o);
+            const auto r = runner::run_case(c, o);
             print_run_summary(std::cout, c, r);
             if (r.status == "completed") return 0;
             std::cerr << "wtsim run: " << r.status << "\n";

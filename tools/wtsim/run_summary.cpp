@@ -4,7 +4,7 @@
 
 namespace wtsim::cli {
 
-void print_run_summary(std::ostream& os, const io::CaseParameters& c, const io::RunResult& r) {
+void print_run_summary(std::ostream& os, const io::CaseParameters& c, const runner::RunResult& r) {
   char line[256];
   os << "case " << c.text("case.name") << " -> " << r.output_path << " (" << r.status << ")\n";
   std::snprintf(line, sizeof line, "  %zu records, %.6g s simulated in %.3f s wall (%.3g simulated s per wall s)\n",

@@ -2,9 +2,9 @@
 #include <ostream>
 
 #include "io/case_file.hpp"
-#include "io/run_driver.hpp"
+#include "runner/run_driver.hpp"
 
 namespace wtsim::cli {
 /// Short end-of-run report: output file, status, timing, channel statistics, solver statistics.
-void print_run_summary(std::ostream& os, const io::CaseParameters& c, const io::RunResult& r);
+void print_run_summary(std::ostream& os, const io::CaseParameters& c, const runner::RunResult& r);
 }

@@ -1,4 +1,4 @@
-#include "io/run_driver.hpp"
+#include "runner/run_driver.hpp"
 
 #include <unistd.h>
 
@@ -17,7 +17,8 @@
 #include "io/sha256.hpp"
 #include "model/system/coupled_model.hpp"
 
-namespace wtsim::io {
+namespace wtsim::runner {
+using namespace io;  // the driver composes io (case, NetCDF, factories) with the solver
 namespace {
 
 std::string utc_now() {
@@ -224,4 +225,4 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   return result;
 }
 
-}  // namespace wtsim::io
+}  // namespace wtsim::runner

@@ -10,7 +10,10 @@
 #include "io/progress.hpp"
 #include "solver/integrator.hpp"
 
-namespace wtsim::io {
+namespace wtsim::runner {
+
+using io::CaseParameters;
+using io::ProgressMode;
 
 struct RunOptions {
   std::string output_path;  ///< "" → output.file, or <case.name>.nc
@@ -43,4 +46,4 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options);
 /// The path the run will write: options.output_path, else output.file, else <case.name>.nc.
 std::string output_path_for(const CaseParameters& c, const RunOptions& options);
 
-}  // namespace wtsim::io
+}  // namespace wtsim::runner
