@@ -73,6 +73,10 @@ class CaseBuilder {
       const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       const auto& region = k.source();
       if (const auto* sub = node.as_table()) {
+        if (const ParameterSpec* spec = find_parameter(key)) {  // an inline table where a value belongs
+          set_from_node(*spec, node, {name_, int(node.source().begin.line), int(node.source().begin.column)});
+          continue;
+        }
         if (!is_section(key)) {
           unknown(key, region);
           continue;
@@ -102,10 +106,7 @@ class CaseBuilder {
     std::string key = assignment.substr(0, eq), raw = assignment.substr(eq + 1);
     const ParameterSpec* spec = find_parameter(key);
     if (!spec) {
-      std::string msg = "--set '" + assignment + "': error: unknown key '" + key + "'";
-      const auto near = similar_keys(key);
-      if (!near.empty()) msg += " (did you mean '" + near.front() + "'?)";
-      errors_.push_back(msg);
+      errors_.push_back("--set '" + assignment + "': error: " + unknown_key_message(key));
       return;
     }
     toml::table parsed;
@@ -147,12 +148,28 @@ class CaseBuilder {
     return false;
   }
 
-  void unknown(const std::string& key, const toml::source_region& region) {
+  /// A section given a value ("solver = 5") is not an unknown key; a suggestion never repeats
+  /// the key itself.
+  static std::string unknown_key_message(const std::string& key) {
+    if (is_section(key)) {
+      std::string first;
+      for (const auto& p : case_schema())
+        if (p.key.rfind(key + ".", 0) == 0) {
+          first = p.key;
+          break;
+        }
+      return "'" + key + "' is a section, not a value: set one of its keys, e.g. " + first;
+    }
     std::string msg = "unknown key '" + key + "'";
-    const auto near = similar_keys(key);
-    if (!near.empty()) msg += " (did you mean '" + near.front() + "'?)";
-    error(region, msg);
+    for (const auto& near : similar_keys(key))
+      if (near != key) {
+        msg += " (did you mean '" + near + "'?)";
+        break;
+      }
+    return msg;
   }
+
+  void unknown(const std::string& key, const toml::source_region& region) { error(region, unknown_key_message(key)); }
 
   void error(const toml::source_region& region, const std::string& msg) {
     const int line = int(region.begin.line), col = int(region.begin.column);
@@ -216,21 +233,6 @@ class CaseBuilder {
     }
     result_.values_[spec.key] = v;
     result_.locations_[spec.key] = where;
-  }
-
-  static std::string range_problem(const ParameterSpec& spec, const ParameterValue& v) {
-    if (spec.type == ParameterType::string) {
-      const auto& s = std::get<std::string>(v);
-      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
-        return "is not allowed: expected " + admissible_range(spec);
-      return "";
-    }
-    if (spec.type == ParameterType::boolean) return "";
-    const double x = spec.type == ParameterType::real ? std::get<double>(v) : double(std::get<long long>(v));
-    const bool low_ok = !spec.min || (spec.min->inclusive ? x >= spec.min->value : x > spec.min->value);
-    const bool high_ok = !spec.max || (spec.max->inclusive ? x <= spec.max->value : x < spec.max->value);
-    if (!(low_ok && high_ok) || x != x) return "is out of range: expected " + admissible_range(spec);
-    return "";
   }
 
   void report(const ParameterSpec&, const SourceLocation& where, const std::string& origin, const std::string& msg) {

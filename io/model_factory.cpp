@@ -1,5 +1,7 @@
 #include "io/model_factory.hpp"
 
+#include "io/case_plausibility.hpp"
+
 #include "io/coupled_model_factory.hpp"
 #include "io/input_error.hpp"
 #include "io/roughness_file.hpp"
@@ -57,6 +59,7 @@ std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameter
 }
 
 std::unique_ptr<system::SimulationModel> build_model(const CaseParameters& c) {
+  check_case_plausibility(c);
   if (c.text("track.model") == "flexible") return build_coupled_model(c);
   if (c.text("wheelset.model") != "rigid")
     c.reject("wheelset.model", "the lumped track carries a rigid wheel only (use track.model = \"flexible\")");

@@ -2,6 +2,7 @@
 
 #include <netcdf.h>
 
+#include "io/input_error.hpp"
 #include "io/netcdf_writer.hpp"
 
 namespace wtsim::io {
@@ -12,7 +13,9 @@ void check(int status, const std::string& path, const std::string& what) {
 }  // namespace
 
 NetcdfReader::NetcdfReader(const std::string& path) : path_(path) {
-  check(nc_open(path.c_str(), NC_NOWRITE, &ncid_), path, "cannot open");
+  // the file is the user's input: a missing, unreadable or non-NetCDF file is an input error
+  if (const int status = nc_open(path.c_str(), NC_NOWRITE, &ncid_); status != NC_NOERR)
+    throw InputError(path + ": error: cannot open as a NetCDF file: " + nc_strerror(status));
 }
 
 NetcdfReader::~NetcdfReader() {

@@ -339,6 +339,21 @@ std::string admissible_range(const ParameterSpec& spec) {
   return "any " + type_name(spec.type);
 }
 
+std::string range_problem(const ParameterSpec& spec, const ParameterValue& v) {
+  if (spec.type == ParameterType::string) {
+    const auto& s = std::get<std::string>(v);
+    if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+      return "is not allowed: expected " + admissible_range(spec);
+    return "";
+  }
+  if (spec.type == ParameterType::boolean) return "";
+  const double x = spec.type == ParameterType::real ? std::get<double>(v) : double(std::get<long long>(v));
+  const bool low_ok = !spec.min || (spec.min->inclusive ? x >= spec.min->value : x > spec.min->value);
+  const bool high_ok = !spec.max || (spec.max->inclusive ? x <= spec.max->value : x < spec.max->value);
+  if (!(low_ok && high_ok) || x != x) return "is out of range: expected " + admissible_range(spec);
+  return "";
+}
+
 std::string format_value(const ParameterValue& v) {
   if (const auto* d = std::get_if<double>(&v)) {
     std::string s = number(*d);

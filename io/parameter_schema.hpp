@@ -39,6 +39,9 @@ std::vector<std::string> similar_keys(const std::string& key, std::size_t max_co
 std::string type_name(ParameterType t);
 /// Human description of the admissible range, e.g. "> 0 N m-1", "in [0, 0.5) 1", "one of a, b".
 std::string admissible_range(const ParameterSpec& spec);
+/// "" if v is admissible for spec (type already matched), else the problem, e.g.
+/// "is out of range: expected in (0, 1]" (NaN is always out of range).
+std::string range_problem(const ParameterSpec& spec, const ParameterValue& v);
 /// Canonical text of a value (numbers with 17 significant digits, strings quoted).
 std::string format_value(const ParameterValue& v);
 

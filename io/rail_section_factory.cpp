@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "io/input_error.hpp"
@@ -14,6 +15,7 @@
 #include "model/rail/cyclic_window.hpp"
 #include "model/rail/safe_section.hpp"
 #include "model/rail/timoshenko_section.hpp"
+#include "model/support/static_decay.hpp"
 
 namespace wtsim::io {
 namespace {
@@ -60,6 +62,40 @@ std::vector<Eigen::Vector2d> rail_outline(const CaseParameters& c) {
   return pts;
 }
 
+namespace {
+/// The cyclic window must be long enough that the wheel does not load its own periodic images
+/// (model/support/static_decay.hpp): refuse when they change the static deflection by more
+/// than 50 %, warn above 1 %. The slower of the vertical and lateral decays decides.
+void check_window_against_decay(const CaseParameters& c, const fe::SectionMesh& mesh, const fe::IsotropicMaterial& mat) {
+  const auto number = [](double v) {
+    std::ostringstream os;
+    os.precision(3);
+    os << v;
+    return os.str();
+  };
+  const auto bp = rail::beam_properties_from_mesh(mesh, c.real("track.rail.shear_coefficient_vertical"),
+                                                  c.real("track.rail.shear_coefficient_lateral"));
+  const double bay = c.real("track.sleeper_spacing");
+  const double beta = std::min(
+      support::static_decay_wavenumber(c.real("track.pad.vertical_stiffness"), c.real("track.ballast.vertical_stiffness"),
+                                       bay, mat.youngs_modulus, bp.i_vertical),
+      support::static_decay_wavenumber(c.real("track.pad.lateral_stiffness"), c.real("track.ballast.lateral_stiffness"),
+                                       bay, mat.youngs_modulus, bp.i_lateral));
+  const double length = c.real("track.window_length");
+  const double error = support::periodic_image_error(beta, length);
+  const auto bound = [&](double tol) { return number(support::minimum_window_length(beta, tol)); };
+  const std::string why = "the static rail deflection decays as exp(-beta x) with beta = " + number(beta) +
+                          " 1/m (pads, ballast, rail bending), so the load's periodic images change it by up to " +
+                          number(100.0 * error) + " %";
+  if (error > 0.5)
+    c.reject("track.window_length", "the window is too short: " + why + "; use at least " + bound(0.5) + " m (" +
+                                        bound(0.01) + " m for 1 %)");
+  if (error > 0.01)
+    std::cerr << "warning: track.window_length = " << number(length) << " m: " << why << "; use at least " << bound(0.01)
+              << " m for 1 %\n";
+}
+}  // namespace
+
 RailSectionBuild rail_section(const CaseParameters& c) {
   const auto outline = rail_outline(c);
   double z_min = 1e9, z_max = -1e9;
@@ -105,6 +141,7 @@ RailSectionBuild rail_section(const CaseParameters& c) {
   } catch (const std::invalid_argument& e) {
     c.reject("track.window_length", e.what());
   }
+  check_window_against_decay(c, *b.mesh, mat);
   key += "L = " + key_number(b.options.length) + "\nbay = " + key_number(b.options.bay) + "\nf_max = " +
          key_number(b.options.f_max) + "\n";
   b.cache_key = key;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/parameter_schema.hpp"
 
 namespace wtsim::io {
 
@@ -32,6 +33,20 @@ RoughnessSamples read_roughness_file(const std::string& path, double height_scal
     s.r.push_back(r * height_scale);
   }
   if (s.x.size() < 4) throw InputError(path + ": error: a roughness file needs at least 4 points");
+  // Rail roughness is micrometres to a millimetre or two: a peak beyond the largest amplitude a
+  // case may give a sinusoid is a file in µm or mm read as metres.
+  const double limit = find_parameter("excitation.sinusoid.amplitude")->max->value;
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < s.r.size(); ++i)
+    if (std::abs(s.r[i]) > std::abs(s.r[peak])) peak = i;
+  if (std::abs(s.r[peak]) > limit) {
+    std::ostringstream msg;
+    msg << path << ": error: implausible roughness: |r| = " << std::abs(s.r[peak]) << " m at X = " << s.x[peak]
+        << " m (after excitation.measured.height_scale = " << height_scale << ") exceeds " << limit
+        << " m; r must be in metres: for a file in micrometres set excitation.measured.height_scale = 1e-6 "
+           "(mm: 1e-3)";
+    throw InputError(msg.str());
+  }
   return s;
 }
 

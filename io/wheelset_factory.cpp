@@ -1,7 +1,10 @@
 #include "io/wheelset_factory.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 
+#include "io/input_error.hpp"
 #include "io/sha256.hpp"
 #include "model/geometry/s1002_wheel.hpp"
 
@@ -27,6 +30,29 @@ geometry::TreadProfile s1002_tread(double tape_circle_offset, double rim_width) 
 
 }  // namespace
 
+namespace {
+/// The wheelset key whose name ("rim inner radius" for wheelset.section.rim_inner_radius) comes
+/// first in a section-validation message: the dimension the message is about.
+std::string section_key_named_in(const std::string& message) {
+  std::string best = "wheelset.nominal_rolling_radius";  // "nominal radius" is the one spelled otherwise
+  std::size_t best_pos = message.find("nominal radius");
+  if (best_pos == std::string::npos) best.clear();
+  for (const auto& p : case_schema()) {
+    if (p.key.rfind("wheelset.", 0) != 0) continue;
+    std::string words = p.key.substr(p.key.rfind('.') + 1);
+    std::replace(words.begin(), words.end(), '_', ' ');
+    if (words == "mesh size") words = "element size";
+    if (words == "tread mesh size") words = "tread element size";
+    const std::size_t pos = message.find(words);
+    if (pos < best_pos) {
+      best_pos = pos;
+      best = p.key;
+    }
+  }
+  return best;
+}
+}  // namespace
+
 geometry::WheelsetSectionParameters wheelset_parameters(const CaseParameters& c) {
   auto p = geometry::default_wheelset_parameters();
   p.nominal_radius = c.real("wheelset.nominal_rolling_radius");
@@ -43,12 +69,20 @@ geometry::WheelsetSectionParameters wheelset_parameters(const CaseParameters& c)
   p.element_size = c.real("wheelset.mesh_size");
   p.tread_element_size = c.real("wheelset.tread_mesh_size");
   if (c.text("wheelset.tread") == "s1002") p.tread = s1002_tread(p.tape_circle_offset, p.rim_width);
+  p.brake_disc_thickness = c.real("wheelset.section.brake_disc_thickness");
   try {
-    p.brake_disc_thickness = c.real("wheelset.section.brake_disc_thickness");
     p.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string key = section_key_named_in(e.what());
+    if (key.empty())
+      throw InputError((c.source_file.empty() ? std::string("(default case)") : c.source_file) +
+                       ": error: inconsistent [wheelset.section] dimensions: " + e.what());
+    c.reject(key, std::string("inconsistent wheelset section: ") + e.what());
+  }
+  try {
     if (p.brake_disc_thickness == 0.0) p = geometry::fit_brake_disc_thickness(p, c.real("wheelset.mass"));
   } catch (const std::invalid_argument& e) {
-    c.reject("wheelset.mass", std::string("inconsistent wheelset geometry: ") + e.what());
+    c.reject("wheelset.mass", std::string("no brake disc thickness gives this mass: ") + e.what());
   }
   return p;
 }

@@ -1,5 +1,7 @@
 #include "runner/run_driver.hpp"
 
+#include "io/case_plausibility.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -109,7 +111,9 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   const double t_start = -c.real("solver.run_in_distance") / speed;
   const double end_time = c.real("solver.end_time");
   const double rate = c.real("output.rate");
-  const std::size_t n_records = std::size_t(std::floor(end_time * rate + 1e-9)) + 1;
+  const auto size = estimate_output_size(c, *model);
+  check_output_space(c, size, output_path_for(c, options));
+  const auto n_records = std::size_t(size.records);
 
   if (c.text("track.model") == "flexible") {
     // The modes are kept to f_max ≈ 1.3–1.5 × the band of interest; sampling below twice that

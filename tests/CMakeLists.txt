@@ -40,3 +40,9 @@ if(CCX_EXECUTABLE)
            COMMAND ${CMAKE_SOURCE_DIR}/tests/external/ccx_rail_mesh.sh $<TARGET_FILE:wtsim> ${CMAKE_BINARY_DIR}/ccx_test)
   set_tests_properties(external_ccx_rail_mesh PROPERTIES LABELS external)
 endif()
+
+# Bad-input corpus (tests/bad_input/README.md): every case's exit code and message fragments,
+# plus one generated out-of-range case per bound of the case schema and the subcommand options.
+add_test(NAME bad_input_corpus
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/bad_input/run_corpus.py $<TARGET_FILE:wtsim>
+                 --jobs 2 --cache ${CMAKE_BINARY_DIR}/modal_cache)

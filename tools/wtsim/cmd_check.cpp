@@ -1,8 +1,11 @@
 // `wtsim check CASE.toml [--json]`: parse, validate, build the model, run nothing.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "io/case_plausibility.hpp"
+#include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/model_factory.hpp"
 #include "runner/run_driver.hpp"
@@ -10,6 +13,26 @@
 #include "tools/wtsim/commands.hpp"
 
 namespace wtsim::cli {
+
+namespace {
+void print_json_failure(const std::string& case_file, const char* kind, const std::string& message) {
+  io::JsonWriter w(std::cout);
+  w.begin_object();
+  w.key("ok").value(false);
+  w.key("case_file").value(case_file);
+  w.key("error_kind").value(kind);
+  w.key("errors").begin_array();
+  std::size_t start = 0;
+  while (start < message.size()) {
+    const std::size_t end = std::min(message.find('\n', start), message.size());
+    if (end > start) w.value(message.substr(start, end - start));
+    start = end + 1;
+  }
+  w.end_array();
+  w.end_object();
+  std::cout << "\n";
+}
+}  // namespace
 
 Command add_check_command(CLI::App& app) {
   auto* sub = app.add_subcommand("check", "Validate a case and build its model without running it");
@@ -20,20 +43,20 @@ Command add_check_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   a->c.add_to(sub, true);
   sub->add_flag("--json", a->json, "Print one JSON object");
-  return {sub, [a] {
+  const auto check = [a] {
             const auto c = a->c.load();
             auto model = io::build_model(c);
             const auto opt = io::integrator_options(c);
             (void)model->static_equilibrium(0.0);  // exercises the static solve
             const auto subs = model->subsystems();
-            std::size_t values = 0;
-            for (const auto& ch : model->output_channels()) values += ch.count();
-            const double records = std::floor(c.real("solver.end_time") * c.real("output.rate") + 1e-9) + 1;
-            const double bytes = records * (values + 1) * 8.0;
+            const auto size = io::estimate_output_size(c, *model);
+            io::check_output_space(c, size, runner::output_path_for(c, {}));
+            const double records = double(size.records), bytes = size.bytes;
             const auto& J = model->implicit_operator();
             if (a->json) {
               io::JsonWriter w(std::cout);
               w.begin_object();
+              w.key("ok").value(true);
               w.key("case_file").value(c.source_file);
               w.key("case_sha256").value(c.sha256());
               w.key("model").value(model->description());
@@ -71,6 +94,19 @@ Command add_check_command(CLI::App& app) {
                       << " records, ~" << bytes / 1e6 << " MB before compression\n";
             std::cout << "case OK\n";
             return 0;
+          };
+  return {sub, [a, check] {
+            if (!a->json) return check();
+            // --json: a failed check is a JSON document too (ok = false, one entry per message line)
+            try {
+              return check();
+            } catch (const io::InputError& e) {
+              print_json_failure(a->c.case_file, "input", e.what());
+              return 2;
+            } catch (const std::exception& e) {
+              print_json_failure(a->c.case_file, "model", e.what());
+              return 1;
+            }
           }};
 }
 

@@ -17,6 +17,7 @@
 #include "model/contact/strip_study.hpp"
 #include "tools/wtsim/commands.hpp"
 #include "tools/wtsim/profile_options.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 namespace {
@@ -56,31 +57,18 @@ void require(bool ok, const std::string& message) {
 int run_contact(const Args& a) {
   require(a.side == "left" || a.side == "right", "--side '" + a.side + "': error: expected left or right");
   require(a.normal == "ekp" || a.normal == "hertz", "--normal '" + a.normal + "': error: expected ekp or hertz");
-  require(a.friction > 0.0 && std::isfinite(a.friction),
-          "--friction " + num(a.friction) + ": error: the friction coefficient must be > 0");
-  require(a.E > 0.0, "--E: error: Young's modulus must be > 0 Pa");
-  require(a.nu >= 0.0 && a.nu < 0.5, "--nu: error: Poisson's ratio must be in [0, 0.5)");
-  require(a.strips >= 3 && a.strips <= 201, "--strips: error: the number of strips must be in [3, 201]");
-  require(a.cells >= 2 && a.cells <= 400, "--cells: error: the number of cells per strip must be in [2, 400]");
-  require(std::isfinite(a.yaw) && std::abs(a.yaw) <= 0.05, "--yaw: error: the yaw angle must be within ±0.05 rad");
+  // numeric ranges: checked while parsing (io/option_schema.cpp)
   const bool by_load = a.load_opt->count() > 0;
   if (!a.strip_study) {
     require(by_load != (a.approach_opt->count() > 0), "wtsim contact: error: give exactly one of --load N or --approach DELTA");
   }
-  if (by_load) require(a.load > 0.0 && std::isfinite(a.load), "--load " + num(a.load) + ": error: the normal load must be > 0 N");
   const auto creep = a.creepage_opt->count() > 0 || !a.strip_study ? parse_creepages(a.creepage)
                                                                    : contact::Creepages{0.001, 0.001, 0.0};
-  constexpr double max_shift = 0.015;
-  require(std::isfinite(a.shift) && std::abs(a.shift) <= max_shift,
-          "--shift " + num(a.shift) + ": error: outside the contact geometry range [-0.015, 0.015] m");
-
-  // A three-row table around the requested shift: the lookup lands exactly on its middle row.
+  // The coupled model's table (default options, which also bound --shift) and its lookup: the
+  // static contact is the one the coupled model sees at this shift.
   const auto side = a.side == "left" ? contact::WheelSide::left : contact::WheelSide::right;
   const double dy = a.shift * contact::lateral_sign(side);  // --shift is toward the queried wheel
-  contact::ContactTableOptions topt;
-  topt.dy_step = 1e-4;
-  topt.dy_min = dy - topt.dy_step;
-  topt.dy_max = dy + topt.dy_step;
+  const contact::ContactTableOptions topt;
   const auto wheel = io::load_wheel_profile(a.p.profiles);
   const auto rail = io::load_rail_profile(a.p.profiles);
   std::unique_ptr<contact::ContactGeometryTable> table;
@@ -233,18 +221,18 @@ Command add_contact_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   a->p.add_to(sub);
   sub->add_option("--side", a->side, "Which wheel: left or right")->capture_default_str();
-  sub->add_option("--shift", a->shift, "Wheelset lateral displacement toward the queried wheel's side, m")
+  add_ranged_option(sub, "--shift", a->shift, "Wheelset lateral displacement toward the queried wheel's side, m")
       ->capture_default_str();
-  sub->add_option("--yaw", a->yaw, "Wheelset yaw angle, rad")->capture_default_str();
-  a->load_opt = sub->add_option("--load", a->load, "Normal load, N");
-  a->approach_opt = sub->add_option("--approach", a->approach, "Approach of the undeformed surfaces, m");
+  add_ranged_option(sub, "--yaw", a->yaw, "Wheelset yaw angle, rad")->capture_default_str();
+  a->load_opt = add_ranged_option(sub, "--load", a->load, "Normal load, N");
+  a->approach_opt = add_ranged_option(sub, "--approach", a->approach, "Approach of the undeformed surfaces, m");
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
-  sub->add_option("--friction", a->friction, "Friction coefficient")->capture_default_str();
+  add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
   sub->add_option("--normal", a->normal, "Normal contact model: ekp or hertz")->capture_default_str();
-  sub->add_option("--strips", a->strips, "Strips across the patch")->capture_default_str();
-  sub->add_option("--cells", a->cells, "Cells per strip")->capture_default_str();
-  sub->add_option("--E", a->E, "Young's modulus, Pa")->capture_default_str();
-  sub->add_option("--nu", a->nu, "Poisson's ratio")->capture_default_str();
+  add_ranged_option(sub, "--strips", a->strips, "Strips across the patch")->capture_default_str();
+  add_ranged_option(sub, "--cells", a->cells, "Cells per strip")->capture_default_str();
+  add_ranged_option(sub, "--E", a->E, "Young's modulus, Pa")->capture_default_str();
+  add_ranged_option(sub, "--nu", a->nu, "Poisson's ratio")->capture_default_str();
   sub->add_flag("--json", a->json, "Print one JSON object");
   sub->add_option("--patch", a->patch, "Write pressure, traction and slip maps to this NetCDF file");
   sub->add_flag("--strip-study", a->strip_study,

@@ -11,6 +11,7 @@
 #include "model/wheelset/revolved_mesh.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 
@@ -27,9 +28,9 @@ Command add_mesh_command(CLI::App& app) {
   sub->add_option("COMPONENT", a->component, "rail or wheelset")->required()->check(CLI::IsMember({"rail", "wheelset"}));
   sub->add_option("CASE", a->case_file, "Case file (default: built-in case) for track.rail.* keys");
   sub->add_option("--set", a->overrides, "Override a case parameter: key=value")->take_all();
-  sub->add_option("--length", a->length, "Rail length to extrude, m")->capture_default_str();
-  sub->add_option("--axial-elements", a->axial, "Quadratic elements along the length")->capture_default_str();
-  sub->add_option("--segments", a->segments, "Wheelset: circumferential segments of the revolved mesh")
+  add_ranged_option(sub, "--length", a->length, "Rail length to extrude, m")->capture_default_str();
+  add_ranged_option(sub, "--axial-elements", a->axial, "Quadratic elements along the length")->capture_default_str();
+  add_ranged_option(sub, "--segments", a->segments, "Wheelset: circumferential segments of the revolved mesh")
       ->capture_default_str();
   sub->add_option("--export", a->output, "Output .inp file")->required();
   return {sub, [a] {
@@ -38,8 +39,6 @@ Command add_mesh_command(CLI::App& app) {
               const auto section = geometry::build_wheelset_section(io::wheelset_parameters(c));
               std::ofstream out(a->output);
               if (!out) throw io::InputError(a->output + ": error: cannot write the mesh file");
-              if (a->segments < 8 || a->segments > 720)
-                throw io::InputError("--segments " + std::to_string(a->segments) + ": error: expected 8..720");
               wheelset::write_wheelset_inp(out, section, a->segments);
               std::cout << "wheelset mesh: " << section.mesh.element_count() << " half-section elements revolved in "
                         << a->segments << " segments, mirrored -> " << a->output << "\n";

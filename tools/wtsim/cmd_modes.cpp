@@ -15,6 +15,7 @@
 #include "io/rail_section_factory.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 namespace {
@@ -174,7 +175,7 @@ Command add_modes_command(CLI::App& app) {
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");
   sub->add_flag("--no-cache", a->no_cache, "Neither read nor write the modal cache");
   sub->add_option("--cache-dir", a->cache_dir, "Modal cache directory (default: $WTSIM_CACHE_DIR or ~/.cache/wtsim)");
-  sub->add_option("--shapes", a->shapes, "Section shapes to write with -o (first branches at n = 1)")->capture_default_str();
+  add_ranged_option(sub, "--shapes", a->shapes, "Section shapes to write with -o (first branches at n = 1)")->capture_default_str();
   return {sub, [a] {
             if (a->component == "rail") return rail_modes(*a);
             return wheelset_modes(*a);

@@ -50,6 +50,7 @@ std::vector<double> log_frequencies(const std::string& text) {
 }
 
 int run_receptance(const Args& a) {
+  const auto freqs = log_frequencies(a.range);  // before the (slow) modal basis
   const auto c = a.c.load();
   if (c.text("track.support") != "discrete")
     c.reject("track.support", "wtsim receptance computes the discretely supported track (set track.support = \"discrete\")");
@@ -62,7 +63,6 @@ int run_receptance(const Args& a) {
                          "track.hanging_sleeper / track.sleeper_variations_file");
   const double d = c.real("track.sleeper_spacing");
   const system::TrackReceptance track(rail.basis, params, 0.0);
-  const auto freqs = log_frequencies(a.range);
   const auto pt = section_point(a.point, a.direction);
   const double x0 = a.position == "mid-span" ? 0.5 * d : 0.0;
   const auto point = track.compute(freqs, x0, pt, {x0}, pt);

@@ -14,6 +14,7 @@
 #include "io/netcdf_reader.hpp"
 #include "model/spectrum/spectrum.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 namespace {
@@ -41,7 +42,11 @@ std::vector<double> select_series(const io::NetcdfReader& nc, const Args& a, std
     throw io::InputError(a.file + ": error: variable '" + a.var + "' is not a time series");
   const auto data = nc.read(a.var);
   const auto shape = nc.shape(a.var);
-  if (dims.size() == 1) return data;
+  if (dims.size() == 1) {
+    if (!a.select.empty())
+      throw io::InputError("--select '" + a.select + "': error: variable '" + a.var + "' has no label dimension");
+    return data;
+  }
   if (dims.size() != 2) throw io::InputError("--var " + a.var + ": error: only (time) or (time, label) variables");
   std::size_t column = 0;
   const auto labels = nc.read_strings(dims[1]);
@@ -51,7 +56,12 @@ std::vector<double> select_series(const io::NetcdfReader& nc, const Args& a, std
       throw io::InputError("--select '" + a.select + "': error: expected " + dims[1] + "=LABEL");
     const std::string want = a.select.substr(eq + 1);
     const auto it = std::find(labels.begin(), labels.end(), want);
-    if (it == labels.end()) throw io::InputError("--select '" + a.select + "': error: no such " + dims[1]);
+    if (it == labels.end()) {
+      std::string known;
+      for (const auto& l : labels) known += (known.empty() ? "" : ", ") + l;
+      throw io::InputError("--select '" + a.select + "': error: no " + dims[1] + " '" + want + "' in " + a.file +
+                           " (expected one of " + known + ")");
+    }
     column = std::size_t(it - labels.begin());
   }
   label = dims[1] + "=" + labels[column];
@@ -60,8 +70,23 @@ std::vector<double> select_series(const io::NetcdfReader& nc, const Args& a, std
   return out;
 }
 
+/// A run that did not complete holds only the records written before it stopped: say so.
+void note_run_status(const io::NetcdfReader& nc, const std::string& file) {
+  std::string status;
+  try {
+    status = nc.attribute("", "run_status");
+  } catch (const std::exception&) {
+    return;  // not a run output (e.g. a roughness file): nothing to report
+  }
+  if (status == "completed") return;
+  std::cerr << file << ": warning: run_status is '" << status << "'"
+            << (status == "running" ? " (the run is still going or was killed)" : "")
+            << ": the spectrum covers only the records written so far\n";
+}
+
 int run_spectrum(const Args& a) {
   io::NetcdfReader nc(a.file);
+  note_run_status(nc, a.file);
   std::string label;
   const auto x = select_series(nc, a, label);
   const auto t = nc.read("time");
@@ -70,6 +95,12 @@ int run_spectrum(const Args& a) {
   for (std::size_t i = 1; i < t.size(); ++i)
     if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt) throw io::InputError(a.file + ": error: time is not uniformly sampled");
   const double fs = 1.0 / dt;
+  if (a.segment > t.size())
+    throw io::InputError("--segment " + std::to_string(a.segment) + ": error: longer than the " +
+                         std::to_string(t.size()) + " records of " + a.file);
+  if (a.fmax > fs / 2.0)
+    throw io::InputError("--fmax " + io::format_value(a.fmax) + ": error: above the Nyquist frequency " +
+                         io::format_value(fs / 2.0) + " Hz of " + a.file);
   const std::string units = nc.attribute(a.var, "units");
   const double ref = a.reference > 0.0 ? a.reference : default_reference(units);
   spectrum::WelchOptions wo;
@@ -79,7 +110,9 @@ int run_spectrum(const Args& a) {
   const double rms = std::sqrt(psd.total_power());
   const double fmax = a.fmax > 0.0 ? a.fmax : fs / 2.0 / 1.13;  // upper band edge below Nyquist
   const double fmin = a.fmin > 0.0 ? a.fmin : std::max(10.0, 4.0 * psd.resolution);
-  if (!(fmin < fmax)) throw io::InputError("--fmin/--fmax: error: need fmin < fmax (Hz)");
+  if (!(fmin < fmax))
+    throw io::InputError("--fmin " + io::format_value(fmin) + " Hz / --fmax " + io::format_value(fmax) +
+                         " Hz: error: need fmin < fmax");
   std::string case_name;
   try {
     case_name = nc.attribute("", "case_name");
@@ -196,12 +229,14 @@ Command add_spectrum_command(CLI::App& app) {
   sub->add_option("--bands", a->bands, "third-octave, octave or narrow")
       ->check(CLI::IsMember({"third-octave", "octave", "narrow"}))
       ->capture_default_str();
-  sub->add_option("--fmin", a->fmin, "Lowest band (nominal centre), Hz (default max(10 Hz, 4 PSD lines))");
-  sub->add_option("--fmax", a->fmax, "Highest band (nominal centre), Hz (default below Nyquist)");
-  sub->add_option("--reference", a->reference,
+  add_ranged_option(sub, "--fmin", a->fmin, "Lowest band (nominal centre), Hz (default max(10 Hz, 4 PSD lines))");
+  add_ranged_option(sub, "--fmax", a->fmax, "Highest band (nominal centre), Hz (default below Nyquist)");
+  add_ranged_option(sub, "--reference", a->reference,
                   "dB reference in the variable's unit (default: 1 N, 1e-9 m/s, 1e-6 m, 1e-6 m/s2, else 1)");
-  sub->add_option("--window", a->window, "hann or rectangular")->capture_default_str();
-  sub->add_option("--segment", a->segment, "Welch segment length, samples (default: largest power of 2 <= n/8)");
+  sub->add_option("--window", a->window, "hann or rectangular")
+      ->check(CLI::IsMember({"hann", "rectangular"}))
+      ->capture_default_str();
+  add_ranged_option(sub, "--segment", a->segment, "Welch segment length, samples (default: largest power of 2 <= n/8)");
   sub->add_flag("--json", a->json, "Print one JSON object");
   sub->add_option("-o,--output", a->output, "Write the spectrum to this NetCDF file");
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");

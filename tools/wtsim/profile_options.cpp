@@ -1,6 +1,7 @@
 #include "tools/wtsim/profile_options.hpp"
 
 #include "io/input_error.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 
@@ -11,12 +12,12 @@ void ProfileOptions::add_to(CLI::App* sub) {
       ->capture_default_str();
   sub->add_option("--inclination", inclination, "Rail inclination (tan of the cant), e.g. 1/40, 1/20, 0")
       ->capture_default_str();
-  sub->add_option("--smooth", profiles.smoothing_length,
+  add_ranged_option(sub, "--smooth", profiles.smoothing_length,
                   "Smooth file profiles: Gaussian length scale along the profile, m (0: none)")
       ->capture_default_str();
-  sub->add_option("--gauge", setup.gauge, "Track gauge, m")->capture_default_str();
-  sub->add_option("--back-to-back", setup.back_to_back, "Wheel back-to-back distance, m")->capture_default_str();
-  sub->add_option("--rolling-radius", setup.nominal_rolling_radius, "Nominal rolling radius r0, m")
+  add_ranged_option(sub, "--gauge", setup.gauge, "Track gauge, m")->capture_default_str();
+  add_ranged_option(sub, "--back-to-back", setup.back_to_back, "Wheel back-to-back distance, m")->capture_default_str();
+  add_ranged_option(sub, "--rolling-radius", setup.nominal_rolling_radius, "Nominal rolling radius r0, m")
       ->capture_default_str();
 }
 

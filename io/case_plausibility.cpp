@@ -1,0 +1,50 @@
+#include "io/case_plausibility.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "io/input_error.hpp"
+
+namespace wtsim::io {
+namespace {
+std::string three_digits(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
+}  // namespace
+
+void check_case_plausibility(const CaseParameters& c) {
+  const double end_time = c.real("solver.end_time"), rate = c.real("output.rate");
+  if (end_time * rate < 1.0 - 1e-9)
+    c.reject("output.rate", "the output interval 1/output.rate = " + three_digits(1.0 / rate) +
+                                " s is longer than solver.end_time = " + three_digits(end_time) +
+                                " s: the run would record only t = 0 (raise output.rate or solver.end_time)");
+}
+
+OutputSizeEstimate estimate_output_size(const CaseParameters& c, const system::SimulationModel& model) {
+  std::size_t values = 0;
+  for (const auto& ch : model.output_channels()) values += ch.count();
+  OutputSizeEstimate e;
+  e.records = static_cast<long long>(std::floor(c.real("solver.end_time") * c.real("output.rate") + 1e-9)) + 1;
+  e.bytes = double(e.records) * double(values + 1) * 8.0;
+  return e;
+}
+
+void check_output_space(const CaseParameters& c, const OutputSizeEstimate& size, const std::string& output_path) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(output_path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  const auto space = fs::space(dir, ec);
+  if (ec) return;  // a missing directory is reported when the file is created
+  if (size.bytes > double(space.available))
+    c.reject("output.rate", "the output would take up to " + three_digits(size.bytes / 1e9) + " GB (" +
+                                std::to_string(size.records) + " records) but " + dir.string() + " has " +
+                                three_digits(double(space.available) / 1e9) +
+                                " GB free: lower output.rate or solver.end_time, or write elsewhere (-o)");
+}
+
+}  // namespace wtsim::io

@@ -1,0 +1,25 @@
+#pragma once
+/// Checks of a valid case that would not give a meaningful run: every key is in range, but the
+/// combination simulates nothing or would not fit on the disk. Errors name the key at fault
+/// (InputError, exit 2). The per-domain checks live with their data: the cyclic window against
+/// the track decay in io/rail_section_factory.cpp, roughness magnitudes in io/roughness_file.cpp.
+#include <string>
+
+#include "io/case_file.hpp"
+#include "model/system/simulation_model.hpp"
+
+namespace wtsim::io {
+
+/// Throws if the run would record no interval (solver.end_time · output.rate < 1).
+void check_case_plausibility(const CaseParameters& c);
+
+struct OutputSizeEstimate {
+  long long records = 0;
+  double bytes = 0.0;  ///< uncompressed: records × (values per record + time) × 8 B
+};
+OutputSizeEstimate estimate_output_size(const CaseParameters& c, const system::SimulationModel& model);
+/// Throws if the uncompressed output exceeds the free space of the file system that will hold
+/// `output_path` (an upper bound: deflate only makes it smaller).
+void check_output_space(const CaseParameters& c, const OutputSizeEstimate& size, const std::string& output_path);
+
+}  // namespace wtsim::io
