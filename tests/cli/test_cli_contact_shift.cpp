@@ -1,0 +1,123 @@
+// `wtsim contact --shift` over the whole lateral range of the contact geometry table, on both
+// wheels, in the single-contact, --patch and --strip-study modes (issue #17: every non-zero
+// shift used to fail), and its agreement with the coupled model's own table lookups.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "io/case_file.hpp"
+#include "io/model_factory.hpp"
+#include "io/netcdf_reader.hpp"
+#include "io/wheelset_factory.hpp"
+#include "model/contact/contact_geometry_table.hpp"
+#include "model/system/coupled_model.hpp"
+#include "tests/cli/run_wtsim.hpp"
+
+namespace {
+using wtsim::test::run_wtsim;
+
+double json_number(const std::string& json, const std::string& key) {
+  const auto k = json.find("\"" + key + "\":");
+  REQUIRE(k != std::string::npos);
+  return std::stod(json.substr(k + key.size() + 3));
+}
+
+std::string shift_text(double shift) {
+  std::ostringstream os;
+  os.precision(17);
+  os << shift;
+  return os.str();
+}
+}  // namespace
+
+TEST_CASE("wtsim contact --shift: every shift of the table range, both wheels, meets the load") {
+  const wtsim::contact::ContactTableOptions table;  // the range --shift accepts
+  for (const char* side : {"left", "right"}) {
+    for (double shift : {table.dy_min, -0.008, -0.004, -0.001, 0.001, 0.004, 0.008, table.dy_max}) {
+      CAPTURE(side);
+      CAPTURE(shift);
+      const auto r = run_wtsim("contact --load 60e3 --side " + std::string(side) + " --shift " + shift_text(shift) + " --json");
+      CAPTURE(r.output);
+      REQUIRE(r.exit_code == 0);
+      CHECK(json_number(r.output, "normal_force") == doctest::Approx(60e3).epsilon(1e-8));
+      CHECK(json_number(r.output, "n_patches") >= 1);
+      CHECK(json_number(r.output, "shift") == doctest::Approx(shift).epsilon(1e-15));
+      // toward the flange the contact angle grows: flange contact at the gauge-side end
+      if (shift == table.dy_max) CHECK(json_number(r.output, "contact_angle") > 0.5);
+    }
+    // just outside the table: an input error naming the option and its range
+    const auto out = run_wtsim("contact --load 60e3 --side " + std::string(side) + " --shift " + shift_text(table.dy_max + 1e-4));
+    CHECK(out.exit_code == 2);
+    CHECK(out.output.find("--shift") != std::string::npos);
+    CHECK(out.output.find("out of range") != std::string::npos);
+  }
+}
+
+TEST_CASE("wtsim contact --shift: patch maps and strip study at both ends of the range") {
+  const wtsim::contact::ContactTableOptions table;
+  for (const char* side : {"left", "right"}) {
+    for (double shift : {table.dy_min, table.dy_max}) {
+      CAPTURE(side);
+      CAPTURE(shift);
+      const std::string args = " --side " + std::string(side) + " --shift " + shift_text(shift);
+      const auto patch = (std::filesystem::path(WTSIM_BINARY_DIR) / ("cli_shift_patch_" + std::string(side) + ".nc")).string();
+      const auto p = run_wtsim("contact --load 60e3" + args + " --patch " + patch + " --overwrite");
+      CAPTURE(p.output);
+      REQUIRE(p.exit_code == 0);
+      const wtsim::io::NetcdfReader nc(patch);
+      CHECK(nc.has_variable("pressure"));
+      const auto s = run_wtsim("contact --strip-study" + args + " --json");
+      CAPTURE(s.output);
+      REQUIRE(s.exit_code == 0);
+      CHECK(s.output.find("\"wear_number_per_area\":[") != std::string::npos);
+      CHECK(s.output.find("null") == std::string::npos);  // no NaN (written as null)
+    }
+  }
+}
+
+TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry at the same shift") {
+  // rigid wheelset on cheap flexible rails: only the contact geometry matters here
+  const auto c = wtsim::io::parse_case_text(R"([wheelset]
+model = "rigid"
+[track]
+model = "flexible"
+support = "continuous"
+window_length = 24.0
+rail.section = "timoshenko"
+rail.f_max = 1500.0
+[contact]
+normal = "ekp"
+)",
+                                            "contact-shift-test");
+  auto owner = wtsim::io::build_model(c);
+  auto* m = dynamic_cast<wtsim::system::CoupledModel*>(owner.get());
+  REQUIRE(m != nullptr);
+  const auto section = wtsim::io::wheelset_parameters(c);
+  const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
+  const std::string setup = " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " + shift_text(back_to_back);
+  auto y = m->static_equilibrium(0.0);
+  const std::size_t lateral = m->wheelset_q_offset() + 0;  // rigid wheelset DOF 0: lateral y
+  const double y0 = y[lateral];
+  for (double wheelset_shift : {-0.009, -0.003, 0.002, 0.007}) {
+    y[lateral] = y0 + wheelset_shift;
+    for (int w = 0; w < 2; ++w) {
+      const auto st = m->contact_state(w, 0.0, y.data());
+      // --shift is toward the queried wheel: Δy for the left wheel, −Δy for the right one
+      const double shift = w == 0 ? st.lateral_shift : -st.lateral_shift;
+      CAPTURE(w);
+      CAPTURE(shift);
+      const auto r = run_wtsim("contact --load 60e3 --side " + std::string(w == 0 ? "left" : "right") + " --shift " +
+                               shift_text(shift) + setup + " --json");
+      CAPTURE(r.output);
+      REQUIRE(r.exit_code == 0);
+      // same table, same lookup: equal to the printed precision (17 digits)
+      CHECK(json_number(r.output, "contact_angle") == doctest::Approx(st.contact_angle).epsilon(1e-12));
+      CHECK(json_number(r.output, "rolling_radius") == doctest::Approx(st.rolling_radius).epsilon(1e-12));
+      CHECK(json_number(r.output, "contact_y_wheel") == doctest::Approx(st.wheel_y).epsilon(1e-12).scale(1e-3));
+      CHECK(json_number(r.output, "contact_y_rail") == doctest::Approx(st.rail_y).epsilon(1e-12).scale(1e-3));
+    }
+  }
+}
