@@ -22,6 +22,26 @@ void check_case_plausibility(const CaseParameters& c) {
     c.reject("output.rate", "the output interval 1/output.rate = " + three_digits(1.0 / rate) +
                                 " s is longer than solver.end_time = " + three_digits(end_time) +
                                 " s: the run would record only t = 0 (raise output.rate or solver.end_time)");
+  // the run-in is simulated time too: at a crawl it is longer than any run may be
+  const double speed = c.real("wheelset.speed"), run_in = c.real("solver.run_in_distance");
+  const double longest_run = find_parameter("solver.end_time")->max->value;
+  if (run_in / speed > longest_run)
+    c.reject("solver.run_in_distance", "at wheelset.speed = " + three_digits(speed) + " m/s the run-in takes " +
+                                           three_digits(run_in / speed) + " s, longer than the longest run (" +
+                                           three_digits(longest_run) + " s): shorten the run-in or raise the speed");
+  // the shortest roughness wavelength passes the contact at V / lambda: above the output
+  // Nyquist frequency the recorded response is aliased
+  const auto& type = c.text("excitation.type");
+  std::string key;
+  if (type == "sinusoid") key = "excitation.sinusoid.wavelength";
+  if (type == "random") key = "excitation.random.wavelength_min";
+  if (!key.empty()) {
+    const double frequency = speed / c.real(key);
+    if (frequency > 0.5 * rate)
+      c.reject(key, "at wheelset.speed = " + three_digits(speed) + " m/s this wavelength excites " +
+                        three_digits(frequency) + " Hz, above half the output.rate = " + three_digits(rate) +
+                        " Hz (the response would be aliased): use a longer wavelength or raise output.rate");
+  }
 }
 
 OutputSizeEstimate estimate_output_size(const CaseParameters& c, const system::SimulationModel& model) {

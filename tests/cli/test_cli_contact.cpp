@@ -48,10 +48,10 @@ TEST_CASE("wtsim contact: approach <= 0 gives zero forces; bad input exits 2 wit
   CHECK(json_number(r.output, "normal_force") == 0.0);
   CHECK(json_number(r.output, "n_patches") == 0.0);
   const std::pair<const char*, const char*> bad[] = {
-      {"contact --load -5", "the normal load must be > 0 N"},
-      {"contact --load 6e4 --friction 0", "the friction coefficient must be > 0"},
+      {"contact --load -5", "--load: -5 is out of range: expected in (0, 500000] N"},
+      {"contact --load 6e4 --friction 0", "(the range of the case key contact.friction_coefficient)"},
       {"contact --load 6e4 --creepage nan,0,0", "creepages must be finite"},
-      {"contact --load 6e4 --shift 0.05", "outside the contact geometry range"},
+      {"contact --load 6e4 --shift 0.05", "--shift: 0.05 is out of range"},
       {"contact --load 6e4 --approach 1e-5", "give exactly one of --load N or --approach DELTA"},
       {"contact --load 6e4 --inclination 1/0", "division by zero"},
       {"geometry --range 0.01:-0.01:0.001", "--range"},

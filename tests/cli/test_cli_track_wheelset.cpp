@@ -63,7 +63,8 @@ TEST_CASE("wtsim modes --component wheelset: 1375 kg, listing with types and for
   CHECK(r.output.find("\"forward\":") != std::string::npos);
   const auto bad = run_wtsim("modes --component wheelset --no-cache --set wheelset.section.hub_outer_radius=0.28 --set wheelset.section.rim_inner_radius=0.25");
   CHECK(bad.exit_code == 2);
-  CHECK(bad.output.find("inconsistent wheelset geometry") != std::string::npos);
+  CHECK(bad.output.find("inconsistent wheelset section") != std::string::npos);
+  CHECK(bad.output.find("wheelset.section.hub_outer_radius = 0.28") != std::string::npos);  // not wheelset.mass
 }
 
 TEST_CASE("wtsim mesh wheelset --export writes a revolved Abaqus mesh") {

@@ -16,9 +16,8 @@ std::string long_name(const std::string& flags) {
 /// CLI11 prefixes the message with the option name: "--friction: 1e9 is out of range: ...".
 CLI::Validator range_validator(const io::CommandOptionSpec& o) {
   const io::ParameterSpec spec = o.spec;
-  std::string suffix;
-  if (!spec.unit.empty() && spec.unit != "1") suffix += " (unit " + spec.unit + ")";
-  if (!o.case_key.empty()) suffix += " (the range of the case key " + o.case_key + ")";
+  // admissible_range ends with the unit
+  const std::string suffix = o.case_key.empty() ? "" : " (the range of the case key " + o.case_key + ")";
   return CLI::Validator(
       [spec, suffix](std::string& text) -> std::string {
         const char* begin = text.c_str();
