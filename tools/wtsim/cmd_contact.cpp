@@ -28,7 +28,8 @@ struct Args {
   double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
   int strips = 19, cells = 20;
   bool json = false, strip_study = false, overwrite = false;
-  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr;
+  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *strips_opt = nullptr,
+              *cells_opt = nullptr;
 };
 
 contact::Creepages parse_creepages(const std::string& text) {
@@ -61,6 +62,14 @@ int run_contact(const Args& a) {
   const bool by_load = a.load_opt->count() > 0;
   if (!a.strip_study) {
     require(by_load != (a.approach_opt->count() > 0), "wtsim contact: error: give exactly one of --load N or --approach DELTA");
+    require(a.output.empty(), "-o " + a.output + ": error: -o writes the strip study (--strip-study); the patch maps go to --patch FILE");
+  } else {
+    // the strip study sweeps its own strip counts with EKP at a given load: nothing else is used
+    require(a.approach_opt->count() == 0, "--approach: error: the strip study (--strip-study) is at a load (--load N)");
+    require(a.patch.empty(), "--patch: error: not written by the strip study (--strip-study); use -o FILE");
+    require(a.strips_opt->count() == 0 && a.cells_opt->count() == 0,
+            "--strips/--cells: error: the strip study (--strip-study) sweeps 5..53 strips itself");
+    require(a.normal == "ekp", "--normal " + a.normal + ": error: the strip study (--strip-study) uses EKP");
   }
   const auto creep = a.creepage_opt->count() > 0 || !a.strip_study ? parse_creepages(a.creepage)
                                                                    : contact::Creepages{0.001, 0.001, 0.0};
@@ -229,8 +238,8 @@ Command add_contact_command(CLI::App& app) {
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
   sub->add_option("--normal", a->normal, "Normal contact model: ekp or hertz")->capture_default_str();
-  add_ranged_option(sub, "--strips", a->strips, "Strips across the patch")->capture_default_str();
-  add_ranged_option(sub, "--cells", a->cells, "Cells per strip")->capture_default_str();
+  a->strips_opt = add_ranged_option(sub, "--strips", a->strips, "Strips across the patch")->capture_default_str();
+  a->cells_opt = add_ranged_option(sub, "--cells", a->cells, "Cells per strip")->capture_default_str();
   add_ranged_option(sub, "--E", a->E, "Young's modulus, Pa")->capture_default_str();
   add_ranged_option(sub, "--nu", a->nu, "Poisson's ratio")->capture_default_str();
   sub->add_flag("--json", a->json, "Print one JSON object");

@@ -176,7 +176,11 @@ Command add_modes_command(CLI::App& app) {
   sub->add_flag("--no-cache", a->no_cache, "Neither read nor write the modal cache");
   sub->add_option("--cache-dir", a->cache_dir, "Modal cache directory (default: $WTSIM_CACHE_DIR or ~/.cache/wtsim)");
   add_ranged_option(sub, "--shapes", a->shapes, "Section shapes to write with -o (first branches at n = 1)")->capture_default_str();
-  return {sub, [a] {
+  auto* shapes = sub->get_option("--shapes");
+  return {sub, [a, shapes] {
+            if (shapes->count() > 0 && (a->component != "rail" || a->output.empty()))
+              throw io::InputError("--shapes: error: section shapes are written with the rail modes only "
+                                   "(--component rail -o FILE)");
             if (a->component == "rail") return rail_modes(*a);
             return wheelset_modes(*a);
           }};

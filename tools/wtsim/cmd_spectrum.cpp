@@ -120,6 +120,9 @@ int run_spectrum(const Args& a) {
   }
 
   if (a.bands == "narrow") {
+    if (a.reference > 0.0)
+      throw io::InputError("--reference: error: a narrow-band PSD has no dB reference (it is for --bands "
+                           "third-octave or octave)");
     std::vector<double> f, d;
     for (std::size_t k = 0; k < psd.frequency.size(); ++k)
       if (psd.frequency[k] >= fmin && psd.frequency[k] <= fmax) {
