@@ -219,7 +219,8 @@ class CaseBuilder {
       node.visit([&](auto&& n) { shown << n; });
       report(spec, where, origin,
              spec.key + " = " + shown.str() + ": expected " + article(spec.type) + " " + admissible_range(spec) +
-                 (spec.unit.empty() || spec.unit == "1" ? "" : " (unit " + spec.unit + ")"));
+                 // a bounded range already ends with the unit
+                 (spec.unit.empty() || spec.unit == "1" || spec.min || spec.max ? "" : " (unit " + spec.unit + ")"));
       return;
     }
     set_value(spec, v, where, origin);

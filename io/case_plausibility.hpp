@@ -10,7 +10,8 @@
 
 namespace wtsim::io {
 
-/// Throws if the run would record no interval (solver.end_time · output.rate < 1), if the run-in
+/// Throws if case.name is not a plain file name (it names the default output file), if the run
+/// would record no interval (solver.end_time · output.rate < 1), if the run-in
 /// would take longer than the longest admissible run (tiny speeds), or if the shortest roughness
 /// wavelength excites frequencies above half the output rate.
 void check_case_plausibility(const CaseParameters& c);

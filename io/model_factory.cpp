@@ -1,7 +1,8 @@
 #include "io/model_factory.hpp"
 
-#include "io/case_plausibility.hpp"
+#include <cmath>
 
+#include "io/case_plausibility.hpp"
 #include "io/coupled_model_factory.hpp"
 #include "io/input_error.hpp"
 #include "io/roughness_file.hpp"
@@ -27,11 +28,22 @@ std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameter
     o.level_offset = c.real("excitation.random.level_offset");
     o.x_min = x_min - 0.01;
     o.x_max = x_max + 0.01;
+    std::shared_ptr<excitation::BandSpectrumRoughness> random;
     try {
-      return std::make_shared<excitation::BandSpectrumRoughness>(excitation::iso3095_limit_spectrum(), o);
+      random = std::make_shared<excitation::BandSpectrumRoughness>(excitation::iso3095_limit_spectrum(), o);
     } catch (const std::invalid_argument& e) {
       c.reject("excitation.random.wavelength_min", e.what());
     }
+    // rms from the band mean squares r_i² = (1e-6·10^{L_i/20})²; a Gaussian realisation peaks
+    // near 3 rms, which must stay below the largest amplitude a case may give a sinusoid
+    double mean_square = 0.0;
+    for (const auto& band : random->bands()) mean_square += std::pow(1e-6 * std::pow(10.0, band.level / 20.0), 2);
+    const double limit = find_parameter("excitation.sinusoid.amplitude")->max->value;
+    if (3.0 * std::sqrt(mean_square) > limit)
+      c.reject("excitation.random.level_offset", "implausible roughness: rms " + std::to_string(std::sqrt(mean_square)) +
+                                                      " m (peaks near 3 rms) exceeds a third of " + std::to_string(limit) +
+                                                      " m; rail roughness is micrometres to a millimetre or two");
+    return random;
   }
   if (type == "measured") {
     const std::string key = right_rail ? "excitation.measured.file_right" : "excitation.measured.file";
