@@ -147,13 +147,30 @@ def generated_cases(exe):
         return [bad]
     schema = json.loads(out.stdout)
     cases = []
+    # Every --set is validated on its own and all errors are reported at once, so the case-key
+    # probes share one process: each case checks the message line of its own override.
+    key_probes = []
     for p in schema["parameters"]:
         for label, text in out_of_range_probes(p):
-            c = Case(f"generated/{p['key']}/{label}")
             value = f'"{text}"' if p["type"] == "string" else text
-            c.args = ["config", "--show", "--set", f"{p['key']}={value}"]
-            c.exit = 2
-            c.expect = [p["key"], "expected"]
+            key_probes.append((f"generated/{p['key']}/{label}", f"{p['key']}={value}"))
+    if key_probes:
+        args = [exe, "config", "--show"]
+        for _, assignment in key_probes:
+            args += ["--set", assignment]
+        batch = subprocess.run(args, capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
+        lines = batch.stderr.split("\n")
+        for name, assignment in key_probes:
+            c = Case(name)
+            prefix = f"--set '{assignment}': error: "
+            line = next((l for l in lines if l.startswith(prefix)), None)
+            c.batch_result = []
+            if batch.returncode != 2:
+                c.batch_result.append(f"exit code {batch.returncode}, expected 2")
+            if line is None:
+                c.batch_result.append(f"no message line starting {prefix!r}")
+            elif "expected" not in line or assignment.split("=")[0] not in line:
+                c.batch_result.append(f"message line lacks the key or 'expected': {line!r}")
             cases.append(c)
     for o in schema["options"]:
         for label, text in out_of_range_probes(o):
@@ -176,6 +193,8 @@ def run_case(exe, cache, case):
 
 
 def run_case_once(exe, cache, case):
+    if hasattr(case, "batch_result"):
+        return case.name, case.batch_result, ""
     if hasattr(case, "parse_error"):
         return case.name, ["malformed case: " + case.parse_error], ""
     with tempfile.TemporaryDirectory(prefix="wtsim_bad_") as work:
