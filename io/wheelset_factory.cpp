@@ -4,6 +4,7 @@
 
 #include "io/sha256.hpp"
 #include "model/geometry/s1002_wheel.hpp"
+#include "model/wheelset/stress_stiffening.hpp"
 
 namespace wtsim::io {
 namespace {
@@ -24,6 +25,37 @@ geometry::TreadProfile s1002_tread(double tape_circle_offset, double rim_width) 
   return t;
 }
 
+/// K_σ of the basis (model/wheelset/stress_stiffening.hpp) from its own cache entry, keyed by
+/// the basis key (K_σ depends on nothing else), or computed and stored. It is 1/3 of the
+/// set-up of a run with a cached basis otherwise.
+void attach_stress_stiffness(wheelset::WheelsetModalBasis& basis, const std::string& basis_key,
+                             const ModalCacheOptions& cache) {
+  const std::string key = basis_key + "stress stiffening per Omega^2, v1\n";
+  const auto m = std::size_t(basis.size());
+  const std::string path = cache.enabled ? cache_entry_path(cache, "wheelset-stress", key) : "";
+  if (cache.enabled) {
+    if (auto nc = open_cache_entry(path, key)) {
+      try {
+        if (nc->dimension_length("mode") == m) {
+          const auto flat = nc->read("stress_stiffness");  // (mode, mode), symmetric
+          basis.stress_stiffness = Eigen::Map<const Eigen::MatrixXd>(flat.data(), Eigen::Index(m), Eigen::Index(m));
+          return;
+        }
+      } catch (const std::exception&) {
+        // unreadable entry: recompute and replace it
+      }
+    }
+  }
+  basis.stress_stiffness = wheelset::centrifugal_stress_stiffness(basis);
+  if (!cache.enabled) return;
+  write_cache_entry(path, "wtsim modal cache: wheelset stress stiffening", key, [&](NetcdfDataset& nc) {
+    nc.add_dimension("mode", m);
+    nc.add_dimension("mode_column", m);
+    const auto& K = basis.stress_stiffness;
+    nc.add_variable("stress_stiffness", {"mode", "mode_column"}, std::vector<double>(K.data(), K.data() + K.size()),
+                    "s2", "K_sigma per Omega^2 in modal coordinates (column-major; symmetric)");
+  });
+}
 
 }  // namespace
 
@@ -70,6 +102,7 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
   for (const auto& e : r.section.mesh.elements)
     for (int v : e) mesh_text += std::to_string(v) + " ";
   key += "mesh_sha256 = " + sha256_hex(mesh_text) + "\n";
+  std::shared_ptr<wheelset::WheelsetModalBasis> basis;  // completed below, then shared as const
   if (cache.enabled) {
     r.cache_file = cache_entry_path(cache, "wheelset", key);
     if (auto nc = open_cache_entry(r.cache_file, key)) {
@@ -92,22 +125,22 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
         for (std::size_t sh = 0; sh < shape_count; ++sh)
           for (std::size_t d = 0; d < dofs; ++d) b->shapes(Eigen::Index(d), Eigen::Index(sh)) = flat[sh * dofs + d];
         b->validate();
-        r.basis = b;
+        basis = b;
         r.from_cache = true;
       } catch (const std::exception&) {
-        r.basis.reset();
+        basis.reset();
       }
     }
   }
-  if (!r.basis) {
+  if (!basis) {
     try {
-      r.basis = std::make_shared<const wheelset::WheelsetModalBasis>(wheelset::build_modal_basis(r.section, mo));
+      basis = std::make_shared<wheelset::WheelsetModalBasis>(wheelset::build_modal_basis(r.section, mo));
     } catch (const std::invalid_argument& e) {
       c.reject("wheelset.f_max", e.what());
     }
     if (cache.enabled)
       write_cache_entry(r.cache_file, "wtsim modal cache: flexible wheelset basis", key, [&](NetcdfDataset& nc) {
-        const auto& b = *r.basis;
+        const auto& b = *basis;
         const auto to_double = [](const std::vector<int>& v) { return std::vector<double>(v.begin(), v.end()); };
         nc.add_dimension("mode", b.omega.size());
         nc.add_variable("mode_omega", {"mode"}, b.omega, "rad s-1", "natural angular frequency (0: rigid)");
@@ -123,6 +156,8 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
         nc.add_variable("shapes", {"shape", "shape_dof"}, flat, "1", "nodal amplitudes (U_r, U_theta, U_y)");
       });
   }
+  if (c.boolean("wheelset.stress_stiffening")) attach_stress_stiffness(*basis, key, cache);
+  r.basis = basis;
   r.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -126,6 +126,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   auto integrator = solver::make_integrator(*model, integ_options, t_start, y);
 
   RunResult result;
+  result.setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.output_path = output_path_for(c, options);
   const auto channels = model->output_channels();
   NetcdfWriterOptions wopt;
@@ -221,6 +222,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   for (const auto& [name, text] : model->attributes()) writer.set_attribute(name, text);
   writer.set_attribute("end_time_utc", utc_now());
   writer.set_attribute("wall_time_s", std::to_string(result.wall_time));
+  writer.set_attribute("setup_time_s", std::to_string(result.setup_time));
   writer.close(result.status);
   return result;
 }

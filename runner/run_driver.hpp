@@ -34,6 +34,7 @@ struct RunResult {
   std::size_t records = 0;
   double simulated_time = 0.0;  ///< s
   double wall_time = 0.0;       ///< s
+  double setup_time = 0.0;      ///< s of wall_time before the first step: model build (modal cache), static start
   solver::SolverStatistics statistics;
   std::vector<ChannelSummary> channels;  ///< one per output value (labelled: name[label])
   std::map<std::string, long> event_counts;  ///< e.g. "contact loss" → 12 (run-in excluded)

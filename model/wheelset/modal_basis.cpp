@@ -1,6 +1,7 @@
 #include "model/wheelset/modal_basis.hpp"
 
 #include <algorithm>
+#include <map>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -41,6 +42,21 @@ void WheelsetModalBasis::validate() const {
   for (std::size_t k = 0; k < m; ++k)
     if (harmonic[k] >= 1 && families_of_shape[shape[k]] != 3)
       throw std::invalid_argument("modal basis: mode " + std::to_string(k) + " (n >= 1) lacks its cos/sin partner");
+}
+
+std::vector<ShapeGroup> shape_groups(const WheelsetModalBasis& b) {
+  std::map<std::pair<int, int>, ShapeGroup> groups;
+  for (int k = 0; k < b.size(); ++k) {
+    auto& g = groups[{b.harmonic[k], b.symmetry[k]}];
+    g.n = b.harmonic[k], g.symmetry = b.symmetry[k];
+    auto it = std::find(g.cols.begin(), g.cols.end(), b.shape[k]);
+    std::size_t pos = it - g.cols.begin();
+    if (it == g.cols.end()) g.cols.push_back(b.shape[k]), g.cos_mode.push_back(-1), g.sin_mode.push_back(-1);
+    (b.family[k] == 0 ? g.cos_mode : g.sin_mode)[pos] = k;
+  }
+  std::vector<ShapeGroup> out;
+  for (auto& [key, g] : groups) out.push_back(std::move(g));
+  return out;
 }
 
 void interpolate_shape(const WheelsetModalBasis& b, int col, int e, const double* N, double& R, double& T, double& Y) {

@@ -49,6 +49,9 @@ struct WheelsetModalBasis {
   /// Nodal amplitudes (U_r, U_θ, U_y) of the half-section nodes, 3·node_count × shape count.
   Eigen::MatrixXd shapes;
   double build_seconds = 0;       ///< wall time of the modal solve, s
+  /// K_σ per Ω² of these modes (stress_stiffening.hpp), carried with the basis so that the
+  /// modal cache can store it; 0 × 0 when not (yet) computed.
+  Eigen::MatrixXd stress_stiffness;
 
   [[nodiscard]] int size() const { return static_cast<int>(omega.size()); }
   [[nodiscard]] double frequency_hz(int k) const;
@@ -60,6 +63,15 @@ struct WheelsetModalBasis {
 /// Solves the harmonics n = 0, 1, … for both mirror symmetries until a harmonic has no mode
 /// below max_frequency. Modes are ordered by frequency; a cos/sin pair is adjacent (cos first).
 WheelsetModalBasis build_modal_basis(const geometry::WheelsetSection& section, const ModalBasisOptions& options);
+
+/// Shape columns of one (n, symmetry) group and the modal indices that use them.
+struct ShapeGroup {
+  int n = 0, symmetry = 1;
+  std::vector<int> cols;
+  std::vector<int> cos_mode, sin_mode;  ///< per col; −1 if absent (n = 0 uses one of them)
+};
+/// The (n, symmetry) groups of a basis, ordered by (n, symmetry).
+std::vector<ShapeGroup> shape_groups(const WheelsetModalBasis& b);
 
 /// Nodal amplitudes (R, T, Y) of shape column `col` interpolated at element e, local (ξ, η).
 void interpolate_shape(const WheelsetModalBasis& b, int col, int e, const double* N, double& R, double& T, double& Y);
