@@ -92,6 +92,9 @@ solver::IntegratorOptions integrator_options(const CaseParameters& c) {
   o.absolute_tolerance = c.real("solver.absolute_tolerance");
   o.max_step = c.real("solver.max_step");
   o.max_steps_per_output = c.integer("solver.max_steps_per_output");
+  o.implicit_linearisation = c.boolean("solver.implicit_contact");
+  if (o.implicit_linearisation && o.method != solver::Method::imex_ark)
+    c.reject("solver.implicit_contact", "the implicit contact linearisation needs solver.method = \"imex-ark\"");
   if (o.fixed_step && (o.method == solver::Method::cvode_bdf || o.method == solver::Method::cvode_adams))
     c.reject("solver.step_control",
              "fixed steps are not available with CVODE (variable order and step); use solver.method = "

@@ -233,6 +233,10 @@ std::vector<ParameterSpec> build_schema() {
       real("solver.end_time", "s", 0.05, above(0.0), at_most(1e4), "Simulated time written to the output"),
       real("solver.run_in_distance", "m", 0.0, at_least(0.0), at_most(1e5),
            "Distance run before t = 0 that is not written (lets transients decay)"),
+      {"solver.implicit_contact", ParameterType::boolean, "", false, {}, {}, {},
+       "imex-ark: integrate the linearised contact (normal contact stiffness and creep damping, rank 3 per "
+       "wheel) implicitly, as a low-rank update of the factorisation of I - gamma J refreshed at every output time; "
+       "the right-hand side is unchanged, the stability limit of the explicit contact forces is removed"},
       integer("solver.threads", 0, at_least(0), at_most(2),
               "Flexible track: threads of the run (0: as many as the machine offers, at most 2). The left and the "
               "right rail with their contacts, the block solves and the vector operations run in two halves; "

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "solver/integrator_impl.hpp"
+#include "solver/low_rank_update.hpp"
 
 namespace wtsim::solver::detail {
 namespace {
@@ -52,6 +53,21 @@ class ArkImexIntegrator final : public Integrator {
     c_.check(ARKStepSetErrHandlerFn(m, keep_solver_message, &c_.adapter), "ARKStepSetErrHandlerFn");
     c_.check(ARKStepSetTableName(m, pair->dirk, pair->erk), "ARKStepSetTableName");
     c_.make_sparse_linear_solver();
+    if (o.implicit_linearisation) {
+      // I − γ(J + L): the factorisation of I − γJ with a low-rank update for L = U Wᵀ; γ is the
+      // one ARKODE formed the matrix with (queried at each setup).
+      SUNLinearSolver wrapped = make_low_rank_update_solver(
+          c_.context.get(), c_.linear_solver.release(), &c_.adapter.linearised,
+          [m] {
+            compat::real gamma = 0.0;
+            ARKStepGetCurrentGamma(m, &gamma);
+            return double(gamma);
+          },
+          c_.state.get());
+      if (!wrapped) throw std::runtime_error("could not create the low-rank update linear solver");
+      c_.linear_solver.reset(wrapped);
+      implicit_linearisation_ = true;
+    }
     c_.check(ARKStepSetLinearSolver(m, c_.linear_solver.get(), c_.jacobian.get()), "ARKStepSetLinearSolver");
     c_.check(ARKStepSetJacFn(m, constant_jacobian), "ARKStepSetJacFn");
     c_.check(ARKStepSetLinear(m, 0), "ARKStepSetLinear");  // 0: J does not depend on time
@@ -68,6 +84,7 @@ class ArkImexIntegrator final : public Integrator {
   }
 
   void advance_to(double tout, std::span<double> y, std::vector<Event>* events) override {
+    if (implicit_linearisation_) refresh_linearisation();
     if (fixed_step_ > 0.0) {
       // Fixed steps land on the output time (no interpolation error of lower order than the
       // method); the step before tout is shortened if tout is off the step grid.
@@ -87,6 +104,23 @@ class ArkImexIntegrator final : public Integrator {
   }
 
   [[nodiscard]] SolverStatistics statistics() const override {
+    SolverStatistics s = counted_before_reset_;
+    const SolverStatistics now = current_statistics();
+    s.steps += now.steps;
+    s.error_test_failures += now.error_test_failures;
+    s.explicit_rhs_evals += now.explicit_rhs_evals;
+    s.implicit_rhs_evals += now.implicit_rhs_evals;
+    s.jacobian_evals += now.jacobian_evals;
+    s.linear_setups += now.linear_setups;
+    s.nonlinear_iterations += now.nonlinear_iterations;
+    s.nonlinear_convergence_failures += now.nonlinear_convergence_failures;
+    s.last_step = now.last_step;
+    return s;
+  }
+
+ private:
+  /// The counters of ARKODE since its creation or last reset.
+  [[nodiscard]] SolverStatistics current_statistics() const {
     SolverStatistics s;
     void* m = mem_.get();
     ARKStepGetNumSteps(m, &s.steps);
@@ -99,6 +133,8 @@ class ArkImexIntegrator final : public Integrator {
     ARKStepGetLastStep(m, &s.last_step);
     return s;
   }
+
+ public:
   [[nodiscard]] double current_step() const override {
     double h = 0.0;
     ARKStepGetCurrentStep(mem_.get(), &h);
@@ -106,6 +142,39 @@ class ArkImexIntegrator final : public Integrator {
   }
 
  private:
+  /// New L at the current (t, y). ARKODE reuses the last stage's f_E and f_I as the first stage
+  /// of the next step (c_s = 1), which would mix two splittings within one step; a reset makes it
+  /// evaluate both again with the new L (the step size carries over; the counters are kept here).
+  void refresh_linearisation() {
+    void* m = mem_.get();
+    const double* y = N_VGetArrayPointer(c_.state.get());
+    if (!c_.adapter.system->linearise_explicit_part(c_.t, y, c_.adapter.linearised)) c_.adapter.linearised.clear();
+    low_rank_changed(c_.linear_solver.get());
+    if (!started_) {
+      started_ = true;
+      return;
+    }
+    const SolverStatistics now = current_statistics(), before = counted_before_reset_;
+    const double h = current_step();
+    counted_before_reset_.steps += now.steps;
+    counted_before_reset_.error_test_failures += now.error_test_failures;
+    counted_before_reset_.explicit_rhs_evals += now.explicit_rhs_evals;
+    counted_before_reset_.implicit_rhs_evals += now.implicit_rhs_evals;
+    counted_before_reset_.jacobian_evals += now.jacobian_evals;
+    counted_before_reset_.linear_setups += now.linear_setups;
+    counted_before_reset_.nonlinear_iterations += now.nonlinear_iterations;
+    counted_before_reset_.nonlinear_convergence_failures += now.nonlinear_convergence_failures;
+    if (fixed_step_ > 0.0) {
+      c_.check(ARKStepSetFixedStep(m, fixed_step_), "ARKStepSetFixedStep");
+    } else if (h > 0.0) {
+      c_.check(ARKStepSetInitStep(m, h), "ARKStepSetInitStep");
+    }
+    c_.check(ARKStepReset(m, c_.t, c_.state.get()), "ARKStepReset");
+    long steps_after = 0;
+    ARKStepGetNumSteps(m, &steps_after);
+    if (steps_after != 0) counted_before_reset_ = before;  // this SUNDIALS keeps its counters
+  }
+
   void configure_steps(const IntegratorOptions& o) {
     void* m = mem_.get();
     c_.check(ARKStepSetMaxNumSteps(m, o.max_steps_per_output), "ARKStepSetMaxNumSteps");
@@ -128,6 +197,9 @@ class ArkImexIntegrator final : public Integrator {
 
   SundialsCommon c_;
   double fixed_step_ = 0.0;  ///< s, 0 = adaptive
+  bool implicit_linearisation_ = false;
+  bool started_ = false;
+  SolverStatistics counted_before_reset_;  ///< ARKODE's counters up to its last reset
   ArkStepPtr mem_;
 };
 

@@ -31,6 +31,10 @@ struct IntegratorOptions {
   double absolute_tolerance = 1e-10;
   double max_step = 0.0;       ///< s, 0 = unlimited
   long max_steps_per_output = 100000;
+  /// imex-ark: integrate the system's linearised explicit part (the contact stiffness and creep
+  /// damping) implicitly, as a low-rank update of the factorisation of I − γJ
+  /// (solver/low_rank_update.hpp), refreshed at every output time; same right-hand side.
+  bool implicit_linearisation = false;
 };
 
 struct SolverStatistics {

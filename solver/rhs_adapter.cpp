@@ -75,6 +75,12 @@ void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_f
   core::run_pair(system->fork_join(), [&] { side(0); }, [&] { side(1); });
 }
 
+void RhsAdapter::apply_linearised(const double* y, double* d, double sign) {
+  if (linearised.rank == 0) return;
+  low_rank_work.resize(std::size_t(linearised.rank));
+  linearised.apply(y, sign, d, low_rank_work.data());
+}
+
 void RhsAdapter::check_state(const double* y, double t) const {
   const std::size_t n = system->size();
   for (std::size_t i = 0; i < n; ++i)
@@ -89,12 +95,14 @@ void keep_solver_message(int, const char* module, const char* function, char* ms
 int explicit_part(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, t, ydot, [&](RhsAdapter& a) {
     a.system->explicit_rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    a.apply_linearised(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), -1.0);
   });
 }
 
 int implicit_part(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, t, ydot, [&](RhsAdapter& a) {
     a.apply_implicit_operator(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), true);
+    a.apply_linearised(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), 1.0);
   });
 }
 

@@ -8,6 +8,7 @@
 
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "model/system/first_order_system.hpp"
 #include "solver/diagonal_blocks.hpp"
@@ -21,6 +22,10 @@ struct RhsAdapter {
   std::string nonfinite;        ///< description of the first NaN/Inf seen
   std::string solver_message;   ///< last error message of SUNDIALS itself (kept, not printed)
   DiagonalBlocks blocks;        ///< of J, see attach()
+  /// The system's linearised explicit part L (FirstOrderSystem::linearise_explicit_part) when
+  /// the integrator treats it implicitly: f_I = J y + L y and f_E − L y (rank 0: not used).
+  system::LowRankOperator linearised;
+  std::vector<double> low_rank_work;  ///< rank doubles
 
   /// Rethrows a stored callback error (call after every SUNDIALS integrator call).
   void rethrow_pending();
@@ -28,6 +33,8 @@ struct RhsAdapter {
   void attach(system::FirstOrderSystem& s);
   /// d = J y (zero_first) or d += J y, block by block on the system's fork–join.
   void apply_implicit_operator(const double* y, double* d, bool zero_first) const;
+  /// d += sign · L y (nothing when L has rank 0)
+  void apply_linearised(const double* y, double* d, double sign);
   /// Throws IntegrationError naming the first non-finite component of y.
   void check_state(const double* y, double t) const;
 };

@@ -1,5 +1,7 @@
 #include "model/system/coupled_model.hpp"
 
+#include "model/system/contact_linearisation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +84,16 @@ void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) {
   std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
   for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
   for (const auto& w : wheels_) w->apply_forces(ydot);
+}
+
+bool CoupledModel::linearise_explicit_part(double t, const double* y, LowRankOperator& L) {
+  L.clear();
+  linearisation_scratch_.assign(track_->size(), 0.0);
+  for (auto& w : wheels_) {
+    w->evaluate(t, y, nullptr);
+    append_contact_operator(*w, *track_, wheelset_->dof_count(), L, linearisation_scratch_);
+  }
+  return true;
 }
 
 void CoupledModel::event_functions(double t, const double* y, double* g) {

@@ -59,6 +59,9 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::string state_name(std::size_t i) const override;
   [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
   void explicit_rhs(double t, const double* y, double* ydot) override;
+  /// The contacts' normal stiffness and creep damping at (t, y), rank 3 per wheel in contact
+  /// (contact_linearisation.hpp).
+  bool linearise_explicit_part(double t, const double* y, LowRankOperator& L) override;
   /// One event per wheel: the approach δ (contact loss falling, regain rising).
   [[nodiscard]] int event_count() const override { return 2; }
   void event_functions(double t, const double* y, double* g) override;
@@ -102,6 +105,7 @@ class CoupledModel final : public SimulationModel {
   std::size_t size_ = 0;
   CscMatrix operator_;
   StaticSolveReport static_report_;
+  std::vector<double> linearisation_scratch_;  // track rows, zero between uses
   std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 

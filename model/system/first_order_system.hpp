@@ -12,6 +12,7 @@
 
 #include "model/core/fork_join.hpp"
 #include "model/system/csc_matrix.hpp"
+#include "model/system/low_rank_operator.hpp"
 
 namespace wtsim::system {
 
@@ -34,6 +35,13 @@ class FirstOrderSystem {
   [[nodiscard]] virtual const CscMatrix& implicit_operator() const = 0;
   /// Writes f_E(t, y) into ydot (length size()); no allocation.
   virtual void explicit_rhs(double t, const double* y, double* ydot) = 0;
+
+  /// Optional stiff part of f_E linearised at (t, y) as a low-rank operator L (e.g. the contact
+  /// stiffness and creep damping): an IMEX integrator may then integrate
+  ///   ẏ = (J + L) y + (f_E − L y),
+  /// the same right-hand side with L treated implicitly, refreshing L between steps. Returns
+  /// false (L untouched) if the model has no such part. Default: none.
+  virtual bool linearise_explicit_part(double /*t*/, const double* /*y*/, LowRankOperator& /*L*/) { return false; }
 
   /// Event functions g_i(t, y) whose sign changes the integrator locates (e.g. the approach
   /// δ of each contact: a fall through zero is a contact loss, a rise a regain). Default: none.

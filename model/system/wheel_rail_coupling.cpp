@@ -176,31 +176,34 @@ double WheelRailCoupling::approach(double t, const double* y) {
   return state_.approach;
 }
 
+contact::Creepages WheelRailCoupling::creepages_for(const Eigen::Vector3d& relative_velocity) const {
+  contact::CreepageKinematics ck;
+  ck.rolling_speed = settings_.speed;
+  ck.relative_velocity = relative_velocity;
+  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
+  ck.contact_angle = state_.contact_angle;
+  ck.side = settings_.side;
+  return contact::creepages(ck);
+}
+
+const contact::ContactPatchField& WheelRailCoupling::solve_patch(double approach, const contact::Creepages& creepages) {
+  if (settings_.normal == NormalContactModel::ekp)
+    return solver_.evaluate_ekp(sample_.gap, approach, 0.0, settings_.side, creepages, settings_.friction_coefficient);
+  const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
+  if (!(A > 0.0) || !(B > 0.0))
+    throw std::runtime_error("Hertz contact needs positive relative curvatures at the contact point (A = " +
+                             std::to_string(A) + " 1/m, B = " + std::to_string(B) +
+                             " 1/m at Δy = " + std::to_string(state_.lateral_shift * 1e3) +
+                             " mm); use contact.normal = \"ekp\" for conformal contact");
+  const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
+  return solver_.evaluate_hertz(hertz.from_approach(approach), settings_.side, creepages, settings_.friction_coefficient);
+}
+
 const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
   kinematics(t, y);
   auto& s = state_;
-  contact::CreepageKinematics ck;
-  ck.rolling_speed = settings_.speed;
-  ck.relative_velocity = relative_velocity_;
-  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
-  ck.contact_angle = s.contact_angle;
-  ck.side = settings_.side;
-  s.creepages = contact::creepages(ck);
-  const contact::ContactPatchField* field;
-  if (settings_.normal == NormalContactModel::ekp) {
-    field = &solver_.evaluate_ekp(sample_.gap, s.approach, 0.0, settings_.side, s.creepages,
-                                  settings_.friction_coefficient);
-  } else {
-    const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
-    if (!(A > 0.0) || !(B > 0.0))
-      throw std::runtime_error("Hertz contact needs positive relative curvatures at the contact point (A = " +
-                               std::to_string(A) + " 1/m, B = " + std::to_string(B) +
-                               " 1/m at Δy = " + std::to_string(s.lateral_shift * 1e3) +
-                               " mm); use contact.normal = \"ekp\" for conformal contact");
-    const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
-    field = &solver_.evaluate_hertz(hertz.from_approach(s.approach), settings_.side, s.creepages,
-                                    settings_.friction_coefficient);
-  }
+  s.creepages = creepages_for(relative_velocity_);
+  const contact::ContactPatchField* field = &solve_patch(s.approach, s.creepages);
   s.normal_force = field->normal_force;
   s.longitudinal_force = field->fx;
   s.lateral_force = field->fy;
@@ -224,7 +227,7 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
     s.adhesion_fraction = 1.0;
   }
-  contact_force_ = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  contact_force_ = track_force(*field);
   // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy)
   s.potential_lateral_force = 0.0;
   if (settings_.lateral_potential_force && s.normal_force > 0.0) {
@@ -236,6 +239,11 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
   s.force_track = contact_force_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
   if (ydot != nullptr) apply_forces(ydot);
   return s;
+}
+
+Eigen::Vector3d WheelRailCoupling::track_force(const contact::ContactPatchField& field) const {
+  if (!settings_.tangential) return frame_.to_track(0.0, 0.0, field.normal_force);
+  return frame_.to_track(field.fx, field.fy, field.normal_force);
 }
 
 void WheelRailCoupling::apply_forces(double* ydot) const {

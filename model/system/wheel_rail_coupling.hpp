@@ -98,6 +98,13 @@ struct WheelRailContactState {
   Eigen::Vector3d rail_displacement = Eigen::Vector3d::Zero();   ///< at the contact, m
 };
 
+/// Tangent of the contact force on the wheel (track axes), see WheelRailCoupling::linearise_force.
+struct ContactForceLinearisation {
+  bool in_contact = false;
+  Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();  ///< ∂F/∂(u_w − u_r), N/m
+  Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();    ///< ∂F/∂(v_w − v_r), N s/m
+};
+
 class WheelRailCoupling {
  public:
   WheelRailCoupling(const WheelRailCouplingSettings& settings, std::shared_ptr<const contact::ContactGeometryTable> table,
@@ -120,11 +127,23 @@ class WheelRailCoupling {
   [[nodiscard]] const WheelRailCouplingSettings& settings() const { return settings_; }
   /// Displacement map P (3 × wheelset DOFs) of the wheel contact point of the last evaluation.
   [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic>& wheel_contact_map() const { return wheel_point_.P; }
+  /// Linearisation of the contact force on the wheel (track axes) at the last evaluate():
+  /// ∂F/∂u and ∂F/∂v with respect to the relative displacement u = u_w − u_r and the relative
+  /// velocity v = v_w − v_r of the contact points, geometry held fixed (contact_linearisation.cpp).
+  [[nodiscard]] ContactForceLinearisation linearise_force();
+  /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()).
+  [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const { return rail_point_; }
   /// Static normal load solve of the rigid table contact: approach δ (m) giving normal force N (N).
   [[nodiscard]] double approach_for_normal_load(double normal_force);
 
  private:
   void kinematics(double t, const double* y);
+  /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
+  [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
+  /// Normal (EKP or Hertz) and tangential problem at the last kinematics()' geometry.
+  const contact::ContactPatchField& solve_patch(double approach, const contact::Creepages& creepages);
+  /// Contact force on the wheel in track axes from a solved patch (creep forces dropped if !tangential).
+  [[nodiscard]] Eigen::Vector3d track_force(const contact::ContactPatchField& field) const;
   struct WheelBracket {
     std::size_t lower;  // grid index
     double weight;      // of lower + 1

@@ -101,18 +101,18 @@ TEST_CASE("compare: different output rates are compared on the coarser grid (exa
   CHECK(r1.alignment.samples == 8193);
   for (const auto& c : r1.channels) CHECK(*c.rms_relative < 1e-9);
   // A coarser at 30 kHz (B interpolated onto A's grid): linear interpolation of a sinusoid of
-  // angular frequency ω on steps h errs by at most (ωh)²/8 of its amplitude, i.e. √2 (ωh)²/8 of
-  // its rms (right wheel: 2 kHz on B's 1/40960 s steps → 1.04e-2).
+  // amplitude a and angular frequency ω on steps h errs by at most a (ωh)²/8 (h²/8 max|x''|;
+  // right wheel: 2 kHz on B's 1/40960 s steps → 0.0118 a).
   const auto coarse = write_file("coarse", 0.0, 0.2, 30000.0, reference_force);
   const auto r2 = wtsim::io::compare_outputs(coarse, b);
   CHECK(r2.alignment.grid == 'A');
   CHECK(r2.alignment.samples == 6001);
   const double h = 1.0 / 40960.0;
   for (const auto& [name, f] : {std::pair{"normal_contact_force[wheel=left]", 500.0}, {"normal_contact_force[wheel=right]", 2000.0}}) {
-    const double bound = std::sqrt(2.0) * std::pow(2 * pi * f * h, 2) / 8;
+    const double bound = 100.0 * std::pow(2 * pi * f * h, 2) / 8;  // N, amplitude 100 N
     const auto& c = channel(r2, name);
-    CHECK(*c.max_relative <= bound);
-    CHECK(*c.max_relative > 0.2 * bound);  // the interpolation error is really there
+    CHECK(c.max_error <= bound);
+    CHECK(c.max_error > 0.2 * bound);  // the interpolation error is really there
   }
 }
 
