@@ -31,6 +31,8 @@ RUNS = [
     ("adaptive rtol 1e-5", ["solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-5", "solver.absolute_tolerance=1e-9"]),
     ("adaptive rtol 1e-6", ["solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-6", "solver.absolute_tolerance=1e-10"]),
     # the contact's stiffness and creep damping implicit (solver.implicit_contact): steps by accuracy
+    ("implicit contact, fixed 2.5e-6 s (splitting check)", ["solver.implicit_contact=true", "solver.step_control=\"fixed\"",
+                                                           "solver.fixed_step=2.5e-6"]),
     ("implicit contact, fixed 2e-5 s", ["solver.implicit_contact=true", "solver.step_control=\"fixed\"", "solver.fixed_step=2e-5"]),
     ("implicit contact, ARK548L2SA fixed 2e-5 s", ["solver.implicit_contact=true", "solver.imex_table=\"ARK548L2SA\"",
                                                    "solver.step_control=\"fixed\"", "solver.fixed_step=2e-5"]),
@@ -61,7 +63,7 @@ def main():
     p.add_argument("--end-time", default="0.01")
     p.add_argument("--reference-step", default="2.5e-6")
     p.add_argument("--set", action="append", default=[], help="extra case overrides for every run (e.g. track.rail.f_max=7000)")
-    p.add_argument("--only", default="", help="run only the rows whose label contains this text")
+    p.add_argument("--only", default="", help="run only the rows whose label contains one of these comma-separated texts")
     p.add_argument("-o", "--output", default="")
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
@@ -74,7 +76,7 @@ def main():
                  "| integration | wall time (s) | vertical rms err | vertical max err | lateral rms err | lateral max err | statistics |",
                  "|---|---|---|---|---|---|---|"]
         for label, sets in RUNS:
-            if a.only and a.only not in label:
+            if a.only and not any(part in label for part in a.only.split(",")):
                 continue
             wall, fz, fy, stats = run(a.wtsim, a.case, a.end_time, sets, os.path.join(tmp, "r.nc"), a.set)
             ez, ey = fz - rz, fy - ry

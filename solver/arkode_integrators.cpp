@@ -148,7 +148,11 @@ class ArkImexIntegrator final : public Integrator {
   void refresh_linearisation() {
     void* m = mem_.get();
     const double* y = N_VGetArrayPointer(c_.state.get());
-    if (!c_.adapter.system->linearise_explicit_part(c_.t, y, c_.adapter.linearised)) c_.adapter.linearised.clear();
+    if (!c_.adapter.system->linearise_explicit_part(c_.t, y, c_.adapter.linearised)) {
+      c_.adapter.linearised.clear();  // the model has no such part: plain IMEX, no resets
+      implicit_linearisation_ = false;
+      return;
+    }
     low_rank_changed(c_.linear_solver.get());
     if (!started_) {
       started_ = true;

@@ -18,7 +18,7 @@ namespace {
 
 // Rigid wheelset on Timoshenko rails on discrete pads (the time-varying explicit support), EKP
 // + FASTSIM, independent random roughness on the two rails so the two halves differ.
-std::vector<double> run_on(int threads, std::vector<double>* forces) {
+std::vector<double> run_on(int threads, std::vector<double>* forces, bool implicit_contact = false) {
   const std::string text = R"([wheelset]
 model = "rigid"
 [track]
@@ -36,7 +36,9 @@ rails = "independent"
 step_control = "fixed"
 fixed_step = 1e-5
 )";
-  auto c = io::parse_case_text(text, "threads-test", {"solver.threads=" + std::to_string(threads)});
+  auto c = io::parse_case_text(text, "threads-test",
+                               {"solver.threads=" + std::to_string(threads),
+                                std::string("solver.implicit_contact=") + (implicit_contact ? "true" : "false")});
   auto model = io::build_model(c);
   auto* m = dynamic_cast<system::CoupledModel*>(model.get());
   REQUIRE(m != nullptr);
@@ -73,4 +75,25 @@ TEST_CASE("coupled model: one and two threads give bitwise the same run") {
   CHECK(left > 100.0);
   CHECK(right > 100.0);
   CHECK(differ > 100.0);
+}
+
+TEST_CASE("coupled model with implicit contact: one and two threads bitwise equal, and the run of the explicit contact") {
+  std::vector<double> f1, f2, fe;
+  const auto y1 = run_on(1, &f1, true);
+  const auto y2 = run_on(2, &f2, true);
+  CHECK(y1 == y2);
+  CHECK(f1 == f2);
+  // Same right-hand side, other splitting: the forces differ by the truncation errors of the two
+  // runs at 10 µs (≤ 4e-4 of the dynamic rms for the normal force, docs/performance.md), far
+  // below 3e-3 of the fluctuation; a wrong low-rank update (e.g. a lost column) gives 1e-2.
+  run_on(1, &fe, false);
+  REQUIRE(fe.size() == f1.size());
+  double fluctuation = 0, worst = 0;
+  for (std::size_t k = 0; k < fe.size(); k += 2) {
+    fluctuation = std::max(fluctuation, std::abs(fe[k] - fe[k % 4]));
+    worst = std::max(worst, std::abs(f1[k] - fe[k]));
+  }
+  MESSAGE("normal force: implicit vs explicit contact max difference " << worst << " N, fluctuation " << fluctuation << " N");
+  CHECK(fluctuation > 100.0);
+  CHECK(worst <= 3e-3 * fluctuation);
 }
