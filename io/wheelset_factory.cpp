@@ -26,8 +26,8 @@ geometry::TreadProfile s1002_tread(double tape_circle_offset, double rim_width) 
 }
 
 /// K_σ of the basis (model/wheelset/stress_stiffening.hpp) from its own cache entry, keyed by
-/// the basis key (K_σ depends on nothing else), or computed and stored. It is 1/3 of the
-/// set-up of a run with a cached basis otherwise.
+/// the basis key (K_σ depends on nothing else), or computed and stored (it was 0.6 s of the
+/// 1.9 s set-up of a cached run, docs/performance.md).
 void attach_stress_stiffness(wheelset::WheelsetModalBasis& basis, const std::string& basis_key,
                              const ModalCacheOptions& cache) {
   const std::string key = basis_key + "stress stiffening per Omega^2, v1\n";
