@@ -9,6 +9,7 @@
 #include "io/rail_section_factory.hpp"
 #include "io/support_factory.hpp"
 #include "io/wheelset_factory.hpp"
+#include "model/rail/rail_cant.hpp"
 #include "model/wheelset/flexible_wheelset.hpp"
 #include "model/wheelset/rigid_wheelset.hpp"
 
@@ -75,6 +76,16 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
     const std::string what = e.what();
     c.reject("track.rail_inclination", what.substr(what.find("error: ") + 7));
   }
+  // rail section cant (tan), "profile" = the contact profile's inclination
+  double section_cant = inclination;
+  if (c.text("track.rail.cant") != "profile") {
+    try {
+      section_cant = parse_inclination(c.text("track.rail.cant"), "track.rail.cant");
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      c.reject("track.rail.cant", what.substr(what.find("error: ") + 7) + " (or \"profile\")");
+    }
+  }
   auto roughness_left = build_roughness(c);
   auto roughness_right = c.text("excitation.rails") == "independent" ? build_roughness(c, true) : roughness_left;
   // ---- track: two rails on the same basis
@@ -90,6 +101,9 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
     s.basis = rail.basis;
     s.supports = supports;
     s.variations = variations;
+    // inward: the left rail (+Y) turns its top toward −Y, the right one toward +Y (as the
+    // contact table turns the profiles, contact_geometry_table.cpp)
+    s.cant_angle = rail::inward_cant_angle(r == 0 ? 1.0 : -1.0, section_cant);
   }
   std::unique_ptr<system::TrackSystem> track;
   try {

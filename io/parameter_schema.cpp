@@ -89,7 +89,7 @@ std::vector<ParameterSpec> build_schema() {
       real("track.gauge", "m", 1.435, at_least(1.0), at_most(1.7),
            "Flexible track: track gauge between the rail gauge faces, 14 mm below the top of rail"),
       text("track.rail_inclination", "1/40", "Flexible track: inward rail cant for the contact geometry, as "
-           "\"1/40\", \"0.025\" or \"0\" (tan of the cant angle; the rail section itself stays upright)"),
+           "\"1/40\", \"0.025\" or \"0\" (tan of the cant angle)"),
       real("track.sleeper_spacing", "m", 0.6, above(0.1), at_most(2.0), "Sleeper bay length d (paper Table 1)"),
       real("track.pad.vertical_stiffness", "N m-1", 3e8, above(0.0), at_most(1e11),
            "Rail support (pad) vertical stiffness per rail seat (paper Table 1)"),
@@ -136,6 +136,10 @@ std::vector<ParameterSpec> build_schema() {
              "(vertical, lateral bending, torsion, axial; properties from the meshed section)"),
       text("track.rail.profile", "uic60",
            "Rail cross-section: uic60 (60E1) or a file with the closed outline, two columns y z in mm (z up)"),
+      text("track.rail.cant", "profile",
+           "Flexible rails: inward cant of the rail section (modes, probes, foot on inclined pads), as \"profile\" "
+           "(= track.rail_inclination, so section and contact profile agree), \"1/40\", \"0.025\" or \"0\" "
+           "(upright); tan of the cant angle, in [0, 0.2]"),
       real("track.rail.f_max", "Hz", 10000.0, above(0.0), at_most(40000.0),
            "Flexible rails: keep the modes up to this frequency (1.3-1.5 x the band of interest)"),
       real("track.rail.loss_factor", "1", 0.012, at_least(0.0), below(1.0),

@@ -203,6 +203,8 @@ std::vector<system::Triplet> CyclicRailBasis::implicit_operator_triplets(double 
   return t;
 }
 
-RailPointProbe CyclicRailBasis::probe(double y, double z) const { return RailPointProbe(*this, y, z); }
+RailPointProbe CyclicRailBasis::probe(double y, double z, double cant_angle) const {
+  return RailPointProbe(*this, y, z, cant_angle);
+}
 
 }  // namespace wtsim::rail

@@ -98,8 +98,9 @@ class CyclicRailBasis {
   /// (plus V C̃ D̃ q with damping_on_material_rate). speed V in m/s.
   [[nodiscard]] std::vector<system::Triplet> implicit_operator_triplets(double speed, int offset = 0) const;
 
-  /// Point probe at section point (y, z), m (see rail_point_probe.hpp).
-  [[nodiscard]] RailPointProbe probe(double y, double z) const;
+  /// Point probe at section point (y, z), m, vectors in the axes turned by cant_angle (rad) from
+  /// the section axes (see rail_point_probe.hpp).
+  [[nodiscard]] RailPointProbe probe(double y, double z, double cant_angle = 0.0) const;
 
  private:
   void validate_options();

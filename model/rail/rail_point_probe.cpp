@@ -6,10 +6,12 @@
 #include <string>
 
 #include "model/rail/cyclic_rail_basis.hpp"
+#include "model/rail/rail_cant.hpp"
 
 namespace wtsim::rail {
 
-RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z) {
+RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z, double cant_angle) {
+  if (!std::isfinite(cant_angle)) throw std::invalid_argument("rail point probe: cant angle must be finite");
   const PointInterpolation interp = basis.section().interpolate(y, z);
   const Eigen::MatrixXd& shapes = basis.pair_shapes();
   k1_ = 2.0 * std::numbers::pi / basis.window().length;
@@ -24,8 +26,10 @@ RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z)
       for (const auto& [dof, w] : interp.terms[static_cast<std::size_t>(c)]) a[c] += w * shapes(dof, p);
     }
     ax_.push_back(a[0]);
-    ay_.push_back(a[1]);
-    az_.push_back(a[2]);
+    // stored in track components, so every evaluation (and its transpose) is in track axes
+    const Eigen::Vector2d t = section_to_track({a[1], a[2]}, cant_angle);
+    ay_.push_back(t.x());
+    az_.push_back(t.y());
   }
 }
 

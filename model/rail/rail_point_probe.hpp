@@ -3,6 +3,10 @@
 /// the moving frame. The section-shape values at the point are precomputed once; each
 /// evaluation walks the modes with a cos/sin(k_n x) recurrence — O(modes), no allocation.
 /// Vectors are (x, y, z) track components: axial, lateral (+left), vertical (+up).
+/// Canted rail (rail_cant.hpp, docs/rail.md §11): the probe point (y, z) is given in section
+/// coordinates (it moves with the rail) and the vectors are turned into track axes by the cant
+/// angle; the rotation is folded into the stored shape values, so it costs nothing per call and
+/// θ = 0 reproduces the upright probe exactly.
 #include <array>
 #include <span>
 #include <vector>
@@ -15,7 +19,9 @@ class CyclicRailBasis;
 
 class RailPointProbe {
  public:
-  RailPointProbe(const CyclicRailBasis& basis, double y, double z);
+  /// (y, z): section point, m; cant_angle θ: rad, rotation of the section axes about +X from the
+  /// track axes (+ turns the section's +z toward track −Y).
+  RailPointProbe(const CyclicRailBasis& basis, double y, double z, double cant_angle = 0.0);
 
   [[nodiscard]] int mode_count() const { return mode_count_; }
   /// displacement w(x, y, z), m, from modal coordinates q (length mode_count)

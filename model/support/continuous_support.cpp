@@ -8,7 +8,8 @@
 
 namespace wtsim::support {
 
-ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const SupportParameters& parameters) {
+ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const SupportParameters& parameters,
+                                     double cant_angle) {
   const rail::CyclicWindow& win = basis.window();
   parameters.validate(win.bay);
   modes_ = basis.mode_count();
@@ -17,7 +18,13 @@ ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const S
   const int nf = foot.size();
   const double width = foot.width();
   const SpringDamper pads[3] = {parameters.pad_longitudinal, parameters.pad_lateral, parameters.pad_vertical};
-  const SpringDamper ballast[3] = {parameters.ballast_longitudinal, parameters.ballast_lateral, parameters.ballast_vertical};
+  // ballast per unit length in the seat (section) axes: Rᵀ diag R, y–z coupled when canted
+  const Eigen::Matrix3d ballast_k =
+      seat_axes_tensor({parameters.ballast_longitudinal.stiffness, parameters.ballast_lateral.stiffness,
+                        parameters.ballast_vertical.stiffness}, cant_angle) / d;
+  const Eigen::Matrix3d ballast_c =
+      seat_axes_tensor({parameters.ballast_longitudinal.damping, parameters.ballast_lateral.damping,
+                        parameters.ballast_vertical.damping}, cant_angle) / d;
   double beta[3], eta[3];
   for (int c = 0; c < 3; ++c) {
     beta[c] = pads[c].stiffness / (d * width);
@@ -99,9 +106,15 @@ ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const S
       }
       for (int f = 0; f < fam; ++f) {
         const auto l = static_cast<Eigen::Index>(nr + 3 * f + c);
-        h.stiffness(l, l) += beta[c] * width + ballast[c].stiffness / d;
-        h.damping(l, l) += eta[c] * width + ballast[c].damping / d;
+        h.stiffness(l, l) += beta[c] * width + ballast_k(c, c);
+        h.damping(l, l) += eta[c] * width + ballast_c(c, c);
         h.mass(l) = parameters.sleeper_mass / d;
+        for (int c2 = 0; c2 < 3; ++c2) {  // cant: lateral–vertical ballast coupling, same family
+          if (c2 == c) continue;
+          const auto l2 = static_cast<Eigen::Index>(nr + 3 * f + c2);
+          h.stiffness(l, l2) += ballast_k(c, c2);
+          h.damping(l, l2) += ballast_c(c, c2);
+        }
       }
     }
     if (n > 0) {

@@ -21,8 +21,9 @@ namespace wtsim::support {
 
 class ContinuousSupport {
  public:
-  /// Throws std::invalid_argument on invalid parameters.
-  ContinuousSupport(const rail::CyclicRailBasis& basis, const SupportParameters& parameters);
+  /// cant_angle: rad, rail seat cant (support_parameters.hpp): pad and layer in the section axes,
+  /// ballast along the track axes. Throws std::invalid_argument on invalid parameters.
+  ContinuousSupport(const rail::CyclicRailBasis& basis, const SupportParameters& parameters, double cant_angle = 0.0);
 
   /// number of sleeper-layer coordinates a (the state carries a and ȧ: 2× this)
   [[nodiscard]] int layer_dof_count() const { return static_cast<int>(layer_n_.size()); }

@@ -35,6 +35,17 @@ void SupportParameters::validate(double bay) const {
                                 " m is longer than the sleeper bay " + std::to_string(bay) + " m, expected (0, bay]");
 }
 
+Eigen::Matrix3d seat_axes_tensor(const Eigen::Vector3d& track_diagonal, double cant_angle) {
+  Eigen::Matrix3d t = track_diagonal.asDiagonal();
+  if (cant_angle == 0.0) return t;
+  const double c = std::cos(cant_angle), s = std::sin(cant_angle);
+  const double dy = track_diagonal.y(), dz = track_diagonal.z();
+  t(1, 1) = c * c * dy + s * s * dz;
+  t(2, 2) = s * s * dy + c * c * dz;
+  t(1, 2) = t(2, 1) = c * s * (dz - dy);
+  return t;
+}
+
 void SleeperVariations::set_hanging(const std::vector<int>& sleeper_indices, int sleepers) {
   if (pad_stiffness_factor.empty()) pad_stiffness_factor.assign(static_cast<std::size_t>(sleepers), 1.0);
   if (pad_damping_factor.empty()) pad_damping_factor.assign(static_cast<std::size_t>(sleepers), 1.0);

@@ -3,6 +3,8 @@
 /// per-sleeper variations of an irregular track. DESIGN.md §3.2, docs/support.md.
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace wtsim::support {
 
 /// One visco-elastic element per rail seat.
@@ -33,6 +35,15 @@ struct SupportParameters {
   /// > 0, a damping is < 0, or the footprint is not in (0, bay] (m).
   void validate(double bay) const;
 };
+
+/// Canted rail seat (docs/support.md §6): the rail section, its foot and the pads are turned by
+/// the cant angle θ about +X, so the pad acts along the canted foot normal and tangent in the
+/// section's own axes, while the ballast under the horizontal sleeper acts along the track axes.
+/// The sleeper (a rigid translating mass, isotropic inertia) is described in the seat axes, so
+/// the ballast becomes Rᵀ diag(d_x, d_y, d_z) R with R the seat → track rotation
+/// [[1, 0, 0], [0, c, −s], [0, s, c]]: yy = c²d_y + s²d_z, zz = s²d_y + c²d_z, yz = cs(d_z − d_y).
+/// θ = 0 gives the diagonal exactly (no off-diagonal entries).
+Eigen::Matrix3d seat_axes_tensor(const Eigen::Vector3d& track_diagonal, double cant_angle);
 
 /// Per-sleeper deviations from the uniform track (all vectors empty = uniform). Sleeper s sits
 /// at the material position X_s = s·d + position_offset[s] (m) of the cyclic window.

@@ -8,7 +8,8 @@
 namespace wtsim::system {
 
 RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head,
-                               contact::WheelSide side, std::pair<double, double> range, double margin, double step)
+                               contact::WheelSide side, std::pair<double, double> range, double margin, double step,
+                               double cant_angle)
     : head_(&head), sign_(side == contact::WheelSide::left ? 1.0 : -1.0) {
   const double rail_y_min = std::max(range.first - margin, head.y_min());
   const double rail_y_max = std::min(range.second + margin, head.y_max());
@@ -26,7 +27,7 @@ RailheadProbes::RailheadProbes(const rail::CyclicRailBasis& basis, const geometr
     const double ry = y0_ + i * step_;
     const double slope = head.slope(ry);  // d(depth)/d(rail_y)
     const double norm = std::sqrt(1.0 + slope * slope);
-    probes_.emplace_back(basis, section_y(ry) - inward * sign_ * slope / norm, section_z(ry) - inward / norm);
+    probes_.emplace_back(basis, section_y(ry) - inward * sign_ * slope / norm, section_z(ry) - inward / norm, cant_angle);
   }
 }
 

@@ -21,9 +21,11 @@ class RailheadProbes {
   /// Grid over rail_y ∈ [range.first − margin, range.second + margin] (m, clipped to the profile)
   /// with spacing ≤ step (m). `head` is the rail head profile in its local convention (z = depth,
   /// down). The section frame has y along track +Y, so the field side is +y on the left rail and
-  /// −y on the right one.
+  /// −y on the right one. The head profile is the rail's own (uncanted) profile, so the points
+  /// are section points whatever the cant; cant_angle (rad, TrackRailSetup::cant_angle) only
+  /// turns the probes' vectors into track axes.
   RailheadProbes(const rail::CyclicRailBasis& basis, const geometry::ProfileCurve& head, contact::WheelSide side,
-                 std::pair<double, double> range, double margin, double step);
+                 std::pair<double, double> range, double margin, double step, double cant_angle = 0.0);
 
   /// The two grid probes around rail_y and the weight of the upper one (rail_y clamped to the
   /// grid; `inside` = false when it was clamped, so the interpolant does not move with rail_y).

@@ -13,13 +13,16 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
   std::vector<Triplet> triplets;
   for (auto& setup : rails) {
     if (!setup.basis) throw std::invalid_argument("track system: rail '" + setup.name + "' has no modal basis");
+    if (!(std::abs(setup.cant_angle) < 0.2))
+      throw std::invalid_argument("track system: rail '" + setup.name + "' cant angle = " + std::to_string(setup.cant_angle) +
+                                  " rad, expected |cant| < 0.2 rad");
     Rail r;
     r.offset = size_;
     r.modes = setup.basis->mode_count();
     auto rail_t = setup.basis->implicit_operator_triplets(speed, static_cast<int>(size_));
     triplets.insert(triplets.end(), rail_t.begin(), rail_t.end());
     if (setup.kind == SupportKind::continuous) {
-      r.continuous = std::make_unique<support::ContinuousSupport>(*setup.basis, setup.supports);
+      r.continuous = std::make_unique<support::ContinuousSupport>(*setup.basis, setup.supports, setup.cant_angle);
       const int nl = r.continuous->layer_dof_count();
       auto t = r.continuous->implicit_triplets(speed, static_cast<int>(size_), static_cast<int>(size_) + 2 * r.modes);
       triplets.insert(triplets.end(), t.begin(), t.end());
@@ -33,17 +36,27 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
                                                          setup.first_sleeper_x);
     const int ns = r.pads->sleeper_count();
     r.sleeper_force.assign(static_cast<std::size_t>(3 * ns), 0.0);
-    // sleeper rows: ḋ = v, v̇ = (−k_b d − c_b v)/m_s (+ pad reaction, explicit)
+    // sleeper rows: ḋ = v, v̇ = (−K_b d − C_b v)/m_s (+ pad reaction, explicit); d in the seat
+    // axes, K_b, C_b the track-axis ballast turned into them (diagonal when upright)
     const int d0 = static_cast<int>(size_) + 2 * r.modes, v0 = d0 + 3 * ns;
-    const support::SpringDamper ballast[3] = {setup.supports.ballast_longitudinal, setup.supports.ballast_lateral,
-                                              setup.supports.ballast_vertical};
-    const double ms = setup.supports.sleeper_mass;
+    const support::SupportParameters& sp = setup.supports;
+    const Eigen::Matrix3d kb = support::seat_axes_tensor(
+        {sp.ballast_longitudinal.stiffness, sp.ballast_lateral.stiffness, sp.ballast_vertical.stiffness}, setup.cant_angle);
+    const Eigen::Matrix3d cb = support::seat_axes_tensor(
+        {sp.ballast_longitudinal.damping, sp.ballast_lateral.damping, sp.ballast_vertical.damping}, setup.cant_angle);
+    const double ms = sp.sleeper_mass;
     for (int s = 0; s < ns; ++s)
       for (int c = 0; c < 3; ++c) {
         const int i = 3 * s + c;
         triplets.push_back({d0 + i, v0 + i, 1.0});
-        triplets.push_back({v0 + i, d0 + i, -ballast[c].stiffness / ms});
-        triplets.push_back({v0 + i, v0 + i, -ballast[c].damping / ms});
+        triplets.push_back({v0 + i, d0 + i, -kb(c, c) / ms});
+        triplets.push_back({v0 + i, v0 + i, -cb(c, c) / ms});
+        for (int c2 = 0; c2 < 3; ++c2) {
+          if (c2 == c) continue;
+          const int j = 3 * s + c2;
+          if (kb(c, c2) != 0.0) triplets.push_back({v0 + i, d0 + j, -kb(c, c2) / ms});
+          if (cb(c, c2) != 0.0) triplets.push_back({v0 + i, v0 + j, -cb(c, c2) / ms});
+        }
       }
     size_ += static_cast<std::size_t>(2 * r.modes + 6 * ns);
     r.end = size_;
@@ -55,7 +68,7 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
     if (l.rail < 0 || l.rail >= rail_count())
       throw std::invalid_argument("track system: point load on rail " + std::to_string(l.rail) + ", expected 0 ... " +
                                   std::to_string(rail_count() - 1));
-    loads_.push_back({l, basis(l.rail).probe(l.y, l.z)});
+    loads_.push_back({l, make_probe(l.rail, l.y, l.z)});
   }
 }
 
@@ -124,7 +137,9 @@ std::string TrackSystem::state_name(std::size_t i) const {
   return {};
 }
 
-rail::RailPointProbe TrackSystem::make_probe(int rail, double y, double z) const { return basis(rail).probe(y, z); }
+rail::RailPointProbe TrackSystem::make_probe(int rail, double y, double z) const {
+  return basis(rail).probe(y, z, cant_angle(rail));
+}
 
 Eigen::Vector3d TrackSystem::displacement(int rail, const rail::RailPointProbe& probe, double x, const double* y) const {
   const Rail& r = rails_[static_cast<std::size_t>(rail)];

@@ -37,9 +37,15 @@ struct TrackRailSetup {
   support::SleeperVariations variations;
   support::PadEvaluation evaluation = support::PadEvaluation::automatic;
   double first_sleeper_x = 0.0;  ///< m, material position X_0 of sleeper 0
+  /// rad, rail cant: rotation of the section axes about +X from the track axes (+ turns the
+  /// section's +z toward track −Y: the left rail canted inward). Pads act in the section axes,
+  /// sleeper translations are in the section (seat) axes, the ballast along the track axes;
+  /// probes report vectors in track axes. docs/rail.md §11.
+  double cant_angle = 0.0;
 };
 
-/// Force fixed in the moving frame (e.g. a static wheel load), N, at section point (y, z) and x, m.
+/// Force fixed in the moving frame (e.g. a static wheel load), N in track axes, at section point
+/// (y, z) and x, m.
 struct MovingPointLoad {
   int rail = 0;
   double x = 0.0, y = 0.0, z = 0.0;
@@ -74,7 +80,10 @@ class TrackSystem final : public FirstOrderSystem {
   [[nodiscard]] std::size_t sleeper_velocity_offset(int rail) const;  ///< first sleeper velocity (or layer rate)
   /// moving-frame position of sleeper s at time t, wrapped into [0, L), m
   [[nodiscard]] double sleeper_x(int rail, int s, double t) const;
-  /// probe for a rail surface point (y, z) (precomputed section values; reuse it every step)
+  /// rad, the rail's cant (TrackRailSetup::cant_angle)
+  [[nodiscard]] double cant_angle(int rail) const { return rails_[static_cast<std::size_t>(rail)].setup.cant_angle; }
+  /// probe for a rail surface point (y, z) in section coordinates, vectors in track axes
+  /// (precomputed section values; reuse it every step)
   [[nodiscard]] rail::RailPointProbe make_probe(int rail, double y, double z) const;
   /// displacement (m) / material velocity (m/s) of the probe's point at moving-frame x from state y
   [[nodiscard]] Eigen::Vector3d displacement(int rail, const rail::RailPointProbe& probe, double x, const double* y) const;

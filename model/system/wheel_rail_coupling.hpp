@@ -25,7 +25,8 @@
 ///     tape-circle reference point, −F_Δy e_Y on the rail at the crown probe. With it the
 ///     normal contact is a potential force: the generalized forces are −∂U/∂q.
 /// Not included: the spin moment M_z (no point moment on the modal bodies), wheelset yaw in the
-/// EKP patch shape (yaw = 0), the small rail cant (1:40) of the upright section.
+/// EKP patch shape (yaw = 0). The rail section is canted like the profile of the contact table
+/// (TrackRailSetup::cant_angle): the head points are section points, their vectors in track axes.
 #include <memory>
 #include <vector>
 
