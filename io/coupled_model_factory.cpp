@@ -187,6 +187,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
     auto model = std::make_unique<system::CoupledModel>(std::move(track), std::move(ws), contact, out, description);
     const int threads = int(c.integer("solver.threads"));
     model->set_threads(threads == 0 ? std::min(2, core::ForkJoin::available_threads()) : threads);
+    model->set_rolling_start(c.text("solver.start") == "rolling");
     return model;
   } catch (const std::invalid_argument& e) {
     c.reject("track.model", e.what());

@@ -235,6 +235,11 @@ std::vector<ParameterSpec> build_schema() {
            "Absolute tolerance on every state component (m for displacements, m s-1 for velocities)"),
       integer("solver.max_steps_per_output", 100000, at_least(1), {}, "Most internal steps between two outputs"),
       real("solver.end_time", "s", 0.05, above(0.0), at_most(1e4), "Simulated time written to the output"),
+      choice("solver.start", "rolling", {"rolling", "static"},
+             "Flexible track: initial state. rolling = the steady rolling state in the moving frame (steady spin "
+             "rate of the wheelset and the smeared-support coordinates of negative moving-frame stiffness solved "
+             "for); static = the static start that holds both at zero (before issue #15: a creep-force and "
+             "support transient of ~40 ms)"),
       real("solver.run_in_distance", "m", 0.0, at_least(0.0), at_most(1e5),
            "Distance run before t = 0 that is not written (lets transients decay)"),
       integer("solver.threads", 0, at_least(0), at_most(2),

@@ -230,20 +230,45 @@ std::vector<double> CoupledModel::static_equilibrium(double t0) {
   initial_wheelset_guess(t0, y);
   const auto all_pairs = position_pairs();
   const auto all_diag = stiffness_diagonal(t0, all_pairs, y);
-  // Coordinates without static stiffness (the wheelset's spin angle, yaw, lateral and
-  // longitudinal rigid motions: their forces depend on rates or are very weak; smeared support
-  // coordinates whose moving-frame stiffness K/μ − V²k² is negative) are held at zero, so the
-  // run starts with a short creep-force transient in those directions. 100 s⁻² (1.6 Hz) is far
-  // below the contact and track stiffnesses per unit mass and far above the finite-difference
-  // noise of the contact stiffness. (Solving for steady rates of the free coordinates instead
-  // was tried: the rates of a free flexible wheelset are not determined independently — a
-  // longitudinal drift and a spin rate act alike on the creepages — and Newton stalls.)
+  // The start is the steady rolling state in the moving frame (issue #15 finding 8): every
+  // acceleration zero with the velocities zero, except the wheelset's spin perturbation, whose
+  // steady *rate* is an unknown (it balances the longitudinal creep forces through the spin
+  // moment; without it the wheelset starts with ≈ 2.6 kN of longitudinal creep force per wheel
+  // that relaxes in ≈ 5 ms and shifts the lateral creep forces with it).
+  // Held at zero: coordinates without static stiffness, |K_eff| ≤ 100 s⁻² (1.6 Hz: far below the
+  // contact and track stiffnesses per unit mass, far above the finite-difference noise of the
+  // contact stiffness) — the wheelset's free rigid motions (lateral, yaw, longitudinal drift:
+  // symmetric forces leave them at rest; a longitudinal drift rate would act on the creepages
+  // like the spin rate, so only one of the two is solved for). Track coordinates with a negative
+  // moving-frame stiffness K/μ − V²k² (the smeared sleeper layer above its critical wavenumber,
+  // n ≳ 35 laterally, n ≳ 130 vertically on 48 m at 300 km/h) are part of the steady state and
+  // solved with their signed diagonal: held at zero they released a lateral layer transient
+  // (58 Hz, pad damping τ ≈ 40 ms) that made the lateral contact force drift for 40 ms.
   std::vector<PositionVelocityPair> pairs;
   std::vector<double> diag;
-  for (std::size_t i = 0; i < all_pairs.size(); ++i)
-    if (all_diag[i] > 100.0) pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
+  for (std::size_t i = 0; i < all_pairs.size(); ++i) {
+    const bool track_coordinate = all_pairs[i].position < track_->size();
+    const double d = all_diag[i];
+    if (rolling_start_ && track_coordinate ? std::abs(d) > 100.0 : d > 100.0)
+      pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
+  }
+  const int spin = wheelset_->spin_coordinate();
+  if (spin >= 0 && rolling_start_) {
+    const std::size_t v = wheelset_v_offset() + std::size_t(spin);
+    // −∂(spin acceleration)/∂(spin rate) (creep damping over inertia, 1/s) by a finite difference
+    // of a rate that changes the creepage by 1e-6
+    std::vector<double> base(size_, 0.0), pert(size_, 0.0);
+    explicit_rhs(t0, y.data(), base.data());
+    const double lever = wheels_[0]->wheel_contact_map().col(spin).norm();  // m per unit coordinate
+    const double dv = 1e-6 * track_->speed() / std::max(lever, 1e-12);
+    y[v] += dv;
+    explicit_rhs(t0, y.data(), pert.data());
+    y[v] -= dv;
+    pairs.push_back({v, v});
+    diag.push_back(-operator_.coeff(int(v), int(v)) - (pert[v] - base[v]) / dv);
+  }
   static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
-  static_report_.held_coordinates = int(all_pairs.size() - pairs.size());
+  static_report_.held_coordinates = int(all_pairs.size() + (spin >= 0 && rolling_start_ ? 1 : 0) - pairs.size());
   if (!static_report_.converged)
     throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
   return y;

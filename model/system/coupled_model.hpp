@@ -82,6 +82,10 @@ class CoupledModel final : public SimulationModel {
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
+  /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
+  /// for, negative-stiffness support coordinates solved); false: the plain static start that
+  /// holds both at zero (the behaviour before issue #15). See static_equilibrium().
+  void set_rolling_start(bool on) { rolling_start_ = on; }
   /// 1 (default) or 2 threads: the left rail with its contact and the right rail with its
   /// contact are evaluated concurrently; results do not depend on the count.
   void set_threads(int threads) { fork_join_ = std::make_unique<core::ForkJoin>(threads); }
@@ -102,6 +106,7 @@ class CoupledModel final : public SimulationModel {
   std::size_t size_ = 0;
   CscMatrix operator_;
   StaticSolveReport static_report_;
+  bool rolling_start_ = true;
   std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 

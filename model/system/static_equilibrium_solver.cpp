@@ -113,17 +113,18 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
   if (stiffness_diagonal.size() != pairs.size())
     throw std::invalid_argument("static equilibrium: one diagonal entry per position is needed");
   const Eigen::Index n = Eigen::Index(pairs.size());
-  // Preconditioner: 1/diag; unstiffened coordinates get the median stiffness.
+  // Preconditioner: 1/diag, signed (a negative moving-frame stiffness keeps its sign, so the
+  // preconditioned Jacobian stays ≈ −I); zero or non-finite entries get the median |stiffness|.
   std::vector<double> positive;
   for (double d : stiffness_diagonal)
-    if (d > 0.0 && std::isfinite(d)) positive.push_back(d);
+    if (d != 0.0 && std::isfinite(d)) positive.push_back(std::abs(d));
   if (positive.empty()) throw std::invalid_argument("static equilibrium: no stiffness at all");
   std::nth_element(positive.begin(), positive.begin() + long(positive.size() / 2), positive.end());
   const double floor = positive[positive.size() / 2];
   Vector inv_diag(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double d = stiffness_diagonal[std::size_t(i)];
-    inv_diag[i] = 1.0 / (d > 0.0 && std::isfinite(d) ? d : floor);
+    inv_diag[i] = 1.0 / (d != 0.0 && std::isfinite(d) ? d : floor);
   }
   Residual R(system, t0, pairs, y);
   Vector x(n);

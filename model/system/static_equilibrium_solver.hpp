@@ -44,7 +44,7 @@ struct StaticSolveReport {
 
 /// `y` holds the initial guess (velocities must be zero) and receives the solution.
 /// `stiffness_diagonal[i]` ≈ −∂(acceleration of pair i)/∂(unknown i) (1/s² for positions, 1/s for
-/// rates); entries ≤ 0 are
+/// rates), signed (a negative moving-frame stiffness is allowed); entries = 0 are
 /// replaced by a floor (free or unstiffened coordinates).
 StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, const std::vector<PositionVelocityPair>& pairs,
                                            const std::vector<double>& stiffness_diagonal, std::vector<double>& y,

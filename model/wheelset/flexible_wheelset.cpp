@@ -78,6 +78,13 @@ FlexibleWheelset::FlexibleWheelset(std::shared_ptr<const WheelsetModalBasis> bas
   compute_suspension_and_loads();
 }
 
+int FlexibleWheelset::spin_coordinate() const {
+  const auto& b = *basis_;
+  for (int i = 0; i < b.size(); ++i)
+    if (b.is_rigid(i) && b.harmonic[i] == 0 && b.family[i] == 1 && b.symmetry[i] > 0) return i;
+  return -1;
+}
+
 std::string FlexibleWheelset::dof_name(int i) const {
   const auto& b = *basis_;
   return "wheelset.mode" + std::to_string(i) + "(n=" + std::to_string(b.harmonic[i]) + "," +

@@ -47,6 +47,8 @@ class FlexibleWheelset final : public WheelsetModel {
   void append_implicit_triplets(int q_offset, int v_offset, std::vector<system::Triplet>& out) const override;
   [[nodiscard]] const Eigen::VectorXd& constant_acceleration() const override { return constant_; }
   [[nodiscard]] double mass() const override { return mass_; }
+  /// the rigid n = 0 torsional ("sin"), mirror-symmetric mode; −1 if the basis lacks it
+  [[nodiscard]] int spin_coordinate() const override;
 
   [[nodiscard]] const WheelsetModalBasis& basis() const { return *basis_; }
   /// G (skew), A, K_σ (per Ω²), f (per Ω²) in modal coordinates.

@@ -36,6 +36,7 @@ class RigidWheelset final : public WheelsetModel {
   void append_implicit_triplets(int q_offset, int v_offset, std::vector<system::Triplet>& out) const override;
   [[nodiscard]] const Eigen::VectorXd& constant_acceleration() const override { return constant_; }
   [[nodiscard]] double mass() const override { return mass_; }
+  [[nodiscard]] int spin_coordinate() const override { return spin; }
   [[nodiscard]] double polar_inertia() const { return polar_; }
   [[nodiscard]] double transverse_inertia() const { return transverse_; }
   /// Mass, stiffness and damping matrices (5×5) of M q̈ + C q̇ + K q = Q.

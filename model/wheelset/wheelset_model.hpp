@@ -87,6 +87,9 @@ class WheelsetModel {
   [[nodiscard]] virtual const Eigen::VectorXd& constant_acceleration() const = 0;
   /// Total mass, kg.
   [[nodiscard]] virtual double mass() const = 0;
+  /// Index of the coordinate of the rigid rotation about the axle (the spin perturbation), whose
+  /// steady rate the rolling start solves for; −1 if the model has none.
+  [[nodiscard]] virtual int spin_coordinate() const = 0;
 };
 
 /// Cartesian (track axes) unit vectors of the cylindrical basis at angle θ.
