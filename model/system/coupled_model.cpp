@@ -226,34 +226,56 @@ std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vecto
 }
 
 std::vector<double> CoupledModel::static_equilibrium(double t0) {
+  if (rolling_start_) {
+    std::vector<double> y = start_state(t0, true);
+    if (static_report_.converged) {
+      static_report_.note = "steady rolling state (spin rate " + std::to_string(rolling_spin_rate_) + " per s of the spin coordinate)";
+      return y;
+    }
+    // e.g. an undamped support, whose layer is singular at its critical wavenumber
+    const std::string failed = static_report_.summary();
+    y = start_state(t0, false);
+    static_report_.note = "static start: the steady rolling state did not converge (" + failed + ")";
+    if (!static_report_.converged)
+      throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
+    return y;
+  }
+  std::vector<double> y = start_state(t0, false);
+  static_report_.note = "static start (solver.start = static)";
+  if (!static_report_.converged)
+    throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
+  return y;
+}
+
+std::vector<double> CoupledModel::start_state(double t0, bool rolling) {
   std::vector<double> y(size_, 0.0);
   initial_wheelset_guess(t0, y);
   const auto all_pairs = position_pairs();
   const auto all_diag = stiffness_diagonal(t0, all_pairs, y);
-  // The start is the steady rolling state in the moving frame (issue #15 finding 8): every
+  // rolling: the steady rolling state in the moving frame (issue #15 finding 8) — every
   // acceleration zero with the velocities zero, except the wheelset's spin perturbation, whose
   // steady *rate* is an unknown (it balances the longitudinal creep forces through the spin
-  // moment; without it the wheelset starts with ≈ 2.6 kN of longitudinal creep force per wheel
-  // that relaxes in ≈ 5 ms and shifts the lateral creep forces with it).
+  // moment; held at zero, the wheelset started with ≈ 2.6 kN of longitudinal creep force per
+  // wheel that relaxed in ≈ 5 ms and shifted the lateral creep forces with it).
   // Held at zero: coordinates without static stiffness, |K_eff| ≤ 100 s⁻² (1.6 Hz: far below the
   // contact and track stiffnesses per unit mass, far above the finite-difference noise of the
   // contact stiffness) — the wheelset's free rigid motions (lateral, yaw, longitudinal drift:
-  // symmetric forces leave them at rest; a longitudinal drift rate would act on the creepages
-  // like the spin rate, so only one of the two is solved for). Track coordinates with a negative
-  // moving-frame stiffness K/μ − V²k² (the smeared sleeper layer above its critical wavenumber,
-  // n ≳ 35 laterally, n ≳ 130 vertically on 48 m at 300 km/h) are part of the steady state and
-  // solved with their signed diagonal: held at zero they released a lateral layer transient
-  // (58 Hz, pad damping τ ≈ 40 ms) that made the lateral contact force drift for 40 ms.
+  // symmetric forces leave them at rest; a longitudinal drift rate acts on the creepages like the
+  // spin rate, so only the spin rate is solved for). With `rolling`, track coordinates with a
+  // negative moving-frame stiffness K/μ − V²k² (the smeared sleeper layer above its critical
+  // wavenumber, n ≳ 35 laterally and n ≳ 130 vertically on 48 m at 300 km/h) are solved too, with
+  // their signed diagonal: held at zero they release a layer transient (lateral: 58 Hz, pad
+  // damping time 2μ/c ≈ 40 ms).
   std::vector<PositionVelocityPair> pairs;
   std::vector<double> diag;
   for (std::size_t i = 0; i < all_pairs.size(); ++i) {
     const bool track_coordinate = all_pairs[i].position < track_->size();
     const double d = all_diag[i];
-    if (rolling_start_ && track_coordinate ? std::abs(d) > 100.0 : d > 100.0)
-      pairs.push_back(all_pairs[i]), diag.push_back(all_diag[i]);
+    if (rolling && track_coordinate ? std::abs(d) > 100.0 : d > 100.0) pairs.push_back(all_pairs[i]), diag.push_back(d);
   }
   const int spin = wheelset_->spin_coordinate();
-  if (spin >= 0 && rolling_start_) {
+  const bool spin_rate = rolling && spin >= 0;
+  if (spin_rate) {
     const std::size_t v = wheelset_v_offset() + std::size_t(spin);
     // −∂(spin acceleration)/∂(spin rate) (creep damping over inertia, 1/s) by a finite difference
     // of a rate that changes the creepage by 1e-6
@@ -268,9 +290,8 @@ std::vector<double> CoupledModel::static_equilibrium(double t0) {
     diag.push_back(-operator_.coeff(int(v), int(v)) - (pert[v] - base[v]) / dv);
   }
   static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
-  static_report_.held_coordinates = int(all_pairs.size() + (spin >= 0 && rolling_start_ ? 1 : 0) - pairs.size());
-  if (!static_report_.converged)
-    throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
+  static_report_.held_coordinates = int(all_pairs.size() + (spin_rate ? 1 : 0) - pairs.size());
+  rolling_spin_rate_ = spin_rate ? y[wheelset_v_offset() + std::size_t(spin)] : 0.0;
   return y;
 }
 

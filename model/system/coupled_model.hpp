@@ -95,6 +95,8 @@ class CoupledModel final : public SimulationModel {
   std::vector<PositionVelocityPair> position_pairs() const;
   std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
   void initial_wheelset_guess(double t0, std::vector<double>& y);
+  /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_
+  std::vector<double> start_state(double t0, bool rolling);
 
   std::unique_ptr<TrackSystem> track_;
   std::unique_ptr<wheelset::WheelsetModel> wheelset_;
@@ -107,6 +109,7 @@ class CoupledModel final : public SimulationModel {
   CscMatrix operator_;
   StaticSolveReport static_report_;
   bool rolling_start_ = true;
+  double rolling_spin_rate_ = 0.0;  // steady rate of the spin coordinate found by the rolling start
   std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 

@@ -104,7 +104,7 @@ std::string StaticSolveReport::summary() const {
   std::snprintf(buf, sizeof buf, "%s after %d Newton iterations, %ld residual evaluations, residual %.3g m (from %.3g m), %d "
                 "unstiffened coordinates held", converged ? "converged" : "NOT converged", newton_iterations,
                 residual_evaluations, final_residual, initial_residual, held_coordinates);
-  return buf;
+  return note.empty() ? std::string(buf) : std::string(buf) + "; " + note;
 }
 
 StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, const std::vector<PositionVelocityPair>& pairs,

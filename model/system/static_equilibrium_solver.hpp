@@ -39,6 +39,7 @@ struct StaticSolveReport {
   double initial_residual = 0.0;  ///< m (preconditioned ∞-norm)
   double final_residual = 0.0;    ///< m
   int held_coordinates = 0;       ///< coordinates without static stiffness, held at zero (set by the caller)
+  std::string note;               ///< caller's remark appended to the summary (e.g. which start was used)
   [[nodiscard]] std::string summary() const;
 };
 

@@ -3,7 +3,8 @@
 /// rails, each on discrete pads → rigid sleepers (x, y, z translations) → ballast to ground, or
 /// on the continuous (smeared) equivalent.
 /// State, per rail r (in rail order): [q (modes), q̇ (modes), then either sleeper displacements
-/// (3·S, index 3s + c, c = x, y, z) and sleeper velocities (3·S) (discrete), or the smeared
+/// (3·S, index 3s + c, c = x, y, z along the rail-seat axes, i.e. the track axes turned by the
+/// rail's cant) and sleeper velocities (3·S) (discrete), or the smeared
 /// sleeper-layer coordinates a and ȧ (continuous, ContinuousSupport)].
 /// Continuous support is entirely in J (time-invariant).
 /// Implicit (constant) part J: rail modal stiffness/damping/convective terms

@@ -222,8 +222,8 @@ TEST_CASE("rail cant: the contact normal of the 1:40 contact table agrees with t
   const double deg = 180.0 / std::numbers::pi;
   MESSAGE("rail cant: contact normal vs section head normal over Δy = −4…6 mm, both wheels: canted section max "
           << worst_canted * deg << "°, upright section min " << worst_upright * deg << "° (cant " << kCant * deg << "°)");
-  // the table's γ comes from the same profile sampled at 0.02 mm: agreement to the slope's
-  // sampling error (≈ curvature 1/13 mm × 0.02 mm ≈ 1.5e-3 rad worst case at the gauge corner)
-  CHECK(worst_canted < 2e-3);
+  // the table's γ at its rows is the canted profile slope, cant − atan(depth'), to 8e-9 rad
+  // (docs/geometry.md); 1e-6 rad leaves room for the profile's spline evaluation
+  CHECK(worst_canted < 1e-6);
   CHECK(worst_upright == doctest::Approx(kCant).epsilon(0.05));
 }
