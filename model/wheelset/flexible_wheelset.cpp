@@ -283,6 +283,14 @@ void FlexibleWheelset::evaluate_point(const SpatialPoint& p, PointKinematics& k)
     k.P.col(i) = ur * er + ut * et + uy * ey;
     k.P_theta.col(i) = dr * er + dt * et + dy * ey;
   }
+  // The rigid rotation about the axle is a cyclic coordinate of the axisymmetric body: its angle
+  // grows without bound at any steady creep (spin slip ξV/r), and the linearised term Ω P' q of
+  // that mode (−Ω r θ e_r: the velocity of the particle whose *reference* point is p, now r θ
+  // away) would turn into a spurious radial velocity at the contact, projected onto the lateral
+  // creepage by sin γ (issue #15 finding 8: a lateral force drift of ~10 N/ms). The particle that
+  // is at p moves as before, so the angle must not enter the kinematics: P' of the spin mode is 0
+  // (its rate still does, through P q̇; the moment through Pᵀ F).
+  if (const int spin = spin_coordinate(); spin >= 0) k.P_theta.col(spin).setZero();
   k.inverse_mass.setOnes();
 }
 

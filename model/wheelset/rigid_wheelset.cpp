@@ -70,6 +70,8 @@ void RigidWheelset::evaluate_point(const SpatialPoint& p, PointKinematics& k) co
     k.P.col(roll + a) = ax[a].cross(x);
     k.P_theta.col(roll + a) = ax[a].cross(spin_dir);
   }
+  // the spin angle is cyclic: it must not enter the kinematics (FlexibleWheelset::evaluate_point)
+  k.P_theta.col(spin).setZero();
   k.inverse_mass = M_.diagonal().cwiseInverse();
 }
 

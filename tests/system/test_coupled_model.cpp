@@ -141,15 +141,29 @@ TEST_CASE("coupled model: static start carries half the axle load per wheel and 
                      << " um, gamma = " << s.contact_angle << " rad, dy = " << s.lateral_shift * 1e6 << " um");
     CHECK(std::abs(s.force_track.z() - wheel_load) < tol);
   }
-  // Continuous support, no roughness: the moving-frame problem is time-invariant, the static
-  // state is its equilibrium, so N(t) must stay at N(0). Issue #8 criterion: < 0.1 % over 20 ms.
-  const auto r = integrate(b, io::integrator_options(b.c), y, 1e-4, 200);
-  double worst = 0.0;
-  for (int w = 0; w < 2; ++w)
-    for (double N : r.normal[w]) worst = std::max(worst, std::abs(N - r.normal[w][0]) / r.normal[w][0]);
-  MESSAGE("continuous support, no roughness: max |N(t) - N(0)| / N(0) over 20 ms = " << worst << " ("
-          << r.stats.summary() << ", " << seconds_since(t0) << " s)");
+  // Continuous support, no roughness: the moving-frame problem is time-invariant and the start
+  // (solver.start = "rolling", the default) is its steady rolling state, so the contact forces
+  // must stay at their t = 0 values. Issue #8/#15 criterion: < 0.1 % of N over 20 ms, for the
+  // normal and the lateral force (track Y).
+  auto steadiness = [&](Built& bb, const std::vector<double>& y0) {
+    const auto r = integrate(bb, io::integrator_options(bb.c), y0, 1e-4, 200);
+    double worst_n = 0.0, worst_l = 0.0;
+    for (int w = 0; w < 2; ++w)
+      for (std::size_t k = 0; k < r.normal[w].size(); ++k) {
+        worst_n = std::max(worst_n, std::abs(r.normal[w][k] - r.normal[w][0]) / r.normal[w][0]);
+        worst_l = std::max(worst_l, std::abs(r.lateral[w][k] - r.lateral[w][0]) / r.normal[w][0]);
+      }
+    return std::pair{worst_n, worst_l};
+  };
+  const auto [worst, worst_lateral] = steadiness(b, y);
+  auto bs = build({"solver.start=\"static\""});
+  const auto ys = bs.m->static_equilibrium(0.0);
+  const auto [static_n, static_l] = steadiness(bs, ys);
+  MESSAGE("continuous support, no roughness, 20 ms: rolling start max |N - N0|/N0 = " << worst << ", |Fy - Fy0|/N0 = "
+          << worst_lateral << " (" << rep.summary() << "); static start " << static_n << ", " << static_l << " ("
+          << bs.m->static_report().summary() << "), " << seconds_since(t0) << " s");
   CHECK(worst < 1e-3);
+  CHECK(worst_lateral < 1e-3);
 }
 
 TEST_CASE("coupled model: sleeper passing gives a dominant V/d component on discrete support only") {
