@@ -238,8 +238,8 @@ std::vector<ParameterSpec> build_schema() {
       choice("solver.start", "rolling", {"rolling", "static"},
              "Flexible track: initial state. rolling = the steady rolling state in the moving frame (steady spin "
              "rate of the wheelset and the smeared-support coordinates of negative moving-frame stiffness solved "
-             "for); static = the static start that holds both at zero (before issue #15: a creep-force and "
-             "support transient of ~40 ms)"),
+             "for; falls back to static if it does not converge, noted in the static_start attribute); static = "
+             "the static start that holds both at zero (before issue #15: a ~5 ms longitudinal creep transient)"),
       real("solver.run_in_distance", "m", 0.0, at_least(0.0), at_most(1e5),
            "Distance run before t = 0 that is not written (lets transients decay)"),
       integer("solver.threads", 0, at_least(0), at_most(2),
