@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "model/contact/contact_geometry_table.hpp"
 #include "model/contact/creepage.hpp"
@@ -111,7 +112,7 @@ TEST_CASE("rail cant: a vertical wheel load on the canted rail gives the rotated
   iso.ballast_lateral = iso.ballast_vertical;
   const std::shared_ptr<const rail::CyclicRailBasis> bases[2] = {test::make_basis(test::uic60_beam_section(), 14.4, 6000.0),
                                                                  test::make_basis(test::uic60_safe_section(), 14.4, 3000.0)};
-  const char* names[2] = {"Timoshenko", "SAFE"};
+  const std::string names[2] = {"Timoshenko", "SAFE"};
   for (int k = 0; k < 2; ++k) {
     const auto& b = bases[k];
     const CrownResponse uy = static_crown_response(b, iso, 0.0, {1.0, 0.0});
@@ -166,12 +167,13 @@ TEST_CASE("rail cant: the ballast acts along the track axes (continuous and disc
     REQUIRE(track.state_name(a0 + 1) == "rail.right.layer(n=0,cos).y");
     const Eigen::Vector2d a_track = rail::section_to_track({y[a0 + 1], y[a0 + 2]}, theta);
     const double scale = std::sqrt(b->window().length) / b->window().bay;
-    const Eigen::Vector2d reaction(par.ballast_lateral.stiffness * a_track.x() * scale,
-                                   par.ballast_vertical.stiffness * a_track.y() * scale);
-    MESSAGE("rail cant, continuous support: ballast reaction in track axes (" << reaction.x() << ", " << reaction.y()
-                                                                             << ") N for a 60 kN vertical load");
-    CHECK(std::abs(reaction.x()) < 1e-8 * P);
-    CHECK(reaction.y() == doctest::Approx(P).epsilon(1e-8));
+    // force of the ballast on the track (track axes): −diag(k) (R a) ∫ψ_0, must balance the load
+    const Eigen::Vector2d support(-par.ballast_lateral.stiffness * a_track.x() * scale,
+                                  -par.ballast_vertical.stiffness * a_track.y() * scale);
+    MESSAGE("rail cant, continuous support: ballast force on the track in track axes (" << support.x() << ", "
+                                                                                        << support.y() << ") N for a 60 kN vertical load");
+    CHECK(std::abs(support.x()) < 1e-8 * P);
+    CHECK(support.y() == doctest::Approx(P).epsilon(1e-8));
   }
   {
     system::TrackRailSetup rail;
