@@ -85,6 +85,10 @@ class CoupledModel final : public SimulationModel {
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
+  /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
+  /// for, negative-stiffness support coordinates solved); false: the plain static start that
+  /// holds both at zero (the behaviour before issue #15). See static_equilibrium().
+  void set_rolling_start(bool on) { rolling_start_ = on; }
   /// 1 (default) or 2 threads: the left rail with its contact and the right rail with its
   /// contact are evaluated concurrently; results do not depend on the count.
   void set_threads(int threads) { fork_join_ = std::make_unique<core::ForkJoin>(threads); }
@@ -94,6 +98,8 @@ class CoupledModel final : public SimulationModel {
   std::vector<PositionVelocityPair> position_pairs() const;
   std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
   void initial_wheelset_guess(double t0, std::vector<double>& y);
+  /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_
+  std::vector<double> start_state(double t0, bool rolling);
 
   std::unique_ptr<TrackSystem> track_;
   std::unique_ptr<wheelset::WheelsetModel> wheelset_;
@@ -106,6 +112,8 @@ class CoupledModel final : public SimulationModel {
   CscMatrix operator_;
   StaticSolveReport static_report_;
   std::vector<double> linearisation_scratch_;  // track rows, zero between uses
+  bool rolling_start_ = true;
+  double rolling_spin_rate_ = 0.0;  // steady rate of the spin coordinate found by the rolling start
   std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 
