@@ -99,6 +99,8 @@ void write_contact_table(const contact::ContactGeometryTable& t, const geometry:
   nc.add_variable("longitudinal_curvature_s", {"dy", "wheel", "s"},
                   per_wheel_s(t, &ContactTableSide::longitudinal_curvature_s), "m-1",
                   "curvature along x of the gap at each s");
+  nc.add_variable("surface_slope", {"dy", "wheel", "s"}, per_wheel_s(t, &ContactTableSide::surface_slope), "1",
+                  "slope dh/ds of the wheel-rail mid-surface (contact interface) in the contact frame");
   nc.add_coordinate("wheel_profile_y", vec(wheel.y_samples()), "m", "wheel profile lateral coordinate (S, + field side)");
   nc.add_variable("wheel_profile_z", {"wheel_profile_y"}, vec(wheel.z_samples()), "m",
                   "wheel profile height F (positive toward the flange tip)");

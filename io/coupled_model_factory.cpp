@@ -145,6 +145,8 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.normal = c.text("contact.normal") == "ekp" ? system::NormalContactModel::ekp : system::NormalContactModel::hertz;
   contact.tangential = c.text("contact.tangential") == "fastsim";
   contact.lateral_potential_force = c.boolean("contact.lateral_potential_force");
+  contact.reference = contact::parse_contact_reference(c.text("contact.reference"));
+  contact.probe_grid_step = c.real("contact.probe_grid_step");
   contact.solver.youngs_modulus = c.real("contact.youngs_modulus");
   contact.solver.poisson_ratio = c.real("contact.poisson_ratio");
   contact.solver.strips = int(c.integer("contact.strips"));

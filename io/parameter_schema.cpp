@@ -162,6 +162,13 @@ std::vector<ParameterSpec> build_schema() {
       {"contact.lateral_potential_force", ParameterType::boolean, "", true, {}, {}, {},
        "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the coupling "
        "conserves energy (not in the paper; false gives the paper's coupling: normal and creep forces only)"},
+      choice("contact.reference", "point", {"point", "patch"},
+             "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
+             "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "
+             "pressure-weighted normal of the wheel-rail mid-surface; docs/contact.md)"),
+      real("contact.probe_grid_step", "m", 1e-3, at_least(0.1e-3), at_most(5e-3),
+           "Flexible track: spacing of the precomputed wheel and rail surface points across tread and head, between "
+           "which the contact point's displacement is interpolated"),
       real("contact.friction_coefficient", "1", 0.3, above(0.0), at_most(1.0),
            "Flexible track: Coulomb friction coefficient of the traction bound"),
       integer("contact.strips", 19, at_least(3), at_most(200),

@@ -24,6 +24,11 @@ struct ContactGapView {
   std::span<const double> separation;              ///< m, ≥ 0, = 0 at s = 0 (undeformed normal gap)
   std::span<const double> longitudinal_curvature;  ///< 1/m, wheel + rail curvature along x at each s
   double transverse_curvature = 0.0;  ///< 1/m, d²separation/ds² at s = 0 (for Hertz)
+  /// −, slope dh/ds of the contact interface (mid-surface of the undeformed wheel and rail
+  /// surfaces, height h along the normal) at each s: the local normal is inclined from the
+  /// contact normal by atan(surface_slope) toward the gauge side (+ like contact_angle).
+  /// Empty: a flat interface (the patch-resultant reference then equals the point reference).
+  std::span<const double> surface_slope;
 };
 
 }  // namespace wtsim::contact

@@ -338,7 +338,9 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
     c.has_second.assign(nrows, 0);
     c.separation.assign(nrows * ns, 0.0);
     c.longitudinal_curvature_s.assign(nrows * ns, 0.0);
+    c.surface_slope.assign(nrows * ns, 0.0);
   }
+  std::vector<double> mid_height(ns);
 
   const double r0 = setup_.nominal_rolling_radius, b = setup_.tape_circle_half_distance();
   GapScan scan[2];
@@ -355,13 +357,14 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
       return min_gap(geo[0], p, scan[0], sl) - min_gap(geo[1], p, scan[1], sr);
     };
     double a = phi_guess - 0.01, bb = phi_guess + 0.01;
-    double fa = f(a), fb = f(bb);
+    double fa = o.solve_roll ? f(a) : -1.0, fb = o.solve_roll ? f(bb) : 1.0;
+    if (!o.solve_roll) a = bb = 0.0;  // roll held at zero: φ = (a + bb)/2 = 0 below
     for (int k = 0; k < 10 && fa > 0; ++k) { a -= 0.02; fa = f(a); }
     for (int k = 0; k < 10 && fb < 0; ++k) { bb += 0.02; fb = f(bb); }
     if (!(fa <= 0 && fb >= 0)) throw std::runtime_error("contact geometry: cannot bracket the wheelset roll angle");
     double phi = 0.5 * (a + bb);
     int side_kept = 0;
-    for (int it = 0; it < 200; ++it) {  // Illinois false position
+    for (int it = 0; it < (o.solve_roll ? 200 : 0); ++it) {  // Illinois false position
       phi = (a * fb - bb * fa) / (fb - fa);
       const double fp = f(phi);
       if (std::abs(fp) < 1e-14 || bb - a < 1e-15) break;
@@ -385,10 +388,12 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
     const double zw = -0.5 * (gmin[0] + gmin[1]);
     roll_[row] = phi;
     vertical_[row] = zw;
-    const Pose pose{dy, phi, zw, r0, b};
+    const Pose level_pose{dy, phi, zw, r0, b};
 
     for (int w = 0; w < 2; ++w) {
       const SideGeometry& g = geo[w];
+      // roll held at zero: each wheel touches its rail at its own vertical position
+      const Pose pose = o.solve_roll ? level_pose : Pose{dy, phi, -gmin[w], r0, b};
       ContactTableSide& c = side_[w];
       const double sgm = g.sigma;
       const double S = sc[w];
@@ -461,6 +466,7 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
       fr[0].h = br[0].h = (prail.y - P.y) * n.y + (prail.z - P.z) * n.z;
       double* sep = c.separation.data() + row * ns;
       double* kx = c.longitudinal_curvature_s.data() + row * ns;
+      std::fill(mid_height.begin(), mid_height.end(), kNaN);
       const std::size_t jz = static_cast<std::size_t>(j0);
       for (int dir = -1; dir <= 1; dir += 2) {
         const double sign = dir;
@@ -485,6 +491,7 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
               d = 0.0;
             }
             sep[j] = d;
+            mid_height[static_cast<std::size_t>(j)] = j == static_cast<long>(jz) ? 0.0 : 0.5 * (hw + hr);
             kx[j] = cos_delta / (r0 + g.wheel->height(sw));
             last_s = sj;
             last_sep = d;
@@ -496,6 +503,18 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
         }
         (dir > 0 ? c.gap_valid_s_max : c.gap_valid_s_min)[row] = last_s;
       }
+      // Slope of the mid-surface (central differences on the s-grid; one-sided at the ends of the
+      // geometric range, the last value continued beyond it, where no patch reaches).
+      double* slope = c.surface_slope.data() + row * ns;
+      for (std::size_t j = 0; j < ns; ++j) {
+        const std::size_t lo = j > 0 && std::isfinite(mid_height[j - 1]) ? j - 1 : j;
+        const std::size_t hi = j + 1 < ns && std::isfinite(mid_height[j + 1]) ? j + 1 : j;
+        slope[j] = std::isfinite(mid_height[j]) && hi > lo ? (mid_height[hi] - mid_height[lo]) / (s_[hi] - s_[lo]) : kNaN;
+      }
+      for (std::size_t j = jz + 1; j < ns; ++j)
+        if (!std::isfinite(slope[j])) slope[j] = slope[j - 1];
+      for (std::size_t j = jz; j-- > 0;)
+        if (!std::isfinite(slope[j])) slope[j] = slope[j + 1];
     }
     delta_r_[row] = side_[0].rolling_radius[row] - side_[1].rolling_radius[row];
   }
@@ -505,6 +524,7 @@ ContactLookupWorkspace ContactGeometryTable::make_workspace() const {
   ContactLookupWorkspace ws;
   ws.separation.assign(s_.size(), 0.0);
   ws.longitudinal_curvature.assign(s_.size(), 0.0);
+  ws.surface_slope.assign(s_.size(), 0.0);
   return ws;
 }
 
@@ -519,7 +539,8 @@ ContactGeometryTable::TangentWeights ContactGeometryTable::row_tangent(WheelSide
 
 void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace& ws, ContactSample& out) const {
   if (!(dy >= dy_.front() && dy <= dy_.back())) throw OutOfTableRange(dy, dy_.front(), dy_.back());
-  if (ws.separation.size() != s_.size() || ws.longitudinal_curvature.size() != s_.size()) {
+  if (ws.separation.size() != s_.size() || ws.longitudinal_curvature.size() != s_.size() ||
+      ws.surface_slope.size() != s_.size()) {
     throw std::invalid_argument("contact table lookup: workspace does not match the table's s-grid (use make_workspace())");
   }
   const ContactTableSide& c = side_[static_cast<int>(w)];
@@ -568,11 +589,20 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   const double w0 = W[0], w1 = W[1], w2 = W[2], w3 = W[3];
   for (std::size_t j = 0; j < ns; ++j) so[j] = w0 * sm[j] + w1 * s0[j] + w2 * s1[j] + w3 * s2[j];
   for (std::size_t j = 0; j < ns; ++j) ko[j] = w0 * km[j] + w1 * k0[j] + w2 * k1[j] + w3 * k2[j];
+  {
+    const double* am = c.surface_slope.data() + im * ns;
+    const double* a0 = c.surface_slope.data() + i0 * ns;
+    const double* a1 = c.surface_slope.data() + i1 * ns;
+    const double* a2 = c.surface_slope.data() + i2 * ns;
+    double* __restrict ao = ws.surface_slope.data();
+    for (std::size_t j = 0; j < ns; ++j) ao[j] = w0 * am[j] + w1 * a0[j] + w2 * a1[j] + w3 * a2[j];
+  }
   out.gap.contact_angle = cub(c.contact_angle);
   out.gap.rolling_radius = cub(c.rolling_radius);
   out.gap.s = s_;
   out.gap.separation = ws.separation;
   out.gap.longitudinal_curvature = ws.longitudinal_curvature;
+  out.gap.surface_slope = ws.surface_slope;
   out.gap.transverse_curvature = cub(c.transverse_curvature);
   out.wheel_y = cub(c.wheel_y);
   out.rail_y = cub(c.rail_y);

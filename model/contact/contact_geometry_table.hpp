@@ -52,6 +52,10 @@ struct ContactTableOptions {
   double second_contact_prominence = 1.0e-6;  ///< m, min rise of the gap between the two minima
   double jump_threshold = 1.0e-3;   ///< m, lateral move of the rail contact point between adjacent rows flagged as a jump
   double flange_contact_angle = 0.7;  ///< rad, contacts with a larger angle count as flange contacts (summary)
+  /// true: the roll φ makes both wheels touch (a free wheelset); false: φ = 0 (a wheelset held
+  /// level, as in single-wheel contact references; then only the minimum gap of the two wheels
+  /// is zero — each wheel's contact point and gap do not depend on the vertical position)
+  bool solve_roll = true;
   /// Throws std::invalid_argument (name, value, range, unit).
   void validate() const;
 };
@@ -83,6 +87,11 @@ struct ContactTableSide {
   std::vector<double> gap_valid_s_max;  ///< m
   std::vector<double> separation;               ///< m, row-major [row * n_s + j]
   std::vector<double> longitudinal_curvature_s; ///< 1/m, row-major [row * n_s + j]
+  /// −, row-major [row * n_s + j]: slope dh/ds of the mid-surface between the undeformed wheel
+  /// and rail surfaces (height h along the contact normal n, s along the tangent toward the field
+  /// side) — the deformed interface of two bodies with equal elastic constants; its normal is
+  /// inclined by atan(slope) toward the gauge side from n (ContactGapView::surface_slope)
+  std::vector<double> surface_slope;
 };
 
 /// Interpolated contact of one wheel; `gap` spans point into the workspace and the table.
@@ -123,6 +132,7 @@ inline HermiteBasis hermite_basis(double u) {
 struct ContactLookupWorkspace {
   std::vector<double> separation;
   std::vector<double> longitudinal_curvature;
+  std::vector<double> surface_slope;
 };
 
 struct ContactTableSummary {

@@ -31,4 +31,21 @@ const ContactPatchField& WheelRailContactSolver::evaluate_hertz(const HertzSolut
   return field_;
 }
 
+const ContactPatchField& WheelRailContactSolver::solve_normal_ekp(const ContactGapView& gap, double approach,
+                                                                  double yaw, WheelSide side) {
+  ekp_.solve(gap, approach, yaw, side, field_);
+  return field_;
+}
+
+const ContactPatchField& WheelRailContactSolver::solve_normal_hertz(const HertzSolution& hertz, WheelSide side) {
+  fill_hertz_patch(hertz, side, field_);  // clears the tangential results
+  return field_;
+}
+
+const ContactPatchField& WheelRailContactSolver::solve_tangential(const Creepages& creepages, double mu,
+                                                                  double spin_pole_s) {
+  fastsim_.solve(creepages, mu, field_, spin_pole_s);
+  return field_;
+}
+
 }  // namespace wtsim::contact

@@ -36,6 +36,15 @@ class WheelRailContactSolver {
   const ContactPatchField& evaluate_hertz(const HertzSolution& hertz, WheelSide side, const Creepages& creepages,
                                           double friction_coefficient);
 
+  /// The two halves of an evaluation, for callers that place the tangential problem at a
+  /// reference found from the normal solution (contact_reference.hpp): normal problem only
+  /// (tangential results cleared), then FASTSIM with the spin pole at gap coordinate
+  /// `spin_pole_s`, m.
+  const ContactPatchField& solve_normal_ekp(const ContactGapView& gap, double approach, double yaw, WheelSide side);
+  const ContactPatchField& solve_normal_hertz(const HertzSolution& hertz, WheelSide side);
+  const ContactPatchField& solve_tangential(const Creepages& creepages, double friction_coefficient,
+                                            double spin_pole_s);
+
   [[nodiscard]] const ContactPatchField& field() const { return field_; }
   [[nodiscard]] const EkpNormalSolver& normal_solver() const { return ekp_; }
   [[nodiscard]] const Fastsim& tangential_solver() const { return fastsim_; }

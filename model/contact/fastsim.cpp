@@ -16,7 +16,7 @@ Fastsim::Fastsim(const FastsimSettings& settings) : settings_(settings) {
   shear_modulus_ = settings.youngs_modulus / (2.0 * (1.0 + settings.poisson_ratio));
 }
 
-void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field) const {
+void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, double spin_pole_s) const {
   if (!(mu > 0.0) || !std::isfinite(mu))
     throw std::invalid_argument("FASTSIM: friction coefficient must be finite and > 0, got " + std::to_string(mu));
   if (!std::isfinite(cr.longitudinal) || !std::isfinite(cr.lateral) || !std::isfinite(cr.spin))
@@ -43,7 +43,7 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field) co
       const double xl = field.strip_x_leading[js];
       const double len = xl - field.strip_x_trailing[js];
       if (len <= 0.0) continue;
-      const double y = sigma * field.strip_s[js];
+      const double y = sigma * (field.strip_s[js] - spin_pole_s);  // from the spin pole
       const double ds = field.strip_width[js];
       const double dx = len / nc;
       const double dA = dx * ds;

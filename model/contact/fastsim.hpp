@@ -41,7 +41,10 @@ class Fastsim {
   /// Tangential solution on the patches already in `field` (from EkpNormalSolver or
   /// fill_hertz_patch) for creepages and friction coefficient μ (> 0). Writes tractions, slip
   /// map, per-cell frictional work density and per-patch and total forces. No heap allocation.
-  void solve(const Creepages& creepages, double friction_coefficient, ContactPatchField& field) const;
+  /// `spin_pole_s`, m: gap coordinate s of the point the creepages refer to (the spin pole, and
+  /// the origin of the spin moment Mz; 0 = the gap origin, the geometric contact point).
+  void solve(const Creepages& creepages, double friction_coefficient, ContactPatchField& field,
+             double spin_pole_s = 0.0) const;
 
   [[nodiscard]] double shear_modulus() const { return shear_modulus_; }
   [[nodiscard]] const FastsimSettings& settings() const { return settings_; }

@@ -41,6 +41,8 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     s.normal = contact_.normal;
     s.tangential = contact_.tangential;
     s.lateral_potential_force = contact_.lateral_potential_force;
+    s.reference = contact_.reference;
+    s.grid_step = contact_.probe_grid_step;
     s.solver = contact_.solver;
     s.friction_coefficient = contact_.friction_coefficient;
     s.speed = track_->speed();
@@ -265,15 +267,30 @@ std::vector<OutputChannel> CoupledModel::output_channels() const {
       per_wheel("longitudinal_force", "contact force on the wheel, track X (travel)", "N"),
       per_wheel("lateral_potential_force",
                 "-dU/d(lateral_shift) of the normal contact energy, on the wheel, track Y (part of lateral_force)", "N"),
+      per_wheel("lateral_potential_force_stiffness",
+                "part of lateral_potential_force from the lateral_shift-dependent contact stiffness", "N"),
+      per_wheel("lateral_potential_force_rail_gradient",
+                "part of lateral_potential_force from the rail displacement gradient across the head", "N"),
+      per_wheel("lateral_potential_force_wheel_gradient",
+                "part of lateral_potential_force from the wheel displacement gradient across the tread", "N"),
+      per_wheel("lateral_potential_force_turning",
+                "part of lateral_potential_force from the turning contact normal and the roughness band", "N"),
       per_wheel("longitudinal_creepage", "longitudinal creepage xi", "1"),
       per_wheel("lateral_creepage", "lateral creepage eta", "1"),
       per_wheel("spin_creepage", "spin creepage phi", "m-1"),
       per_wheel("penetration", "normal approach delta of the undeformed surfaces", "m"),
       per_wheel("lateral_shift", "relative wheel-rail lateral displacement used for the contact table", "m"),
-      per_wheel("contact_angle", "contact angle (normal vs track Z, + toward the gauge side)", "rad"),
-      per_wheel("rolling_radius", "wheel rolling radius at the contact point", "m"),
-      per_wheel("contact_position_wheel", "contact point on the wheel profile (S from the tape circle, + field side)", "m"),
-      per_wheel("contact_position_rail", "contact point on the rail profile (from the crown, + field side)", "m"),
+      per_wheel("contact_angle",
+                "contact angle of the contact reference (normal vs track Z, + toward the gauge side; contact.reference)",
+                "rad"),
+      per_wheel("contact_angle_geometric", "contact angle at the geometric (rigid) contact point", "rad"),
+      per_wheel("contact_reference_offset",
+                "contact reference point from the geometric point along the tangent (+ field side)", "m"),
+      per_wheel("rolling_radius", "wheel rolling radius at the contact reference point", "m"),
+      per_wheel("contact_position_wheel",
+                "contact reference point on the wheel profile (S from the tape circle, + field side)", "m"),
+      per_wheel("contact_position_rail", "contact reference point on the rail profile (from the crown, + field side)",
+                "m"),
       per_wheel("contact_area", "contact patch area", "m2"),
       per_wheel("contact_semi_axis_longitudinal", "equivalent-ellipse semi-axis along the track", "m"),
       per_wheel("contact_semi_axis_lateral", "equivalent-ellipse semi-axis across the track", "m"),
@@ -322,12 +339,18 @@ void CoupledModel::evaluate_outputs(double t, const double* y, double* out) {
   put([](const auto& c) { return c.force_track.y(); });
   put([](const auto& c) { return c.force_track.x(); });
   put([](const auto& c) { return c.potential_lateral_force; });
+  put([](const auto& c) { return c.potential_force_stiffness; });
+  put([](const auto& c) { return c.potential_force_rail_gradient; });
+  put([](const auto& c) { return c.potential_force_wheel_gradient; });
+  put([](const auto& c) { return c.potential_force_turning; });
   put([](const auto& c) { return c.creepages.longitudinal; });
   put([](const auto& c) { return c.creepages.lateral; });
   put([](const auto& c) { return c.creepages.spin; });
   put([](const auto& c) { return c.approach; });
   put([](const auto& c) { return c.lateral_shift; });
   put([](const auto& c) { return c.contact_angle; });
+  put([](const auto& c) { return c.geometric_contact_angle; });
+  put([](const auto& c) { return c.reference_offset; });
   put([](const auto& c) { return c.rolling_radius; });
   put([](const auto& c) { return c.wheel_y; });
   put([](const auto& c) { return c.rail_y; });

@@ -33,6 +33,8 @@ struct CoupledContactSetup {
   NormalContactModel normal = NormalContactModel::ekp;
   bool tangential = true;  ///< FASTSIM creep forces (false: frictionless, for verification)
   bool lateral_potential_force = true;  ///< −dU/dΔy (WheelRailCouplingSettings)
+  contact::ContactReference reference = contact::ContactReference::point;  ///< WheelRailCouplingSettings
+  double probe_grid_step = 1e-3;  ///< m, spacing of the contact probe points across tread and head
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails

@@ -114,7 +114,6 @@ WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(doubl
 
 void WheelRailCoupling::kinematics(double t, const double* y) {
   const double* q = y + settings_.wheelset_q_offset;
-  const double* qdot = y + settings_.wheelset_v_offset;
   const int rail = settings_.rail;
   const double x = settings_.contact_x;
   auto& s = state_;
@@ -131,28 +130,23 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
                            " mm outside the contact table [" + std::to_string(e.lower * 1e3) + ", " +
                            std::to_string(e.upper * 1e3) + "] mm");
   }
-  s.contact_angle = sample_.gap.contact_angle;
+  s.geometric_contact_angle = s.contact_angle = sample_.gap.contact_angle;
+  s.reference_offset = 0.0;
   s.rolling_radius = sample_.gap.rolling_radius;
   s.wheel_y = sample_.wheel_y;
   s.rail_y = sample_.rail_y;
   s.track_y = sample_.track_y;
-  // 3. surface points; the displacements from the two grid neighbours, whose difference is the
-  // derivative along the profile of the (piecewise-linear) sampled displacement (step 6)
+  // 3. surface displacements at the geometric point, from the two grid neighbours, whose
+  // difference is the derivative along the profile of the (piecewise-linear) sampled
+  // displacement (step 6)
   const WheelBracket wb = interpolate_wheel_point(sample_.wheel_y);
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
-  rail_point_.assign_interpolated(*rb.lower, *rb.upper, rb.weight);
   const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
   const Eigen::Vector3d ur0 = track_.displacement(rail, *rb.lower, x, y), ur1 = track_.displacement(rail, *rb.upper, x, y);
   s.wheel_displacement = (1.0 - wb.weight) * uw0 + wb.weight * uw1;
   s.rail_displacement = (1.0 - rb.weight) * ur0 + rb.weight * ur1;
   const Eigen::Vector3d duw_dS = wb.inside ? Eigen::Vector3d((uw1 - uw0) / wheel_step_) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d dur_dR = rb.inside ? Eigen::Vector3d((ur1 - ur0) / rail_grid_.step()) : Eigen::Vector3d::Zero();
-  const double omega = wheelset_.spin_speed();
-  const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
-                                  Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
-  const Eigen::Vector3d v_rail =
-      track_.material_velocity(rail, rail_point_, x, y) + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
-  relative_velocity_ = v_wheel - v_rail;
   // 4. approach along the normal from the rigid contact configuration of the table
   frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const Eigen::Vector3d u_rigid = rigid_path_.displacement(s.lateral_shift);
@@ -166,9 +160,52 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   // n·du_g/dΔy = 0 by construction of the rigid path (rigid_contact_path.hpp).
   const auto& sl = sample_.slope;
   const Eigen::Vector3d dn_dgamma = -sigma_ * frame_.lateral;
-  s.approach_slope = sl.contact_angle * (dn_dgamma.dot(separation) + s.roughness * dn_dgamma.z()) -
-                     sl.wheel_y * frame_.normal.dot(duw_dS) + sl.rail_y * frame_.normal.dot(dur_dR) +
+  s.approach_slope_wheel = -sl.wheel_y * frame_.normal.dot(duw_dS);
+  s.approach_slope_rail = sl.rail_y * frame_.normal.dot(dur_dR);
+  s.approach_slope = sl.contact_angle * (dn_dgamma.dot(separation) + s.roughness * dn_dgamma.z()) +
+                     s.approach_slope_wheel + s.approach_slope_rail +
                      sl.rail_y * settings_.roughness_extent.weight_slope(s.rail_y) * r * frame_.normal.z();
+}
+
+void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& ref, const double* y) {
+  const double* q = y + settings_.wheelset_q_offset;
+  const double* qdot = y + settings_.wheelset_v_offset;
+  auto& s = state_;
+  s.contact_angle = ref.contact_angle;
+  s.reference_offset = ref.s;
+  // profile coordinates of the point s_ref along the tangent: dS = ds / sqrt(1 + F'²) (first
+  // order in s_ref; the tangent is the common tangent of both profiles at the geometric point)
+  const double fw = wheel_tread_->slope(s.wheel_y), fr = rail_head_->slope(s.rail_y);
+  wheel_dS_ds_ = 1.0 / std::sqrt(1.0 + fw * fw);
+  rail_dR_ds_ = 1.0 / std::sqrt(1.0 + fr * fr);
+  if (ref.s != 0.0) {
+    s.wheel_y += ref.s * wheel_dS_ds_;
+    s.rail_y += ref.s * rail_dR_ds_;
+    s.track_y += sigma_ * ref.s * std::cos(s.geometric_contact_angle);
+    s.rolling_radius = r0_ + wheel_tread_->height(s.wheel_y);
+  }
+  reference_wheel_ = interpolate_wheel_point(s.wheel_y);
+  reference_rail_ = rail_grid_.bracket(s.rail_y);
+  rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
+  reference_frame_ = contact::contact_frame(s.contact_angle, settings_.side);
+  const double omega = wheelset_.spin_speed();
+  const int rail = settings_.rail;
+  const double x = settings_.contact_x;
+  const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
+                                  Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
+  const Eigen::Vector3d v_rail =
+      track_.material_velocity(rail, rail_point_, x, y) + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  relative_velocity_ = v_wheel - v_rail;
+  // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
+  elastic_spin_rate_ = 0.0;
+  if (reference_wheel_.inside && reference_rail_.inside) {
+    const auto& w0 = wheel_grid_[reference_wheel_.lower];
+    const auto& w1 = wheel_grid_[reference_wheel_.lower + 1];
+    const double dvw = w1.material_velocity(q, qdot, omega).x() - w0.material_velocity(q, qdot, omega).x();
+    const double dvr = track_.material_velocity(rail, *reference_rail_.upper, x, y).x() -
+                       track_.material_velocity(rail, *reference_rail_.lower, x, y).x();
+    elastic_spin_rate_ = -sigma_ * (wheel_dS_ds_ * dvw / wheel_step_ - rail_dR_ds_ * dvr / rail_grid_.step());
+  }
 }
 
 double WheelRailCoupling::approach(double t, const double* y) {
@@ -179,17 +216,10 @@ double WheelRailCoupling::approach(double t, const double* y) {
 const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
   kinematics(t, y);
   auto& s = state_;
-  contact::CreepageKinematics ck;
-  ck.rolling_speed = settings_.speed;
-  ck.relative_velocity = relative_velocity_;
-  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
-  ck.contact_angle = s.contact_angle;
-  ck.side = settings_.side;
-  s.creepages = contact::creepages(ck);
+  // 5. normal problem at the geometric approach, then the reference and the tangential problem
   const contact::ContactPatchField* field;
   if (settings_.normal == NormalContactModel::ekp) {
-    field = &solver_.evaluate_ekp(sample_.gap, s.approach, 0.0, settings_.side, s.creepages,
-                                  settings_.friction_coefficient);
+    field = &solver_.solve_normal_ekp(sample_.gap, s.approach, 0.0, settings_.side);
   } else {
     const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
     if (!(A > 0.0) || !(B > 0.0))
@@ -198,9 +228,20 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
                                " 1/m at Δy = " + std::to_string(s.lateral_shift * 1e3) +
                                " mm); use contact.normal = \"ekp\" for conformal contact");
     const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
-    field = &solver_.evaluate_hertz(hertz.from_approach(s.approach), settings_.side, s.creepages,
-                                    settings_.friction_coefficient);
+    field = &solver_.solve_normal_hertz(hertz.from_approach(s.approach), settings_.side);
   }
+  const auto ref = contact::contact_reference(settings_.reference, sample_.gap, *field);
+  place_reference(ref, y);
+  contact::CreepageKinematics ck;
+  ck.rolling_speed = settings_.speed;
+  ck.relative_velocity = relative_velocity_;
+  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
+  ck.contact_angle = s.contact_angle;
+  ck.side = settings_.side;
+  s.creepages = contact::creepages(ck);
+  s.creepages.spin += elastic_spin_rate_ / settings_.speed;
+  if (settings_.tangential && field->n_patches > 0)
+    field = &solver_.solve_tangential(s.creepages, settings_.friction_coefficient, ref.s);
   s.normal_force = field->normal_force;
   s.longitudinal_force = field->fx;
   s.lateral_force = field->fy;
@@ -224,13 +265,19 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
     s.adhesion_fraction = 1.0;
   }
-  contact_force_ = frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
-  // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy)
-  s.potential_lateral_force = 0.0;
+  contact_force_ = reference_frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy), by parts
+  s.potential_lateral_force = s.potential_force_stiffness = s.potential_force_rail_gradient =
+      s.potential_force_wheel_gradient = s.potential_force_turning = 0.0;
   if (settings_.lateral_potential_force && s.normal_force > 0.0) {
     const double dU_dy_at_delta = settings_.normal == NormalContactModel::ekp
                                       ? potential_.ekp(s.lateral_shift, sample_, s.approach, s.normal_force)
                                       : potential_.hertz(sample_, s.approach);
+    s.potential_force_stiffness = -dU_dy_at_delta;
+    s.potential_force_rail_gradient = -s.normal_force * s.approach_slope_rail;
+    s.potential_force_wheel_gradient = -s.normal_force * s.approach_slope_wheel;
+    s.potential_force_turning =
+        -s.normal_force * (s.approach_slope - s.approach_slope_rail - s.approach_slope_wheel);
     s.potential_lateral_force = -(dU_dy_at_delta + s.normal_force * s.approach_slope);
   }
   s.force_track = contact_force_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
@@ -244,6 +291,7 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   double* qddot = ydot + settings_.wheelset_v_offset;
   wheel_point_.add_acceleration(contact_force_, qddot);
   track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -contact_force_, ydot);
+  if (s.spin_moment != 0.0) add_normal_moment(s.spin_moment, ydot);
   if (s.potential_lateral_force == 0.0) return;
   // the potential force acts on Δy = mean of the two tape-circle points − rail crown
   const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
@@ -251,6 +299,25 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   wheel_ref_bottom_.add_acceleration(half, qddot);
   track_.add_point_force(settings_.rail, rail_crown_, settings_.contact_x,
                          Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0), ydot);
+}
+
+void WheelRailCoupling::add_normal_moment(double moment, double* ydot) const {
+  if (!reference_wheel_.inside || !reference_rail_.inside) return;
+  // Couple of longitudinal forces between the grid neighbours (profile coordinates S, R; y = σ s,
+  // ∂/∂y = σ (dS/ds) ∂/∂S): generalized force M (−∂P_x/∂y) = the rotation about n times M.
+  double* qddot = ydot + settings_.wheelset_v_offset;
+  const double fw = sigma_ * moment * wheel_dS_ds_ / wheel_step_;
+  wheel_grid_[reference_wheel_.lower + 1].add_acceleration(Eigen::Vector3d(-fw, 0.0, 0.0), qddot);
+  wheel_grid_[reference_wheel_.lower].add_acceleration(Eigen::Vector3d(fw, 0.0, 0.0), qddot);
+  const double fr = sigma_ * moment * rail_dR_ds_ / rail_grid_.step();  // −moment on the rail
+  track_.add_point_force(settings_.rail, *reference_rail_.upper, settings_.contact_x, Eigen::Vector3d(fr, 0.0, 0.0), ydot);
+  track_.add_point_force(settings_.rail, *reference_rail_.lower, settings_.contact_x, Eigen::Vector3d(-fr, 0.0, 0.0), ydot);
+}
+
+Eigen::RowVectorXd WheelRailCoupling::wheel_normal_rotation_map() const {
+  const auto& w0 = wheel_grid_[reference_wheel_.lower];
+  const auto& w1 = wheel_grid_[reference_wheel_.lower + 1];
+  return -sigma_ * wheel_dS_ds_ / wheel_step_ * (w1.P.row(0) - w0.P.row(0));
 }
 
 double WheelRailCoupling::approach_for_normal_load(double normal_force) {

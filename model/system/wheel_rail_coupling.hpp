@@ -15,23 +15,32 @@
 ///     displacement of the rigid contact configuration (rigid_contact_path.hpp: the wheel slides
 ///     along the tangent plane, so δ is stationary in Δy and N n is the gradient of the contact
 ///     energy) and r the roughness at X = V t (positive = material on the rail);
-///  5. creepages from v_w − v_r and the wheel spin (creepage.hpp), normal problem (EKP or Hertz)
-///     and FASTSIM → force F on the wheel, in track axes; −F on the rail at the same point;
-///  6. the lateral gradient of the contact energy U(δ, Δy) (not in the paper; needed for energy
-///     consistency, docs/model.md): F_Δy = −dU/dΔy at fixed modal state, through the contact
-///     stiffness at the moving contact point (contact_potential_gradient.hpp) and through δ
-///     (elastic displacements sampled at contact points that move with Δy, the turning normal,
-///     the roughness band). Applied where Δy is measured: F_Δy e_Y on the wheel, half at each
-///     tape-circle reference point, −F_Δy e_Y on the rail at the crown probe. With it the
-///     normal contact is a potential force: the generalized forces are −∂U/∂q.
-/// Not included: the spin moment M_z (no point moment on the modal bodies), wheelset yaw in the
-/// EKP patch shape (yaw = 0), the small rail cant (1:40) of the upright section.
+///  5. normal problem (EKP or Hertz) at δ; contact reference (contact_reference.hpp): the
+///     geometric point ("point", the paper's) or the pressure resultant over the patch ("patch":
+///     normal γ_ref, centre of pressure s_ref); the wheel and rail points, the rolling radius and
+///     the contact frame move to the reference; creepages there from v_w − v_r and the wheel spin
+///     plus the elastic rotation rates of the two surfaces about the normal (creepage.hpp);
+///     FASTSIM with the spin pole at s_ref → force F on the wheel, in track axes, −F on the rail;
+///  6. the lateral gradient of the contact energy U(δ, Δy) (not in the paper; docs/model.md):
+///     F_Δy = −dU/dΔy at fixed modal state, in four parts, each an output: the contact
+///     stiffness at the moving contact point (contact_potential_gradient.hpp) and, through δ,
+///     the elastic displacement gradients of the wheel and of the rail sampled at contact points
+///     that move with Δy (probe grid differences), and the turning normal plus the roughness
+///     band. Applied where Δy is measured: F_Δy e_Y on the wheel, half at each tape-circle
+///     reference point, −F_Δy e_Y on the rail at the crown probe;
+///  7. the spin moment M_z about the normal, on the wheel and (−M_z) on the rail, as a couple of
+///     longitudinal forces ±M_z/Δ between the two probe-grid points around the reference
+///     (spacing Δ along the tangent): its generalized force is M_z times the rotation about n of
+///     the surface neighbourhood, −∂u_x/∂y (for a rigid body exactly ω·n).
+/// Not included: wheelset yaw in the EKP patch shape (yaw = 0), the small rail cant (1:40) of the
+/// upright section.
 #include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "model/contact/contact_geometry_table.hpp"
+#include "model/contact/contact_reference.hpp"
 #include "model/contact/contact_solver.hpp"
 #include "model/contact/creepage.hpp"
 #include "model/excitation/roughness.hpp"
@@ -64,12 +73,14 @@ struct WheelRailCouplingSettings {
   /// the lateral potential force −dU/dΔy (energy-consistent coupling); false: the paper's
   /// coupling (N n and creep forces only), whose energy is not conserved
   bool lateral_potential_force = true;
+  /// normal, reference point and spin at the geometric point or from the patch resultant (step 5)
+  contact::ContactReference reference = contact::ContactReference::point;
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   double speed = 0.0;          ///< V, m/s
   double contact_x = 0.0;      ///< moving-frame x of the wheelset centre on the rail, m
   std::size_t wheelset_q_offset = 0, wheelset_v_offset = 0;  ///< wheelset state blocks
-  double grid_step = 1e-3;     ///< m, spacing of the precomputed points across tread and head
+  double grid_step = 1e-3;     ///< m, spacing of the precomputed points across tread and head (probe grid)
   RoughnessLateralExtent roughness_extent;
 };
 
@@ -78,9 +89,11 @@ struct WheelRailContactState {
   double lateral_shift = 0;     ///< Δy, m
   double approach = 0;          ///< δ, m
   double roughness = 0;         ///< r at the contact (weighted), m
-  double contact_angle = 0;     ///< γ, rad
-  double rolling_radius = 0;    ///< m
-  double wheel_y = 0, rail_y = 0, track_y = 0;  ///< m, contact position (wheel profile, rail profile, track)
+  double contact_angle = 0;     ///< γ_ref, rad: the normal of the forces and creepages (reference)
+  double geometric_contact_angle = 0;  ///< γ of the table's geometric contact point, rad
+  double reference_offset = 0;  ///< s_ref, m: reference point from the geometric point along the tangent (+ field side)
+  double rolling_radius = 0;    ///< m, at the reference point
+  double wheel_y = 0, rail_y = 0, track_y = 0;  ///< m, reference point (wheel profile, rail profile, track Y)
   contact::Creepages creepages{};
   double normal_force = 0, longitudinal_force = 0, lateral_force = 0;  ///< N, contact frame (N, Fx, Fy)
   double spin_moment = 0;       ///< N m
@@ -89,7 +102,13 @@ struct WheelRailContactState {
   Eigen::Vector3d force_track = Eigen::Vector3d::Zero();
   /// F_Δy = −dU/dΔy, N on the wheel along track Y (step 6 above; included in force_track.y()).
   double potential_lateral_force = 0;
+  /// The parts of F_Δy, N (sum = potential_lateral_force): −∂U/∂Δy|_δ (contact stiffness),
+  /// −N ∂δ/∂Δy through the rail's and the wheel's elastic displacement gradient along the
+  /// profile at the contact, and through the turning normal and the roughness band.
+  double potential_force_stiffness = 0, potential_force_rail_gradient = 0, potential_force_wheel_gradient = 0,
+         potential_force_turning = 0;
   double approach_slope = 0;    ///< dδ/dΔy at fixed modal state, m/m
+  double approach_slope_rail = 0, approach_slope_wheel = 0;  ///< its rail / wheel gradient parts, m/m
   double area = 0, max_pressure = 0, semi_axis_x = 0, semi_axis_y = 0;  ///< m², Pa, m, m
   double wear_number = 0;       ///< Tγ, N
   double adhesion_fraction = 0;
@@ -114,6 +133,15 @@ class WheelRailCoupling {
   void apply_forces(double* ydot) const;
   /// δ only (kinematics and geometry, no contact solve): the event function.
   double approach(double t, const double* y);
+  /// Adds the generalized forces of a moment `moment` (N m) about the contact normal of the last
+  /// evaluate(), on the wheel and −moment on the rail, to ydot (step 7; apply_forces uses it
+  /// for M_z). Nothing if a reference point lies at the end of its probe grid.
+  void add_normal_moment(double moment, double* ydot) const;
+  /// Elastic rotation about the contact normal of the wheel minus that of the rail surface
+  /// neighbourhood at the last evaluate()'s reference, per unit q: Rᵀ q is that rotation, rad
+  /// (−∂u_x/∂y of both probe grids; the generalized force of a moment M about n is M R_wheel on
+  /// the wheelset coordinates and −M R_rail on the rail's). Wheelset part only (for tests).
+  [[nodiscard]] Eigen::RowVectorXd wheel_normal_rotation_map() const;
   [[nodiscard]] const WheelRailContactState& state() const { return state_; }
   /// The patch (strips, cells, pressure, tractions, slip) of the last evaluate().
   [[nodiscard]] const contact::ContactPatchField& patch() const { return solver_.field(); }
@@ -131,6 +159,7 @@ class WheelRailCoupling {
     bool inside;        // false when wheel_y was clamped to the grid
   };
   WheelBracket interpolate_wheel_point(double wheel_y);
+  void place_reference(const contact::ContactReferencePoint& ref, const double* y);
 
   WheelRailCouplingSettings settings_;
   std::shared_ptr<const contact::ContactGeometryTable> table_;
@@ -156,7 +185,13 @@ class WheelRailCoupling {
   contact::WheelRailContactSolver solver_;
   // kinematics of the last evaluation
   Eigen::Vector3d relative_velocity_ = Eigen::Vector3d::Zero();
-  contact::ContactFrame frame_{};
+  double elastic_spin_rate_ = 0.0;  // (ω_wheel − ω_rail)·n of the surface neighbourhoods, rad/s
+  contact::ContactFrame frame_{};            // geometric point (approach)
+  contact::ContactFrame reference_frame_{};  // reference (forces, creepages)
+  // probe-grid brackets around the reference point and d(profile coordinate)/ds (spin couple)
+  WheelBracket reference_wheel_{};
+  RailheadProbes::Bracket reference_rail_{};
+  double wheel_dS_ds_ = 1.0, rail_dR_ds_ = 1.0;
   Eigen::Vector3d contact_force_ = Eigen::Vector3d::Zero();  // contact solver's force on the wheel, track axes
   WheelRailContactState state_;
 };

@@ -13,21 +13,30 @@
 #include "io/json.hpp"
 #include "io/parameter_schema.hpp"
 #include "model/contact/contact_geometry_table.hpp"
+#include "model/contact/contact_reference.hpp"
 #include "model/contact/contact_solver.hpp"
+#include "model/contact/creepage.hpp"
 #include "model/contact/strip_study.hpp"
+#include "model/system/contact_potential_gradient.hpp"
 #include "tools/wtsim/commands.hpp"
 #include "tools/wtsim/profile_options.hpp"
 
 namespace wtsim::cli {
 namespace {
 
+// The case-file default of a key (the static command follows the coupled model's defaults).
+std::string schema_text(const char* key) { return std::get<std::string>(io::find_parameter(key)->default_value); }
+bool schema_boolean(const char* key) { return std::get<bool>(io::find_parameter(key)->default_value); }
+
 struct Args {
   ProfileOptions p;
   std::string side = "left", creepage = "0,0,0", normal = "ekp", patch, output;
-  double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
+  std::string reference = schema_text("contact.reference");
+  double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, vertical_load = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
   int strips = 19, cells = 20;
-  bool json = false, strip_study = false, overwrite = false;
-  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr;
+  bool json = false, strip_study = false, overwrite = false, zero_roll = false;
+  bool potential_force = schema_boolean("contact.lateral_potential_force");
+  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *vertical_load_opt = nullptr;
 };
 
 contact::Creepages parse_creepages(const std::string& text) {
@@ -63,24 +72,35 @@ int run_contact(const Args& a) {
   require(a.strips >= 3 && a.strips <= 201, "--strips: error: the number of strips must be in [3, 201]");
   require(a.cells >= 2 && a.cells <= 400, "--cells: error: the number of cells per strip must be in [2, 400]");
   require(std::isfinite(a.yaw) && std::abs(a.yaw) <= 0.05, "--yaw: error: the yaw angle must be within ±0.05 rad");
+  require(a.reference == "point" || a.reference == "patch",
+          "--reference '" + a.reference + "': error: expected point or patch");
+  const bool by_vertical = a.vertical_load_opt->count() > 0;
   const bool by_load = a.load_opt->count() > 0;
   if (!a.strip_study) {
-    require(by_load != (a.approach_opt->count() > 0), "wtsim contact: error: give exactly one of --load N or --approach DELTA");
+    require(int(by_load) + int(a.approach_opt->count() > 0) + int(by_vertical) == 1,
+            "wtsim contact: error: give exactly one of --load N, --vertical-load N or --approach DELTA");
   }
   if (by_load) require(a.load > 0.0 && std::isfinite(a.load), "--load " + num(a.load) + ": error: the normal load must be > 0 N");
+  if (by_vertical)
+    require(a.vertical_load > 0.0 && std::isfinite(a.vertical_load),
+            "--vertical-load " + num(a.vertical_load) + ": error: the vertical load must be > 0 N");
+  require(!(a.strip_study && by_vertical), "--vertical-load: error: not available with --strip-study (use --load)");
   const auto creep = a.creepage_opt->count() > 0 || !a.strip_study ? parse_creepages(a.creepage)
                                                                    : contact::Creepages{0.001, 0.001, 0.0};
   constexpr double max_shift = 0.015;
   require(std::isfinite(a.shift) && std::abs(a.shift) <= max_shift,
           "--shift " + num(a.shift) + ": error: outside the contact geometry range [-0.015, 0.015] m");
 
-  // A three-row table around the requested shift: the lookup lands exactly on its middle row.
+  // A small table around the requested shift: the lookup lands exactly on one of its rows.
   const auto side = a.side == "left" ? contact::WheelSide::left : contact::WheelSide::right;
   const double dy = a.shift * contact::lateral_sign(side);  // --shift is toward the queried wheel
   contact::ContactTableOptions topt;
+  // The table's range must contain Δy = 0 (ContactTableOptions::validate): extend it by whole
+  // rows toward 0 so that the lookup still lands on a row.
   topt.dy_step = 1e-4;
-  topt.dy_min = dy - topt.dy_step;
-  topt.dy_max = dy + topt.dy_step;
+  topt.solve_roll = !a.zero_roll;
+  topt.dy_min = dy - topt.dy_step * std::max(1.0, std::ceil(dy / topt.dy_step - 1e-9));
+  topt.dy_max = dy + topt.dy_step * std::max(1.0, std::ceil(-dy / topt.dy_step - 1e-9));
   const auto wheel = io::load_wheel_profile(a.p.profiles);
   const auto rail = io::load_rail_profile(a.p.profiles);
   std::unique_ptr<contact::ContactGeometryTable> table;
@@ -147,13 +167,36 @@ int run_contact(const Args& a) {
                                     " 1/m): Hertz does not apply, use --normal ekp");
     hertz.emplace(A, B, a.E, a.nu);
   }
-  const auto solve = [&]() -> const contact::ContactPatchField& {
+  // Normal problem, contact reference, then FASTSIM at the reference (the coupled model's order,
+  // wheel_rail_coupling.cpp step 5). --vertical-load prescribes the track-vertical force of the
+  // resultant instead of N: N ← N Fz/Fz(N) converges in a few steps (Fz ∝ N up to the slow
+  // change of the reference angle with the patch size).
+  const auto kind = contact::parse_contact_reference(a.reference);
+  contact::ContactReferencePoint ref;
+  double normal_load = by_vertical ? a.vertical_load : a.load;
+  const auto solve_once = [&]() -> const contact::ContactPatchField& {
+    const bool load_given = by_load || by_vertical;
     if (hertz) {
-      const auto h = by_load ? hertz->from_load(a.load) : hertz->from_approach(a.approach);
-      return solver.evaluate_hertz(h, side, creep, a.friction);
+      const auto h = load_given ? hertz->from_load(normal_load) : hertz->from_approach(a.approach);
+      solver.solve_normal_hertz(h, side);
+    } else if (load_given) {
+      solver.evaluate_ekp_for_load(sample.gap, normal_load, a.yaw, side, contact::Creepages{}, a.friction);
+    } else {
+      solver.solve_normal_ekp(sample.gap, a.approach, a.yaw, side);
     }
-    return by_load ? solver.evaluate_ekp_for_load(sample.gap, a.load, a.yaw, side, creep, a.friction)
-                   : solver.evaluate_ekp(sample.gap, a.approach, a.yaw, side, creep, a.friction);
+    ref = contact::contact_reference(kind, sample.gap, solver.field());
+    if (solver.field().n_patches == 0) return solver.field();
+    return solver.solve_tangential(creep, a.friction, ref.s);
+  };
+  const auto solve = [&]() -> const contact::ContactPatchField& {
+    if (!by_vertical) return solve_once();
+    for (int it = 0; it < 50; ++it) {
+      const auto& f = solve_once();
+      const double fz = contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, f.normal_force).z();
+      if (std::abs(fz - a.vertical_load) <= 1e-10 * a.vertical_load) break;
+      normal_load *= a.vertical_load / fz;
+    }
+    return solver.field();
   };
   // time the evaluation over repeated calls (one call is a few microseconds)
   const int repeats = 200;
@@ -181,6 +224,29 @@ int run_contact(const Args& a) {
     io::write_contact_patch(f, a.patch, a.overwrite,
                             a.normal + " + FASTSIM, wheel " + a.p.profiles.wheel + ", rail " + a.p.profiles.rail +
                                 ", side " + a.side + ", shift " + std::to_string(a.shift) + " m");
+  // Forces on the wheel in track axes (+Y left, +Z up) for both references: the normal-pressure
+  // resultant N n_ref (what --reference compares), and for the chosen reference the total with
+  // the creep forces and, with --potential-force, the lateral potential force −∂U/∂Δy|_δ of the
+  // contact stiffness (rigid bodies: the coupled model's elastic-gradient parts do not exist here).
+  const auto ref_point = contact::contact_reference(contact::ContactReference::point, sample.gap, f);
+  const auto ref_patch = contact::contact_reference(contact::ContactReference::patch, sample.gap, f);
+  const auto normal_resultant = [&](const contact::ContactReferencePoint& r) {
+    return contact::contact_frame(r.contact_angle, side).to_track(0.0, 0.0, f.normal_force);
+  };
+  const Eigen::Vector3d point_force = normal_resultant(ref_point), patch_force = normal_resultant(ref_patch);
+  double potential = 0.0;
+  if (touching) {
+    system::ContactPotentialGradient gradient(*table, side, cs);
+    potential = hertz ? -gradient.hertz(sample, f.approach) : -gradient.ekp(dy, sample, f.approach, f.normal_force);
+  }
+  const Eigen::Vector3d force_track = contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, f.normal_force) +
+                                      Eigen::Vector3d(0.0, a.potential_force ? potential : 0.0, 0.0);
+  // geometric spin of pure rolling at each reference: φ = −σ sin γ_ref / r(reference point)
+  const double sigma = contact::lateral_sign(side);
+  const auto rolling_spin = [&](const contact::ContactReferencePoint& r) {
+    const double S = sample.wheel_y + r.s / std::sqrt(1.0 + std::pow(wheel.slope(sample.wheel_y), 2));
+    return -sigma * std::sin(r.contact_angle) / (a.p.setup.nominal_rolling_radius + wheel.height(S));
+  };
   const std::pair<const char*, double> results[] = {
       {"normal_force", f.normal_force},
       {"approach", f.approach},
@@ -199,6 +265,19 @@ int run_contact(const Args& a) {
       {"spin_moment", f.mz},
       {"wear_number", f.wear_number},
       {"adhesion_fraction", f.area > 0 ? adhesion_area / f.area : 0.0},
+      {"lateral_force_track", force_track.y()},
+      {"vertical_force_track", force_track.z()},
+      {"longitudinal_force_track", force_track.x()},
+      {"lateral_potential_force", potential},
+      {"contact_angle_point", ref_point.contact_angle},
+      {"contact_angle_patch", ref_patch.contact_angle},
+      {"reference_offset_patch", ref_patch.s},
+      {"normal_resultant_lateral_point", point_force.y()},
+      {"normal_resultant_vertical_point", point_force.z()},
+      {"normal_resultant_lateral_patch", patch_force.y()},
+      {"normal_resultant_vertical_patch", patch_force.z()},
+      {"rolling_spin_point", rolling_spin(ref_point)},
+      {"rolling_spin_patch", rolling_spin(ref_patch)},
   };
   if (a.json) {
     io::JsonWriter w(std::cout);
@@ -207,6 +286,8 @@ int run_contact(const Args& a) {
     w.key("n_patches").value(f.n_patches);
     w.key("solve_time_us").value(solve_us);
     w.key("normal_model").value(a.normal);
+    w.key("contact_reference").value(a.reference);
+    w.key("lateral_potential_force_included").value(a.potential_force);
     w.key("side").value(a.side);
     w.key("shift").value(a.shift);
     w.key("has_second_contact").value(sample.has_second);
@@ -214,10 +295,13 @@ int run_contact(const Args& a) {
     std::cout << "\n";
     return 0;
   }
-  static const char* units[] = {"N", "m", "rad", "m", "m", "m", "m", "m", "m2", "Pa", "m", "m", "N", "N", "N m", "N", "1"};
+  static const char* units[] = {"N", "m", "rad", "m", "m", "m", "m", "m", "m2", "Pa", "m", "m", "N", "N", "N m",
+                                "N", "1", "N", "N", "N", "N", "rad", "rad", "m", "N", "N", "N", "N", "1/m", "1/m"};
+  static_assert(sizeof(units) / sizeof(units[0]) == sizeof(results) / sizeof(results[0]));
   std::cout << a.normal << " + FASTSIM, " << a.side << " wheel, shift " << a.shift << " m, yaw " << a.yaw
             << " rad, creepages " << creep.longitudinal << ", " << creep.lateral << ", " << creep.spin << " 1/m, mu "
-            << a.friction << "\n";
+            << a.friction << ", reference " << a.reference << (a.potential_force ? " + lateral potential force" : "")
+            << "\n";
   for (std::size_t i = 0; i < std::size(results); ++i)
     std::printf("  %-26s %14.6g %s\n", results[i].first, results[i].second, units[i]);
   std::printf("  %-26s %14d\n  %-26s %14.3g us\n", "n_patches", f.n_patches, "solve_time", solve_us);
@@ -238,6 +322,16 @@ Command add_contact_command(CLI::App& app) {
   sub->add_option("--yaw", a->yaw, "Wheelset yaw angle, rad")->capture_default_str();
   a->load_opt = sub->add_option("--load", a->load, "Normal load, N");
   a->approach_opt = sub->add_option("--approach", a->approach, "Approach of the undeformed surfaces, m");
+  a->vertical_load_opt = sub->add_option("--vertical-load", a->vertical_load,
+                                         "Vertical force between wheel and rail in track axes (instead of --load), N");
+  sub->add_option("--reference", a->reference,
+                  "Contact reference of the track-axes forces: point (geometric contact point) or patch (pressure "
+                  "resultant; contact.reference)")
+      ->capture_default_str();
+  sub->add_option("--potential-force", a->potential_force,
+                  "Include the lateral potential force in lateral_force_track (true/false; "
+                  "contact.lateral_potential_force)")
+      ->capture_default_str();
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   sub->add_option("--friction", a->friction, "Friction coefficient")->capture_default_str();
   sub->add_option("--normal", a->normal, "Normal contact model: ekp or hertz")->capture_default_str();
@@ -245,6 +339,8 @@ Command add_contact_command(CLI::App& app) {
   sub->add_option("--cells", a->cells, "Cells per strip")->capture_default_str();
   sub->add_option("--E", a->E, "Young's modulus, Pa")->capture_default_str();
   sub->add_option("--nu", a->nu, "Poisson's ratio")->capture_default_str();
+  sub->add_flag("--zero-roll", a->zero_roll,
+                "Hold the wheelset roll at zero (single-wheel references) instead of letting both wheels touch");
   sub->add_flag("--json", a->json, "Print one JSON object");
   sub->add_option("--patch", a->patch, "Write pressure, traction and slip maps to this NetCDF file");
   sub->add_flag("--strip-study", a->strip_study,
