@@ -78,8 +78,8 @@ def main():
                  f"{len(rows)} shifts from {rows[0][0]:g} to {rows[-1][0]:g} mm:")
     lines.append("")
     lines.append("| variant | rms error, N | rms error / rms Fy_ref | max \\|error\\| / Fy_ref (= N tan γ_ref) | at shift, mm "
-                 "| shifts within 10 % |")
-    lines.append("|---|---|---|---|---|---|")
+                 "| shifts within 10 % | target met |")
+    lines.append("|---|---|---|---|---|---|---|")
     ref_rms = math.sqrt(sum((r[1] * r[2]) ** 2 for r in rows) / len(rows))
     summary = {}
     for k in keys:
@@ -90,7 +90,8 @@ def main():
         within = sum(1 for x in rel if x <= 0.10)
         summary[k] = (rms / ref_rms, rel[worst])
         lines.append(f"| {name(k)} | {rms:.0f} | {100 * rms / ref_rms:.1f} % | {100 * rel[worst]:.1f} % "
-                     f"| {rows[worst][0]:g} | {within}/{len(rows)} |")
+                     f"| {rows[worst][0]:g} | {within}/{len(rows)} | "
+                     f"{'yes' if rms <= 0.05 * ref_rms and within == len(rows) else 'no'} |")
     lines.append("")
     lines.append(f"(rms of Fy_ref: {ref_rms:.0f} N; target: rms ≤ 5 % of it and every shift within 10 %.)")
     lines.append("")

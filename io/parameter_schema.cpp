@@ -159,10 +159,11 @@ std::vector<ParameterSpec> build_schema() {
       choice("contact.tangential", "fastsim", {"fastsim", "none"},
              "Flexible track: tangential contact by FASTSIM on the strips, or none (frictionless, for "
              "verification)"),
-      {"contact.lateral_potential_force", ParameterType::boolean, "", true, {}, {}, {},
-       "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the coupling "
-       "conserves energy (not in the paper; false gives the paper's coupling: normal and creep forces only)"},
-      choice("contact.reference", "point", {"point", "patch"},
+      {"contact.lateral_potential_force", ParameterType::boolean, "", false, {}, {}, {},
+       "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the point "
+       "coupling conserves energy (not in the paper; with contact.reference = \"patch\" it double-counts the "
+       "lateral resultant: docs/verification.md, static check against the 3D reference)"},
+      choice("contact.reference", "patch", {"point", "patch"},
              "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
              "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "
              "pressure-weighted normal of the wheel-rail mid-surface; docs/contact.md)"),

@@ -32,8 +32,8 @@ struct RailOutputPoint {
 struct CoupledContactSetup {
   NormalContactModel normal = NormalContactModel::ekp;
   bool tangential = true;  ///< FASTSIM creep forces (false: frictionless, for verification)
-  bool lateral_potential_force = true;  ///< −dU/dΔy (WheelRailCouplingSettings)
-  contact::ContactReference reference = contact::ContactReference::point;  ///< WheelRailCouplingSettings
+  bool lateral_potential_force = false;  ///< −dU/dΔy (WheelRailCouplingSettings)
+  contact::ContactReference reference = contact::ContactReference::patch;  ///< WheelRailCouplingSettings
   double probe_grid_step = 1e-3;  ///< m, spacing of the contact probe points across tread and head
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
@@ -81,6 +81,8 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::size_t wheelset_v_offset() const { return track_->size() + std::size_t(wheelset_->dof_count()); }
   /// Contact of wheel w (0 left, 1 right) at (t, y), without adding forces.
   const WheelRailContactState& contact_state(int w, double t, const double* y);
+  /// The contact coupling of wheel w (its last evaluation; for tests and diagnostics).
+  [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_.at(std::size_t(w)); }
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }

@@ -72,9 +72,9 @@ struct WheelRailCouplingSettings {
   bool tangential = true;      ///< false: creep forces are dropped (frictionless contact)
   /// the lateral potential force −dU/dΔy (energy-consistent coupling); false: the paper's
   /// coupling (N n and creep forces only), whose energy is not conserved
-  bool lateral_potential_force = true;
+  bool lateral_potential_force = false;
   /// normal, reference point and spin at the geometric point or from the patch resultant (step 5)
-  contact::ContactReference reference = contact::ContactReference::point;
+  contact::ContactReference reference = contact::ContactReference::patch;
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   double speed = 0.0;          ///< V, m/s

@@ -17,6 +17,7 @@
 
 #include "io/case_file.hpp"
 #include "io/model_factory.hpp"
+#include "model/geometry/s1002_wheel.hpp"
 #include "model/system/coupled_model.hpp"
 #include "model/wheelset/rigid_wheelset.hpp"
 #include "solver/integrator.hpp"
@@ -275,10 +276,15 @@ class EnergyForm {
   std::vector<std::pair<std::size_t, double>> load_;
 };
 
+// The energy checks use the conservative coupling: the point reference with the lateral potential
+// force, whose contact forces are exactly −∂U/∂q of the model's contact energy U(δ, Δy). The
+// default patch reference is closer to the full 3D contact solution (docs/verification.md) but its
+// resultant direction is not the Δy-gradient of that U (test "... patch reference ..." below).
 std::vector<std::string> undamped() {
   return {"track.pad.vertical_damping=0", "track.pad.lateral_damping=0", "track.pad.longitudinal_damping=0",
           "track.ballast.vertical_damping=0", "track.ballast.lateral_damping=0",
-          "track.ballast.longitudinal_damping=0", "track.rail.loss_factor=0", "contact.tangential=none"};
+          "track.ballast.longitudinal_damping=0", "track.rail.loss_factor=0", "contact.tangential=none",
+          "contact.reference=point", "contact.lateral_potential_force=true"};
 }
 
 }  // namespace
@@ -588,4 +594,63 @@ TEST_CASE("coupled model: fixed-step IMEX ARK436 converges at about its order") 
   // implicitly treated stiff rail/support modes dominated the force error.
   CHECK(order > 3.3);
   CHECK(order < 4.7);
+}
+
+// Issue #15, finding 3: the parts of the lateral potential force −dU/dΔy (wheel_rail_coupling.hpp
+// step 6) at the static state for contact probe grids of 0.5, 1 and 2 mm. The contact stiffness
+// part is a property of the table (grid-independent by construction, up to the static solution's
+// own dependence on the grid); the elastic-gradient parts are derivatives of the sampled
+// displacement field: for the Timoshenko section the field across the head is the beam's rigid
+// section motion, so the piecewise-linear samples on the curved head are exact to O(step κ_head)
+// (κ = 1/0.3 m: ≤ 0.7 % at 2 mm). A part that changes by more would be a discretisation artefact.
+TEST_CASE("coupled model: lateral potential force parts do not depend on the probe grid step (Timoshenko, EKP)") {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double steps[] = {0.5e-3, 1e-3, 2e-3};
+  double parts[3][4] = {};
+  for (int k = 0; k < 3; ++k) {
+    auto b = build({"contact.normal=ekp", "contact.reference=point", "contact.lateral_potential_force=true",
+                    "contact.probe_grid_step=" + std::to_string(steps[k])});
+    const auto y = b.m->static_equilibrium(0.0);
+    const auto& s = b.m->contact_state(0, 0.0, y.data());
+    const double p[4] = {s.potential_force_stiffness, s.potential_force_rail_gradient, s.potential_force_wheel_gradient,
+                         s.potential_force_turning};
+    std::copy(p, p + 4, parts[k]);
+    CHECK(s.potential_lateral_force == doctest::Approx(p[0] + p[1] + p[2] + p[3]).epsilon(1e-12));
+    MESSAGE("grid " << steps[k] * 1e3 << " mm: stiffness " << p[0] << " N, rail gradient " << p[1]
+                    << " N, wheel gradient " << p[2] << " N, turning " << p[3] << " N (dy = " << s.lateral_shift * 1e6
+                    << " um)");
+  }
+  const double total = std::abs(parts[1][0]) + std::abs(parts[1][1]) + std::abs(parts[1][2]) + std::abs(parts[1][3]);
+  for (int part = 0; part < 4; ++part)
+    for (int k : {0, 2})
+      CHECK(std::abs(parts[k][part] - parts[1][part]) <= 0.007 * std::abs(parts[1][part]) + 1e-6 * total);
+  MESSAGE("(" << seconds_since(t0) << " s)");
+}
+
+// Issue #15, finding 9: the spin moment acts on the wheelset as a couple of longitudinal forces
+// across the tread probe grid (wheel_rail_coupling.hpp step 7), whose generalized force is M times
+// the rotation about n of the surface neighbourhood. For the rigid wheelset the rotation of each
+// coordinate is known: roll e_X, yaw e_Z, spin e_Y, translations none, so the map must be n·axis:
+// 0, cos γ, −σ sin γ. The grid difference is exact for the linear rigid field along the chord
+// between the two grid points; the chord is off the tangent by ≤ ½ Δ |F''| (Δ = 1 mm grid), the
+// whole error bound of the rotational entries.
+TEST_CASE("coupled model: the spin moment's generalized force on the rigid wheelset is M n·(rotation axis)") {
+  auto b = build({"contact.reference=point"});
+  const auto y = b.m->static_equilibrium(0.0);
+  const auto tread = geometry::make_s1002_profile();
+  for (int w = 0; w < 2; ++w) {
+    const auto& s = b.m->contact_state(w, 0.0, y.data());
+    const double sigma = w == 0 ? 1.0 : -1.0;
+    const Eigen::RowVectorXd R = b.m->coupling(w).wheel_normal_rotation_map();
+    const double h = 1e-6, curvature = std::abs(tread.slope(s.wheel_y + h) - tread.slope(s.wheel_y - h)) / (2 * h);
+    const double bound = 0.5 * 1e-3 * curvature + 1e-12;
+    MESSAGE("wheel " << w << ": gamma " << s.contact_angle << ", rotation map (y, z, roll, yaw, spin) " << R
+                     << ", spin moment " << s.spin_moment << " N m, bound " << bound);
+    CHECK(std::abs(R[wheelset::RigidWheelset::lateral]) < 1e-12);
+    CHECK(std::abs(R[wheelset::RigidWheelset::vertical]) < 1e-12);
+    CHECK(std::abs(R[wheelset::RigidWheelset::roll]) < 1e-12);
+    CHECK(std::abs(R[wheelset::RigidWheelset::yaw] - std::cos(s.contact_angle)) < bound);
+    CHECK(std::abs(R[wheelset::RigidWheelset::spin] + sigma * std::sin(s.contact_angle)) < bound);
+    CHECK(std::abs(s.spin_moment) > 0.0);  // the geometric spin −σ sin γ / r loads the couple
+  }
 }
