@@ -10,6 +10,7 @@
 #include "model/contact/contact_reference.hpp"
 #include "model/contact/ekp.hpp"
 #include "model/contact/fastsim.hpp"
+#include "model/contact/kalker_coefficients.hpp"
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 #include "contact_test_gaps.hpp"
@@ -55,9 +56,9 @@ TEST_CASE("contact reference: exact on synthetic interfaces (flat, tilted, const
   const auto curved = contact_reference(ContactReference::patch, view, f);
   CHECK(std::abs(curved.angle_offset) < 1e-15);
   // two patches with different interface tilts: the resultant of their loads
-  auto two = test::two_minima_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3), 8e-3, 10e-6);
+  auto two = test::two_minima_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3), 12e-3, 10e-6);
   std::vector<double> slope2(two.s.size());
-  for (std::size_t j = 0; j < two.s.size(); ++j) slope2[j] = two.s[j] > 4e-3 ? 0.5 : 0.0;
+  for (std::size_t j = 0; j < two.s.size(); ++j) slope2[j] = two.s[j] > 6e-3 ? 0.5 : 0.0;
   auto v2 = two.view();
   v2.surface_slope = slope2;
   const auto f2 = solve(v2, 40e-6);
@@ -68,11 +69,12 @@ TEST_CASE("contact reference: exact on synthetic interfaces (flat, tilted, const
   CHECK(r2.angle_offset == doctest::Approx(std::atan2(n1 * std::sin(theta), n0 + n1 * std::cos(theta))).epsilon(1e-12));
   // centre of pressure between the patches, at the load-weighted mean of their strip centres
   CHECK(r2.s > 0.0);
-  CHECK(r2.s < 8e-3);
+  CHECK(r2.s < 12e-3);
 }
 
-TEST_CASE("contact reference: FASTSIM's spin pole at s_p is the creepage xi + sigma phi s_p at the gap origin") {
-  // w_x = ξ − φ y with y = σ (s − s_p): moving the pole by s_p is a longitudinal creepage σ φ s_p.
+TEST_CASE("contact reference: FASTSIM's spin pole at s_p is a longitudinal creepage sigma phi s_p L1/L3") {
+  // Traction slope along x: ξ/L1 − φ y/L3 with y = σ (s − s_p): moving the pole by s_p is the
+  // longitudinal creepage σ φ s_p L1/L3 at the gap origin (same tractions, so same forces).
   auto g = test::quadratic_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3));
   const auto view = g.view();
   ContactPatchField a(4, 19, 20), b(4, 19, 20);
@@ -81,8 +83,10 @@ TEST_CASE("contact reference: FASTSIM's spin pole at s_p is the creepage xi + si
   ekp.solve(view, 50e-6, 0.0, WheelSide::right, b);
   const Fastsim fs(FastsimSettings{E, nu, FlexibilityModel::three_flexibilities});
   const double phi = 0.3, s_p = 1.5e-3, sigma = lateral_sign(WheelSide::right);
+  const auto flex = fastsim_flexibilities(a.patches[0].equivalent_semi_axis_x, a.patches[0].equivalent_semi_axis_y,
+                                          fs.shear_modulus(), nu);
   fs.solve({0.0005, 0.0002, phi}, 0.3, a, s_p);
-  fs.solve({0.0005 + sigma * phi * s_p, 0.0002, phi}, 0.3, b, 0.0);
+  fs.solve({0.0005 + sigma * phi * s_p * flex.l1 / flex.l3, 0.0002, phi}, 0.3, b, 0.0);
   CHECK(a.fx == doctest::Approx(b.fx).epsilon(1e-12));
   CHECK(a.fy == doctest::Approx(b.fy).epsilon(1e-12));
   // the moments are about different points: M_a = M_b + (σ s_p) Fx (moment of Fx about the pole)
