@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -52,7 +53,7 @@ TEST_CASE("wtsim contact: approach <= 0 gives zero forces; bad input exits 2 wit
       {"contact --load 6e4 --friction 0", "the friction coefficient must be > 0"},
       {"contact --load 6e4 --creepage nan,0,0", "creepages must be finite"},
       {"contact --load 6e4 --shift 0.05", "outside the contact geometry range"},
-      {"contact --load 6e4 --approach 1e-5", "give exactly one of --load N or --approach DELTA"},
+      {"contact --load 6e4 --approach 1e-5", "give exactly one of --load N, --vertical-load N or --approach DELTA"},
       {"contact --load 6e4 --inclination 1/0", "division by zero"},
       {"geometry --range 0.01:-0.01:0.001", "--range"},
       {"geometry --wheel-profile /nonexistent.prw", "/nonexistent.prw"},
@@ -95,4 +96,28 @@ TEST_CASE("wtsim geometry: summary with conicity, table file with dimensions and
   CHECK(t.read_strings("wheel") == std::vector<std::string>{"left", "right"});
   CHECK(t.attribute("contact_angle", "units") == "rad");
   CHECK(t.dimension_names("separation") == std::vector<std::string>{"dy", "wheel", "s"});
+}
+
+// Issue #15: the track-axes forces (force on the wheel, +Y left, +Z up) for both contact
+// references, and --vertical-load prescribing the track-vertical force instead of N.
+TEST_CASE("wtsim contact --json: lateral_force_track / vertical_force_track, both references, --vertical-load") {
+  const auto r = run_wtsim("contact --side right --shift 1e-3 --vertical-load 60e3 --zero-roll --reference patch --json");
+  CAPTURE(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* key : {"lateral_force_track", "vertical_force_track", "longitudinal_force_track",
+                          "lateral_potential_force", "contact_angle_point", "contact_angle_patch", "reference_offset_patch",
+                          "normal_resultant_lateral_point", "normal_resultant_vertical_point",
+                          "normal_resultant_lateral_patch", "normal_resultant_vertical_patch", "rolling_spin_point",
+                          "rolling_spin_patch", "contact_reference", "lateral_potential_force_included"})
+    CHECK(r.output.find(std::string("\"") + key + "\":") != std::string::npos);
+  CHECK(json_number(r.output, "vertical_force_track") == doctest::Approx(60e3).epsilon(1e-9));
+  // frictionless, no potential force: the track force is N along the patch normal (right wheel:
+  // the normal leans toward +Y, the track centre)
+  const double gamma = json_number(r.output, "contact_angle_patch");
+  CHECK(json_number(r.output, "lateral_force_track") / json_number(r.output, "vertical_force_track") ==
+        doctest::Approx(std::tan(gamma)).epsilon(1e-12));
+  CHECK(json_number(r.output, "normal_resultant_lateral_patch") == doctest::Approx(json_number(r.output, "lateral_force_track")));
+  const auto bad = run_wtsim("contact --reference centre --load 60e3");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("--reference") != std::string::npos);
 }
