@@ -241,6 +241,10 @@ std::vector<ParameterSpec> build_schema() {
       real("solver.end_time", "s", 0.05, above(0.0), at_most(1e4), "Simulated time written to the output"),
       real("solver.run_in_distance", "m", 0.0, at_least(0.0), at_most(1e5),
            "Distance run before t = 0 that is not written (lets transients decay)"),
+      {"solver.implicit_contact", ParameterType::boolean, "", false, {}, {}, {},
+       "imex-ark: integrate the linearised contact (normal contact stiffness and creep damping, rank 3 per "
+       "wheel) implicitly, as a low-rank update of the factorisation of I - gamma J refreshed at every output time; "
+       "the right-hand side is unchanged, the stability limit of the explicit contact forces is removed"},
       integer("solver.threads", 0, at_least(0), at_most(2),
               "Flexible track: threads of the run (0: as many as the machine offers, at most 2). The left and the "
               "right rail with their contacts, the block solves and the vector operations run in two halves; "
@@ -345,6 +349,21 @@ std::string admissible_range(const ParameterSpec& spec) {
   if (spec.min) return (spec.min->inclusive ? ">= " : "> ") + number(spec.min->value) + unit;
   if (spec.max) return (spec.max->inclusive ? "<= " : "< ") + number(spec.max->value) + unit;
   return "any " + type_name(spec.type);
+}
+
+std::string range_problem(const ParameterSpec& spec, const ParameterValue& v) {
+  if (spec.type == ParameterType::string) {
+    const auto& s = std::get<std::string>(v);
+    if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+      return "is not allowed: expected " + admissible_range(spec);
+    return "";
+  }
+  if (spec.type == ParameterType::boolean) return "";
+  const double x = spec.type == ParameterType::real ? std::get<double>(v) : double(std::get<long long>(v));
+  const bool low_ok = !spec.min || (spec.min->inclusive ? x >= spec.min->value : x > spec.min->value);
+  const bool high_ok = !spec.max || (spec.max->inclusive ? x <= spec.max->value : x < spec.max->value);
+  if (!(low_ok && high_ok) || x != x) return "is out of range: expected " + admissible_range(spec);
+  return "";
 }
 
 std::string format_value(const ParameterValue& v) {

@@ -1,5 +1,7 @@
 #include "runner/run_driver.hpp"
 
+#include "io/case_plausibility.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -109,7 +111,9 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   const double t_start = -c.real("solver.run_in_distance") / speed;
   const double end_time = c.real("solver.end_time");
   const double rate = c.real("output.rate");
-  const std::size_t n_records = std::size_t(std::floor(end_time * rate + 1e-9)) + 1;
+  const auto size = estimate_output_size(c, *model);
+  check_output_space(c, size, output_path_for(c, options));
+  const auto n_records = std::size_t(size.records);
 
   if (c.text("track.model") == "flexible") {
     // The modes are kept to f_max ≈ 1.3–1.5 × the band of interest; sampling below twice that
@@ -126,6 +130,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   auto integrator = solver::make_integrator(*model, integ_options, t_start, y);
 
   RunResult result;
+  result.setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.output_path = output_path_for(c, options);
   const auto channels = model->output_channels();
   NetcdfWriterOptions wopt;
@@ -221,6 +226,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   for (const auto& [name, text] : model->attributes()) writer.set_attribute(name, text);
   writer.set_attribute("end_time_utc", utc_now());
   writer.set_attribute("wall_time_s", std::to_string(result.wall_time));
+  writer.set_attribute("setup_time_s", std::to_string(result.setup_time));
   writer.close(result.status);
   return result;
 }

@@ -213,35 +213,46 @@ double WheelRailCoupling::approach(double t, const double* y) {
   return state_.approach;
 }
 
+contact::Creepages WheelRailCoupling::creepages_for(const Eigen::Vector3d& relative_velocity) const {
+  contact::CreepageKinematics ck;
+  ck.rolling_speed = settings_.speed;
+  ck.relative_velocity = relative_velocity;
+  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
+  ck.contact_angle = state_.contact_angle;  // of the reference (place_reference)
+  ck.side = settings_.side;
+  contact::Creepages c = contact::creepages(ck);
+  c.spin += elastic_spin_rate_ / settings_.speed;  // elastic rotation rates about n (step 7)
+  return c;
+}
+
+const contact::ContactPatchField& WheelRailCoupling::solve_normal(double approach) {
+  if (settings_.normal == NormalContactModel::ekp)
+    return solver_.solve_normal_ekp(sample_.gap, approach, 0.0, settings_.side);
+  const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
+  if (!(A > 0.0) || !(B > 0.0))
+    throw std::runtime_error("Hertz contact needs positive relative curvatures at the contact point (A = " +
+                             std::to_string(A) + " 1/m, B = " + std::to_string(B) +
+                             " 1/m at Δy = " + std::to_string(state_.lateral_shift * 1e3) +
+                             " mm); use contact.normal = \"ekp\" for conformal contact");
+  const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
+  return solver_.solve_normal_hertz(hertz.from_approach(approach), settings_.side);
+}
+
+const contact::ContactPatchField& WheelRailCoupling::solve_patch(double approach, const contact::Creepages& creepages) {
+  const auto& field = solve_normal(approach);
+  if (!settings_.tangential || field.n_patches == 0) return field;
+  // spin pole at the reference of the last evaluate() (held fixed, like the geometry)
+  return solver_.solve_tangential(creepages, settings_.friction_coefficient, state_.reference_offset);
+}
+
 const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
   kinematics(t, y);
   auto& s = state_;
   // 5. normal problem at the geometric approach, then the reference and the tangential problem
-  const contact::ContactPatchField* field;
-  if (settings_.normal == NormalContactModel::ekp) {
-    field = &solver_.solve_normal_ekp(sample_.gap, s.approach, 0.0, settings_.side);
-  } else {
-    const double A = 0.5 * sample_.longitudinal_curvature, B = 0.5 * sample_.gap.transverse_curvature;
-    if (!(A > 0.0) || !(B > 0.0))
-      throw std::runtime_error("Hertz contact needs positive relative curvatures at the contact point (A = " +
-                               std::to_string(A) + " 1/m, B = " + std::to_string(B) +
-                               " 1/m at Δy = " + std::to_string(s.lateral_shift * 1e3) +
-                               " mm); use contact.normal = \"ekp\" for conformal contact");
-    const contact::HertzContact hertz(A, B, settings_.solver.youngs_modulus, settings_.solver.poisson_ratio);
-    field = &solver_.solve_normal_hertz(hertz.from_approach(s.approach), settings_.side);
-  }
-  const auto ref = contact::contact_reference(settings_.reference, sample_.gap, *field);
+  const auto ref = contact::contact_reference(settings_.reference, sample_.gap, solve_normal(s.approach));
   place_reference(ref, y);
-  contact::CreepageKinematics ck;
-  ck.rolling_speed = settings_.speed;
-  ck.relative_velocity = relative_velocity_;
-  ck.wheel_angular_velocity = Eigen::Vector3d(0.0, wheelset_.spin_speed(), 0.0);
-  ck.contact_angle = s.contact_angle;
-  ck.side = settings_.side;
-  s.creepages = contact::creepages(ck);
-  s.creepages.spin += elastic_spin_rate_ / settings_.speed;
-  if (settings_.tangential && field->n_patches > 0)
-    field = &solver_.solve_tangential(s.creepages, settings_.friction_coefficient, ref.s);
+  s.creepages = creepages_for(relative_velocity_);
+  const contact::ContactPatchField* field = &solve_patch(s.approach, s.creepages);
   s.normal_force = field->normal_force;
   s.longitudinal_force = field->fx;
   s.lateral_force = field->fy;
@@ -265,7 +276,7 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.longitudinal_force = s.lateral_force = s.spin_moment = s.wear_number = 0.0;
     s.adhesion_fraction = 1.0;
   }
-  contact_force_ = reference_frame_.to_track(s.longitudinal_force, s.lateral_force, s.normal_force);
+  contact_force_ = track_force(*field);
   // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy), by parts
   s.potential_lateral_force = s.potential_force_stiffness = s.potential_force_rail_gradient =
       s.potential_force_wheel_gradient = s.potential_force_turning = 0.0;
@@ -283,6 +294,11 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
   s.force_track = contact_force_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
   if (ydot != nullptr) apply_forces(ydot);
   return s;
+}
+
+Eigen::Vector3d WheelRailCoupling::track_force(const contact::ContactPatchField& field) const {
+  if (!settings_.tangential) return reference_frame_.to_track(0.0, 0.0, field.normal_force);
+  return reference_frame_.to_track(field.fx, field.fy, field.normal_force);
 }
 
 void WheelRailCoupling::apply_forces(double* ydot) const {

@@ -20,6 +20,7 @@
 #include "model/system/contact_potential_gradient.hpp"
 #include "tools/wtsim/commands.hpp"
 #include "tools/wtsim/profile_options.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 namespace {
@@ -36,7 +37,8 @@ struct Args {
   int strips = 19, cells = 20;
   bool json = false, strip_study = false, overwrite = false, zero_roll = false;
   bool potential_force = schema_boolean("contact.lateral_potential_force");
-  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *vertical_load_opt = nullptr;
+  CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *strips_opt = nullptr,
+              *cells_opt = nullptr, *vertical_load_opt = nullptr;
 };
 
 contact::Creepages parse_creepages(const std::string& text) {
@@ -65,42 +67,35 @@ void require(bool ok, const std::string& message) {
 int run_contact(const Args& a) {
   require(a.side == "left" || a.side == "right", "--side '" + a.side + "': error: expected left or right");
   require(a.normal == "ekp" || a.normal == "hertz", "--normal '" + a.normal + "': error: expected ekp or hertz");
-  require(a.friction > 0.0 && std::isfinite(a.friction),
-          "--friction " + num(a.friction) + ": error: the friction coefficient must be > 0");
-  require(a.E > 0.0, "--E: error: Young's modulus must be > 0 Pa");
-  require(a.nu >= 0.0 && a.nu < 0.5, "--nu: error: Poisson's ratio must be in [0, 0.5)");
-  require(a.strips >= 3 && a.strips <= 201, "--strips: error: the number of strips must be in [3, 201]");
-  require(a.cells >= 2 && a.cells <= 400, "--cells: error: the number of cells per strip must be in [2, 400]");
-  require(std::isfinite(a.yaw) && std::abs(a.yaw) <= 0.05, "--yaw: error: the yaw angle must be within ±0.05 rad");
   require(a.reference == "point" || a.reference == "patch",
           "--reference '" + a.reference + "': error: expected point or patch");
+  // numeric ranges: checked while parsing (io/option_schema.cpp)
   const bool by_vertical = a.vertical_load_opt->count() > 0;
   const bool by_load = a.load_opt->count() > 0;
   if (!a.strip_study) {
     require(int(by_load) + int(a.approach_opt->count() > 0) + int(by_vertical) == 1,
             "wtsim contact: error: give exactly one of --load N, --vertical-load N or --approach DELTA");
+    require(a.output.empty(), "-o " + a.output + ": error: -o writes the strip study (--strip-study); the patch maps go to --patch FILE");
+  } else {
+    // the strip study sweeps its own strip counts with EKP at a given load: nothing else is used
+    require(a.approach_opt->count() == 0, "--approach: error: the strip study (--strip-study) is at a load (--load N)");
+    require(!by_vertical, "--vertical-load: error: the strip study (--strip-study) is at a normal load (--load N)");
+    require(a.patch.empty(), "--patch: error: not written by the strip study (--strip-study); use -o FILE");
+    require(a.strips_opt->count() == 0 && a.cells_opt->count() == 0,
+            "--strips/--cells: error: the strip study (--strip-study) sweeps 5..53 strips itself");
+    require(a.normal == "ekp", "--normal " + a.normal + ": error: the strip study (--strip-study) uses EKP");
   }
-  if (by_load) require(a.load > 0.0 && std::isfinite(a.load), "--load " + num(a.load) + ": error: the normal load must be > 0 N");
   if (by_vertical)
     require(a.vertical_load > 0.0 && std::isfinite(a.vertical_load),
             "--vertical-load " + num(a.vertical_load) + ": error: the vertical load must be > 0 N");
-  require(!(a.strip_study && by_vertical), "--vertical-load: error: not available with --strip-study (use --load)");
   const auto creep = a.creepage_opt->count() > 0 || !a.strip_study ? parse_creepages(a.creepage)
                                                                    : contact::Creepages{0.001, 0.001, 0.0};
-  constexpr double max_shift = 0.015;
-  require(std::isfinite(a.shift) && std::abs(a.shift) <= max_shift,
-          "--shift " + num(a.shift) + ": error: outside the contact geometry range [-0.015, 0.015] m");
-
-  // A small table around the requested shift: the lookup lands exactly on one of its rows.
+  // The coupled model's table (default options, which also bound --shift) and its lookup: the
+  // static contact is the one the coupled model sees at this shift (--zero-roll: roll held at 0).
   const auto side = a.side == "left" ? contact::WheelSide::left : contact::WheelSide::right;
   const double dy = a.shift * contact::lateral_sign(side);  // --shift is toward the queried wheel
   contact::ContactTableOptions topt;
-  // The table's range must contain Δy = 0 (ContactTableOptions::validate): extend it by whole
-  // rows toward 0 so that the lookup still lands on a row.
-  topt.dy_step = 1e-4;
   topt.solve_roll = !a.zero_roll;
-  topt.dy_min = dy - topt.dy_step * std::max(1.0, std::ceil(dy / topt.dy_step - 1e-9));
-  topt.dy_max = dy + topt.dy_step * std::max(1.0, std::ceil(-dy / topt.dy_step - 1e-9));
   const auto wheel = io::load_wheel_profile(a.p.profiles);
   const auto rail = io::load_rail_profile(a.p.profiles);
   std::unique_ptr<contact::ContactGeometryTable> table;
@@ -317,11 +312,11 @@ Command add_contact_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   a->p.add_to(sub);
   sub->add_option("--side", a->side, "Which wheel: left or right")->capture_default_str();
-  sub->add_option("--shift", a->shift, "Wheelset lateral displacement toward the queried wheel's side, m")
+  add_ranged_option(sub, "--shift", a->shift, "Wheelset lateral displacement toward the queried wheel's side, m")
       ->capture_default_str();
-  sub->add_option("--yaw", a->yaw, "Wheelset yaw angle, rad")->capture_default_str();
-  a->load_opt = sub->add_option("--load", a->load, "Normal load, N");
-  a->approach_opt = sub->add_option("--approach", a->approach, "Approach of the undeformed surfaces, m");
+  add_ranged_option(sub, "--yaw", a->yaw, "Wheelset yaw angle, rad")->capture_default_str();
+  a->load_opt = add_ranged_option(sub, "--load", a->load, "Normal load, N");
+  a->approach_opt = add_ranged_option(sub, "--approach", a->approach, "Approach of the undeformed surfaces, m");
   a->vertical_load_opt = sub->add_option("--vertical-load", a->vertical_load,
                                          "Vertical force between wheel and rail in track axes (instead of --load), N");
   sub->add_option("--reference", a->reference,
@@ -333,12 +328,12 @@ Command add_contact_command(CLI::App& app) {
                   "contact.lateral_potential_force)")
       ->capture_default_str();
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
-  sub->add_option("--friction", a->friction, "Friction coefficient")->capture_default_str();
+  add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
   sub->add_option("--normal", a->normal, "Normal contact model: ekp or hertz")->capture_default_str();
-  sub->add_option("--strips", a->strips, "Strips across the patch")->capture_default_str();
-  sub->add_option("--cells", a->cells, "Cells per strip")->capture_default_str();
-  sub->add_option("--E", a->E, "Young's modulus, Pa")->capture_default_str();
-  sub->add_option("--nu", a->nu, "Poisson's ratio")->capture_default_str();
+  a->strips_opt = add_ranged_option(sub, "--strips", a->strips, "Strips across the patch")->capture_default_str();
+  a->cells_opt = add_ranged_option(sub, "--cells", a->cells, "Cells per strip")->capture_default_str();
+  add_ranged_option(sub, "--E", a->E, "Young's modulus, Pa")->capture_default_str();
+  add_ranged_option(sub, "--nu", a->nu, "Poisson's ratio")->capture_default_str();
   sub->add_flag("--zero-roll", a->zero_roll,
                 "Hold the wheelset roll at zero (single-wheel references) instead of letting both wheels touch");
   sub->add_flag("--json", a->json, "Print one JSON object");
