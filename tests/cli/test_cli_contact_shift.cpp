@@ -90,8 +90,10 @@ rail.section = "timoshenko"
 rail.f_max = 1500.0
 [contact]
 normal = "ekp"
+reference = "point"
 )",
                                             "contact-shift-test");
+  // reference = "point": the coupled state then reports the geometric contact point, as `wtsim contact` does
   auto owner = wtsim::io::build_model(c);
   auto* m = dynamic_cast<wtsim::system::CoupledModel*>(owner.get());
   REQUIRE(m != nullptr);
