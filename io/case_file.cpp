@@ -3,11 +3,13 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/sha256.hpp"
 
 namespace wtsim::io {
@@ -265,11 +267,22 @@ CaseParameters parse_case_text(std::string_view text, const std::string& name,
 }
 
 CaseParameters load_case(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": error: cannot open the case file");
+  std::ifstream in = open_input_file(path, "case file", std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_case_text(ss.str(), path, overrides);
+}
+
+std::vector<std::string> case_input_files(const CaseParameters& c) {
+  std::vector<std::string> files;
+  if (!c.source_file.empty()) files.push_back(c.source_file);
+  for (const auto& p : case_schema()) {
+    if (p.type != ParameterType::string) continue;
+    const std::string& value = c.text(p.key);
+    std::error_code ec;
+    if (!value.empty() && std::filesystem::is_regular_file(value, ec)) files.push_back(value);
+  }
+  return files;
 }
 
 CaseParameters default_case(const std::vector<std::string>& overrides) {

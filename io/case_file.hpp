@@ -54,6 +54,9 @@ CaseParameters load_case(const std::string& path, const std::vector<std::string>
 /// Same for TOML text (name is used in messages in place of a file path).
 CaseParameters parse_case_text(std::string_view text, const std::string& name,
                                const std::vector<std::string>& overrides = {});
+/// The files a case reads: the case file itself and every existing file a text parameter names
+/// (profiles, roughness, sleeper variations). Outputs must never replace them.
+std::vector<std::string> case_input_files(const CaseParameters& c);
 /// The built-in default case (all defaults) with overrides.
 CaseParameters default_case(const std::vector<std::string>& overrides = {});
 

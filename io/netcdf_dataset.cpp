@@ -2,43 +2,57 @@
 
 #include <netcdf.h>
 
-#include <filesystem>
+#include <cerrno>
+#include <cstdio>
 
 #include "io/build_info.hpp"
+#include "io/netcdf_status.hpp"
 #include "io/netcdf_writer.hpp"
+#include "io/output_file.hpp"
 
 namespace wtsim::io {
-namespace {
-void check(int status, const std::string& path, const std::string& what) {
-  if (status != NC_NOERR) throw OutputError(path + ": " + what + ": " + nc_strerror(status));
-}
-}  // namespace
 
-NetcdfDataset::NetcdfDataset(const std::string& path, bool overwrite, const std::string& title) : path_(path) {
-  if (!overwrite && std::filesystem::exists(path))
-    throw OutputError(path + ": output file exists (use --overwrite to replace it)");
-  check(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), path, "cannot create the output file");
+void NetcdfDataset::check(int status, const std::string& what) {
+  const int saved_errno = errno;
+  if (status == NC_NOERR) return;
+  // A half-written dataset is of no use to anyone: close what can be closed and remove it.
+  close_after_failure(ncid_);
+  ncid_ = -1;
+  std::remove(path_.c_str());
+  throw OutputError(path_ + ": " + what + ": " + netcdf_error_text(status, saved_errno) +
+                    " (the incomplete file was removed)");
+}
+
+NetcdfDataset::NetcdfDataset(const std::string& path, bool overwrite, const std::string& title,
+                             const std::vector<std::string>& inputs)
+    : path_(path) {
+  check_output_path(path, overwrite, inputs);
+  errno = 0;
+  check(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "cannot create the output file");
   set_attribute("Conventions", "CF-1.10");
   set_attribute("title", title);
   set_attribute("source", build_info().source_attribute());
 }
 
 NetcdfDataset::~NetcdfDataset() {
-  if (ncid_ >= 0) nc_close(ncid_);
+  if (ncid_ < 0) return;
+  // destroyed without close(): an exception interrupted the filling, the file is incomplete
+  close_after_failure(ncid_);
+  std::remove(path_.c_str());
 }
 
-int NetcdfDataset::dimension_id(const std::string& name, std::size_t* length) const {
+int NetcdfDataset::dimension_id(const std::string& name, std::size_t* length) {
   int d = -1;
-  check(nc_inq_dimid(ncid_, name.c_str(), &d), path_, "no dimension '" + name + "'");
+  check(nc_inq_dimid(ncid_, name.c_str(), &d), "no dimension '" + name + "'");
   size_t len = 0;
-  check(nc_inq_dimlen(ncid_, d, &len), path_, "dimension length");
+  check(nc_inq_dimlen(ncid_, d, &len), "dimension length");
   *length = len;
   return d;
 }
 
 void NetcdfDataset::add_dimension(const std::string& name, std::size_t length) {
   int d = -1;
-  check(nc_def_dim(ncid_, name.c_str(), length, &d), path_, "define dimension " + name);
+  check(nc_def_dim(ncid_, name.c_str(), length, &d), "define dimension " + name);
 }
 
 void NetcdfDataset::add_coordinate(const std::string& name, const std::vector<double>& values,
@@ -50,12 +64,12 @@ void NetcdfDataset::add_coordinate(const std::string& name, const std::vector<do
 void NetcdfDataset::add_labels(const std::string& name, const std::vector<std::string>& labels,
                                const std::string& long_name) {
   int d = -1, v = -1;
-  check(nc_def_dim(ncid_, name.c_str(), labels.size(), &d), path_, "define dimension " + name);
-  check(nc_def_var(ncid_, name.c_str(), NC_STRING, 1, &d, &v), path_, "define coordinate " + name);
-  check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), path_, "long_name");
+  check(nc_def_dim(ncid_, name.c_str(), labels.size(), &d), "define dimension " + name);
+  check(nc_def_var(ncid_, name.c_str(), NC_STRING, 1, &d, &v), "define coordinate " + name);
+  check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), "long_name");
   std::vector<const char*> p;
   for (const auto& l : labels) p.push_back(l.c_str());
-  check(nc_put_var_string(ncid_, v, p.data()), path_, "write " + name);
+  check(nc_put_var_string(ncid_, v, p.data()), "write " + name);
 }
 
 void NetcdfDataset::add_variable(const std::string& name, const std::vector<std::string>& dimensions,
@@ -72,26 +86,26 @@ void NetcdfDataset::add_variable(const std::string& name, const std::vector<std:
     throw OutputError(path_ + ": variable " + name + " has " + std::to_string(data.size()) + " values, its dimensions " +
                       std::to_string(total));
   int v = -1;
-  check(nc_def_var(ncid_, name.c_str(), NC_DOUBLE, int(ids.size()), ids.data(), &v), path_, "define " + name);
-  if (!dimensions.empty()) check(nc_def_var_deflate(ncid_, v, 1, 1, 1), path_, "deflate " + name);
-  check(nc_put_att_text(ncid_, v, "units", units.size(), units.c_str()), path_, "units of " + name);
-  check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), path_, "long_name of " + name);
-  if (total > 0) check(nc_put_var_double(ncid_, v, data.data()), path_, "write " + name);
+  check(nc_def_var(ncid_, name.c_str(), NC_DOUBLE, int(ids.size()), ids.data(), &v), "define " + name);
+  if (!dimensions.empty()) check(nc_def_var_deflate(ncid_, v, 1, 1, 1), "deflate " + name);
+  check(nc_put_att_text(ncid_, v, "units", units.size(), units.c_str()), "units of " + name);
+  check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), "long_name of " + name);
+  if (total > 0) check(nc_put_var_double(ncid_, v, data.data()), "write " + name);
 }
 
 void NetcdfDataset::set_attribute(const std::string& name, const std::string& value) {
-  check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), path_, "attribute " + name);
+  check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
 }
 
 void NetcdfDataset::set_attribute(const std::string& name, double value) {
-  check(nc_put_att_double(ncid_, NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, &value), path_, "attribute " + name);
+  check(nc_put_att_double(ncid_, NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, &value), "attribute " + name);
 }
 
 void NetcdfDataset::close() {
   if (ncid_ < 0) return;
-  const int id = ncid_;
+  errno = 0;
+  check(nc_close(ncid_), "close");  // HDF5 writes most of the data here
   ncid_ = -1;
-  check(nc_close(id), path_, "nc_close");
 }
 
 }  // namespace wtsim::io

@@ -9,8 +9,11 @@ namespace wtsim::io {
 
 class NetcdfDataset {
  public:
-  /// Creates the file (netCDF-4); refuses to replace an existing file unless overwrite.
-  NetcdfDataset(const std::string& path, bool overwrite, const std::string& title);
+  /// Creates the file (netCDF-4); refuses to replace an existing file unless overwrite, and
+  /// any of `inputs` (io/output_file.hpp). Any failed write throws OutputError with the real
+  /// cause (errno text) and removes the incomplete file.
+  NetcdfDataset(const std::string& path, bool overwrite, const std::string& title,
+                const std::vector<std::string>& inputs = {});
   ~NetcdfDataset();
   NetcdfDataset(const NetcdfDataset&) = delete;
   NetcdfDataset& operator=(const NetcdfDataset&) = delete;
@@ -31,7 +34,8 @@ class NetcdfDataset {
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
-  int dimension_id(const std::string& name, std::size_t* length) const;
+  int dimension_id(const std::string& name, std::size_t* length);
+  void check(int status, const std::string& what);
   std::string path_;
   int ncid_ = -1;
 };

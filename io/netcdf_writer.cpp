@@ -2,14 +2,32 @@
 
 #include <netcdf.h>
 
+#include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <map>
+
+#include "io/netcdf_status.hpp"
+#include "io/output_file.hpp"
 
 namespace wtsim::io {
 
-void NetcdfTimeSeriesWriter::check(int status, const std::string& what) const {
-  if (status != NC_NOERR) throw OutputError(path_ + ": " + what + ": " + nc_strerror(status));
+void NetcdfTimeSeriesWriter::check(int status, const std::string& what) {
+  const int saved_errno = errno;
+  if (status == NC_NOERR) return;
+  broken_ = what + ": " + netcdf_error_text(status, saved_errno);
+  close_after_failure(ncid_);
+  ncid_ = -1;
+  throw OutputError(path_ + ": " + broken_);
+}
+
+void NetcdfTimeSeriesWriter::require_space(std::uint64_t bytes, const std::string& what) {
+  const auto space = writable_space(path_);
+  const std::uint64_t needed = bytes + unsynced_bytes_ + reserve_bytes_;
+  if (space.bytes >= needed) return;
+  stopped_ = std::string(std::strerror(space.limit_errno)) + ": " + what + " needs about " +
+             std::to_string(needed / 1024) + " KiB, " + std::to_string(space.bytes / 1024) + " KiB can be written" +
+             (space.limit_errno == EFBIG ? " (file-size limit, ulimit -f)" : "");
+  throw OutputError(path_ + ": " + stopped_);
 }
 
 NetcdfTimeSeriesWriter::NetcdfTimeSeriesWriter(const std::string& path,
@@ -17,8 +35,13 @@ NetcdfTimeSeriesWriter::NetcdfTimeSeriesWriter(const std::string& path,
                                                const std::vector<ScalarVariable>& scalars,
                                                const NetcdfWriterOptions& options)
     : path_(path), options_(options) {
-  if (!options.overwrite && std::filesystem::exists(path))
-    throw OutputError(path + ": output file exists (use --overwrite to replace it)");
+  check_output_path(path, options.overwrite, options.inputs);
+  // Closing writes the final attributes (case text, event log ≤ 64 kB, statistics) and the
+  // HDF5 metadata of every variable: keep room for them whatever happens to the records.
+  reserve_bytes_ = (std::uint64_t(1) << 20) + std::uint64_t(channels.size() + scalars.size()) * 16384;
+  require_space(0, "creating the file");
+  stopped_.clear();
+  errno = 0;
   check(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "cannot create the output file");
   check(nc_set_fill(ncid_, NC_NOFILL, nullptr), "nc_set_fill");
 
@@ -77,19 +100,22 @@ NetcdfTimeSeriesWriter::NetcdfTimeSeriesWriter(const std::string& path,
 }
 
 NetcdfTimeSeriesWriter::~NetcdfTimeSeriesWriter() {
-  if (ncid_ < 0) return;
+  if (closed_) return;
   try {
     close("failed: writer not closed (the run stopped unexpectedly)");
   } catch (...) {
-    nc_close(ncid_);
   }
 }
 
 void NetcdfTimeSeriesWriter::set_attribute(const std::string& name, const std::string& value) {
+  if (!broken_.empty()) return;  // abandoned file: close() marks it if it can
+  errno = 0;
   check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
 }
 
 void NetcdfTimeSeriesWriter::append(double t, const double* values) {
+  if (!stopped_.empty() || !broken_.empty())
+    throw OutputError(path_ + ": writing stopped: " + (stopped_.empty() ? broken_ : stopped_));
   time_buffer_[buffered_] = t;
   std::memcpy(value_buffer_.data() + buffered_ * record_width_, values, record_width_ * sizeof(double));
   if (++buffered_ == options_.chunk_records) flush_buffer();
@@ -100,7 +126,16 @@ void NetcdfTimeSeriesWriter::append(double t, const double* values) {
 }
 
 void NetcdfTimeSeriesWriter::flush_buffer() {
-  if (buffered_ == 0) return;
+  if (buffered_ == 0 || !stopped_.empty() || !broken_.empty()) return;
+  // uncompressed size (deflate never grows a chunk by more than a few bytes per 16 kB)
+  const std::uint64_t bytes = std::uint64_t(buffered_) * (record_width_ + 1) * sizeof(double);
+  try {
+    require_space(bytes + bytes / 64, "writing records from t = " + std::to_string(time_buffer_[0]) + " s");
+  } catch (const OutputError&) {
+    buffered_ = 0;  // dropped: they do not fit; the file keeps the records written so far
+    throw;
+  }
+  errno = 0;
   const size_t start1 = written_, count1 = buffered_;
   check(nc_put_vara_double(ncid_, time_var_, &start1, &count1, time_buffer_.data()), "write time");
   // The buffer is record-major (all channels of one record together); each variable gets its
@@ -117,22 +152,53 @@ void NetcdfTimeSeriesWriter::flush_buffer() {
     offset += counts_[c];
   }
   written_ += buffered_;
+  unsynced_bytes_ += bytes;
   buffered_ = 0;
 }
 
 void NetcdfTimeSeriesWriter::flush_and_sync() {
   flush_buffer();
-  check(nc_sync(ncid_), "nc_sync");
+  if (!broken_.empty()) return;
+  errno = 0;
+  check(nc_sync(ncid_), "sync to disk");
+  unsynced_bytes_ = 0;
   last_sync_ = std::chrono::steady_clock::now();
 }
 
+void NetcdfTimeSeriesWriter::mark_failed_after_abandon(const std::string& run_status) {
+  // Best effort: HDF5 may have left the file unreadable; if it opens, say that it failed.
+  int id = -1;
+  if (nc_open(path_.c_str(), NC_WRITE, &id) != NC_NOERR) {
+    close_after_failure(id);
+    throw OutputError(path_ + ": " + broken_ + "; the file could not be reopened to mark it failed and may be unreadable");
+  }
+  const std::string status = run_status.rfind("failed", 0) == 0 ? run_status : "failed: " + broken_;
+  const int put = nc_put_att_text(id, NC_GLOBAL, "run_status", status.size(), status.c_str());
+  const int closed = nc_close(id);
+  if (put != NC_NOERR || closed != NC_NOERR) {
+    if (closed != NC_NOERR) close_after_failure(id);
+    throw OutputError(path_ + ": " + broken_ + "; the file could not be marked failed and may be unreadable");
+  }
+}
+
 void NetcdfTimeSeriesWriter::close(const std::string& run_status) {
-  if (ncid_ < 0) return;
-  flush_buffer();
-  set_attribute("run_status", run_status);
-  const int id = ncid_;
-  ncid_ = -1;
-  check(nc_close(id), "nc_close");
+  if (closed_) return;
+  closed_ = true;
+  if (broken_.empty()) {
+    try {
+      flush_buffer();
+      set_attribute("run_status", run_status);
+      errno = 0;
+      check(nc_close(ncid_), "close");  // HDF5 writes cached chunks and metadata here
+      ncid_ = -1;
+      return;
+    } catch (const OutputError&) {
+      if (broken_.empty()) throw;  // not a NetCDF failure (cannot happen today)
+    }
+  }
+  mark_failed_after_abandon(run_status);
+  if (run_status.rfind("failed", 0) != 0)  // the caller believed the run had succeeded
+    throw OutputError(path_ + ": " + broken_ + " (the file is marked failed)");
 }
 
 }  // namespace wtsim::io

@@ -6,7 +6,16 @@
 /// `run_status` is "running" until close() sets the final status; a writer destroyed without
 /// close() marks the file "failed: writer not closed". A process killed between syncs leaves
 /// a file readable up to the last sync.
+/// Write failures: HDF5 leaves a file unreadable when a write fails half-way (disk full), so
+/// before each block of records the writer checks that the file system and the file-size limit
+/// leave room for it plus a reserve for the closing metadata; when they do not, it stops
+/// writing (OutputError "No space left on device" / "File too large") and the file stays
+/// readable up to the last record written, closed with the failed run_status. A write that
+/// fails anyway (another process filled the disk) abandons the file, then reopens it to mark
+/// it failed when that is still possible.
 #include <chrono>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +33,7 @@ struct NetcdfWriterOptions {
   int deflate_level = 1;
   double sync_interval = 10.0;  ///< s of wall-clock time between syncs
   bool overwrite = false;
+  std::vector<std::string> inputs;  ///< files the output must not replace (the case file)
 };
 
 class NetcdfTimeSeriesWriter {
@@ -40,14 +50,17 @@ class NetcdfTimeSeriesWriter {
   void append(double t, const double* values);
   /// Writes the buffered records and syncs the file to disk.
   void flush_and_sync();
-  /// Flushes, sets run_status and closes the file.
+  /// Flushes, sets run_status and closes the file. After a failed write: marks the file failed
+  /// if it can be reopened (OutputError if not, or if run_status was not a failure).
   void close(const std::string& run_status);
   [[nodiscard]] std::size_t records_written() const { return written_ + buffered_; }
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
   void flush_buffer();
-  void check(int status, const std::string& what) const;
+  void check(int status, const std::string& what);
+  void require_space(std::uint64_t bytes, const std::string& what);
+  void mark_failed_after_abandon(const std::string& run_status);
 
   std::string path_;
   int ncid_ = -1;
@@ -59,6 +72,11 @@ class NetcdfTimeSeriesWriter {
   std::vector<double> time_buffer_, value_buffer_;
   std::size_t buffered_ = 0, written_ = 0;
   std::chrono::steady_clock::time_point last_sync_;
+  std::uint64_t unsynced_bytes_ = 0;  ///< handed to NetCDF since the last sync (maybe not on disk yet)
+  std::uint64_t reserve_bytes_ = 0;   ///< kept free for the closing attributes and metadata
+  std::string stopped_;  ///< why writing stopped (space check); the file is still open and valid
+  std::string broken_;   ///< why the file was abandoned (a NetCDF call failed)
+  bool closed_ = false;
 };
 
 /// Error writing or reading an output file.

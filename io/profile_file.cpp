@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace wtsim::io {
 namespace {
@@ -259,8 +260,7 @@ ProfilePoints read_simpack(const std::string& path, std::ifstream& in) {
 }  // namespace
 
 ProfilePoints read_profile_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "cannot open profile file (missing or unreadable)");
+  std::ifstream in = open_input_file(path, "profile file");
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });

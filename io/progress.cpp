@@ -50,7 +50,12 @@ void ProgressReporter::print(double t, double step, long steps, bool final_line)
     std::fprintf(stderr, "progress: %5.1f%% t = %.6g s wall = %.1f s ETA = %.1f s rate = %.3g sim-s/s steps = %ld\n",
                  100 * frac, t, wall, eta, rate, steps);
   }
-  std::fflush(stderr);
+  // A closed pipe (`wtsim run 2>&1 | head`; SIGPIPE is ignored in main): stop reporting, never
+  // stop the run.
+  if (std::fflush(stderr) != 0 || std::ferror(stderr)) {
+    std::clearerr(stderr);
+    mode_ = ProgressMode::none;
+  }
 }
 
 }  // namespace wtsim::io

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/sha256.hpp"
 #include "model/fe/polygon_mesher.hpp"
 #include "model/geometry/polygon_properties.hpp"
@@ -19,8 +20,7 @@ namespace wtsim::io {
 namespace {
 
 std::vector<Eigen::Vector2d> read_outline_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": error: cannot open the rail outline file (track.rail.profile)");
+  std::ifstream in = open_input_file(path, "rail outline file (track.rail.profile)");
   std::vector<Eigen::Vector2d> pts;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -131,9 +131,13 @@ RailBasisBuild rail_basis(const CaseParameters& c, const ModalCacheOptions& cach
             for (std::size_t d = 0; d < dofs; ++d) m(d, p) = shapes[p * dofs + d];
           r.basis = std::make_shared<const rail::CyclicRailBasis>(s.section, s.options, n, omegas, m);
           r.from_cache = true;
+        } else {
+          note_unusable_cache_entry(r.cache_file, "pair_shape has " + std::to_string(shapes.size()) + " values, expected " +
+                                                      std::to_string(pairs * dofs));
         }
-      } catch (const std::exception&) {
+      } catch (const std::exception& e) {
         r.basis.reset();  // unreadable or inconsistent entry: rebuild and replace it
+        note_unusable_cache_entry(r.cache_file, e.what());
       }
     }
   }

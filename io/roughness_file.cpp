@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace wtsim::io {
 
 RoughnessSamples read_roughness_file(const std::string& path, double height_scale) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": error: cannot open the roughness file");
+  std::ifstream in = open_input_file(path, "roughness file (excitation.measured.file)");
   RoughnessSamples s;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

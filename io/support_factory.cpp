@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace wtsim::io {
 
@@ -29,8 +30,7 @@ support::SleeperVariations sleeper_variations(const CaseParameters& c, int sleep
   support::SleeperVariations v;
   const auto& file = c.text("track.sleeper_variations_file");
   if (!file.empty()) {
-    std::ifstream in(file);
-    if (!in) throw InputError(file + ": error: cannot open the sleeper variations file (track.sleeper_variations_file)");
+    std::ifstream in = open_input_file(file, "sleeper variations file (track.sleeper_variations_file)");
     v.pad_stiffness_factor.assign(std::size_t(sleepers), 1.0);
     v.pad_damping_factor.assign(std::size_t(sleepers), 1.0);
     v.position_offset.assign(std::size_t(sleepers), 0.0);

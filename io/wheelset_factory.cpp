@@ -94,8 +94,9 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
         b->validate();
         r.basis = b;
         r.from_cache = true;
-      } catch (const std::exception&) {
-        r.basis.reset();
+      } catch (const std::exception& e) {
+        r.basis.reset();  // unreadable or inconsistent entry: rebuild and replace it
+        note_unusable_cache_entry(r.cache_file, e.what());
       }
     }
   }

@@ -14,6 +14,7 @@
 #include "io/interrupt.hpp"
 #include "io/model_factory.hpp"
 #include "io/netcdf_writer.hpp"
+#include "io/output_file.hpp"
 #include "io/sha256.hpp"
 #include "model/system/coupled_model.hpp"
 
@@ -93,16 +94,58 @@ void write_patch_snapshots(system::SimulationModel& model, const std::vector<dou
   }
 }
 
+/// The keys that control a solver failure of this kind, with their values, for the message.
+std::string failure_keys(const CaseParameters& c, solver::IntegrationFailure kind) {
+  const auto item = [&](const std::string& key) { return key + " = " + format_value(c.value(key)); };
+  const bool fixed = c.text("solver.step_control") == "fixed";
+  std::string advice;
+  switch (kind) {
+    case solver::IntegrationFailure::too_much_work:
+      advice = "more internal steps than " + item("solver.max_steps_per_output") + " between two output records (" +
+               item("output.rate") + " Hz): raise solver.max_steps_per_output" +
+               (fixed ? " or solver.fixed_step" : ", or check solver.max_step = " +
+                                                      format_value(c.value("solver.max_step")) + " s");
+      break;
+    case solver::IntegrationFailure::too_much_accuracy:
+      advice = "the tolerances cannot be met in double precision: raise " + item("solver.relative_tolerance") +
+               " or " + item("solver.absolute_tolerance");
+      break;
+    case solver::IntegrationFailure::error_test:
+    case solver::IntegrationFailure::convergence:
+      advice = "the step shrank to its minimum: loosen " + item("solver.relative_tolerance") + " / " +
+               item("solver.absolute_tolerance") + ", set solver.max_step, or try another " + item("solver.method");
+      break;
+    case solver::IntegrationFailure::non_finite:
+      advice = fixed ? "the fixed step is too large for the stiffest explicit part: lower " + item("solver.fixed_step")
+                     : "tighten " + item("solver.relative_tolerance") + " or set solver.max_step (now " +
+                           format_value(c.value("solver.max_step")) + " s), and check the excitation amplitude and " +
+                           item("wheelset.speed") + " m/s";
+      break;
+    case solver::IntegrationFailure::other:
+      advice = "controlled by " + item("solver.method") + ", solver.relative_tolerance, solver.absolute_tolerance, "
+               "solver.max_step and solver.max_steps_per_output";
+      break;
+  }
+  return advice;
+}
+
 }  // namespace
 
 std::string output_path_for(const CaseParameters& c, const RunOptions& options) {
   if (!options.output_path.empty()) return options.output_path;
   if (!c.text("output.file").empty()) return c.text("output.file");
-  return c.text("case.name") + ".nc";
+  // The default name lands in the working directory, whatever case.name contains.
+  const std::string& name = c.text("case.name");
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+    c.reject("case.name", "names the output file <case.name>.nc in the working directory, so it must be a plain file "
+                          "name (no '/', not '.' or '..'); set output.file or -o to write elsewhere");
+  return name + ".nc";
 }
 
 RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  // a wrong -o (directory, missing directory, an input file) is reported before the model build
+  check_output_path(output_path_for(c, options), options.overwrite, case_input_files(c));
   auto model = build_model(c);
   const auto integ_options = integrator_options(c);
   const double speed = c.real("wheelset.speed");
@@ -133,6 +176,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   wopt.deflate_level = int(c.integer("output.deflate_level"));
   wopt.sync_interval = c.real("output.sync_interval");
   wopt.overwrite = options.overwrite;
+  wopt.inputs = case_input_files(c);
   NetcdfTimeSeriesWriter writer(result.output_path, channels, case_scalars(c), wopt);
   const auto info = build_info();
   writer.set_attribute("title", "wtsim run, case " + c.text("case.name"));
@@ -155,7 +199,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   for (const auto& ch : channels) width += ch.count();
   std::vector<double> record(width);
   std::vector<double> sum(width, 0.0), sum_sq(width, 0.0), lo(width, HUGE_VAL), hi(width, -HUGE_VAL);
-  ProgressReporter progress(options.progress, 0.0, end_time);
+  ProgressReporter progress(options.progress, t_start, end_time);
   install_interrupt_handlers();
   result.status = "completed";
   std::vector<solver::Event> events;
@@ -170,9 +214,23 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
     }
     events.clear();
   };
+  const auto interrupted = [&] {
+    if (interrupt_signal() == 0) return false;  // SIGINT/SIGTERM: stop between records, file stays valid
+    result.status = "interrupted";
+    return true;
+  };
   try {
-    if (t_start < 0.0) integrator->advance_to(0.0, y);  // run-in: not written, events not counted
-    for (std::size_t k = 0; k < n_records; ++k) {
+    // Run-in (not written, events not counted) in output-interval pieces: the step budget
+    // solver.max_steps_per_output applies per piece as it does per record, and Ctrl-C works.
+    bool stop = false;
+    for (long k = 1; t_start < 0.0 && !stop; ++k) {
+      const double t = t_start + double(k) / rate;
+      integrator->advance_to(t < -0.5 / rate ? t : 0.0, y);
+      if (t >= -0.5 / rate) break;
+      stop = interrupted();
+      if ((k & 63) == 0) progress.update(t, integrator->current_step(), integrator->statistics().steps);
+    }
+    for (std::size_t k = 0; k < n_records && !stop; ++k) {
       const double t = double(k) / rate;
       if (k > 0) {
         integrator->advance_to(t, y, &events);
@@ -188,14 +246,12 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
         hi[i] = std::max(hi[i], record[i]);
       }
       result.simulated_time = t;
-      if (interrupt_signal() != 0) {  // SIGINT/SIGTERM: stop between records, file stays valid
-        result.status = "interrupted";
-        break;
-      }
+      if (interrupted()) break;
       if ((k & 63) == 0) progress.update(t, integrator->current_step(), integrator->statistics().steps);
     }
   } catch (const solver::IntegrationError& e) {
-    result.status = std::string("failed: ") + e.what();
+    result.status = std::string("failed: ") + e.what() + (e.time() < 0.0 ? " during the run-in" : "") + "; " +
+                    failure_keys(c, e.kind());
   } catch (const InputError&) {
     writer.close("failed: invalid input");
     throw;

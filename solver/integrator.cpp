@@ -95,12 +95,20 @@ void SundialsCommon::record_events(std::vector<Event>* events) const {
 
 void SundialsCommon::check(int flag, const char* call) {
   adapter.rethrow_pending();
-  if (!adapter.nonfinite.empty()) throw IntegrationError(adapter.nonfinite, t);
-  if (flag < 0)
+  if (!adapter.nonfinite.empty()) throw IntegrationError(adapter.nonfinite, t, IntegrationFailure::non_finite);
+  if (flag < 0) {
+    // ARKODE and CVODE share these codes: -1 too much work, -2 too much accuracy, -3 error
+    // test failures, -4 convergence failures (ARK_/CV_ TOO_MUCH_WORK … CONV_FAILURE)
+    const IntegrationFailure kind = flag == -1   ? IntegrationFailure::too_much_work
+                                    : flag == -2 ? IntegrationFailure::too_much_accuracy
+                                    : flag == -3 ? IntegrationFailure::error_test
+                                    : flag == -4 ? IntegrationFailure::convergence
+                                                 : IntegrationFailure::other;
     throw IntegrationError(std::string(call) + " failed with flag " + std::to_string(flag) + " at t = " +
                                std::to_string(t) + " s" +
                                (adapter.solver_message.empty() ? "" : " (" + adapter.solver_message + ")"),
-                           t);
+                           t, kind);
+  }
 }
 
 }  // namespace detail

@@ -47,14 +47,27 @@ struct SolverStatistics {
   [[nodiscard]] std::string summary() const;
 };
 
+/// What went wrong, for messages that name the case keys controlling it.
+enum class IntegrationFailure {
+  other,
+  non_finite,          ///< NaN/Inf in the state or right-hand side
+  too_much_work,       ///< more than max_steps_per_output internal steps to the next output
+  too_much_accuracy,   ///< tolerances below what double precision can deliver
+  error_test,          ///< repeated error-test failures (step at its minimum)
+  convergence,         ///< repeated nonlinear/linear solver convergence failures
+};
+
 /// Integration failed (solver error, NaN/Inf in the state or right-hand side).
 class IntegrationError : public std::runtime_error {
  public:
-  IntegrationError(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
+  IntegrationError(const std::string& what, double time, IntegrationFailure kind = IntegrationFailure::other)
+      : std::runtime_error(what), time_(time), kind_(kind) {}
   [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] IntegrationFailure kind() const { return kind_; }
 
  private:
   double time_;
+  IntegrationFailure kind_;
 };
 
 /// A located sign change of one of the system's event functions.

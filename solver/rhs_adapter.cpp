@@ -79,7 +79,8 @@ void RhsAdapter::check_state(const double* y, double t) const {
   const std::size_t n = system->size();
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(y[i]))
-      throw IntegrationError("non-finite state " + system->state_name(i) + " at t = " + std::to_string(t) + " s", t);
+      throw IntegrationError("non-finite state " + system->state_name(i) + " at t = " + std::to_string(t) + " s", t,
+                             IntegrationFailure::non_finite);
 }
 
 void keep_solver_message(int, const char* module, const char* function, char* msg, void* eh_data) {

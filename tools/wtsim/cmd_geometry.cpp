@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "io/output_file.hpp"
 #include "io/contact_table_output.hpp"
 #include "io/json.hpp"
 #include "tools/wtsim/commands.hpp"
@@ -39,6 +40,8 @@ Command add_geometry_command(CLI::App& app) {
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");
   sub->add_flag("--json", a->json, "Print the summary as one JSON object");
   return {sub, [a] {
+            if (!a->output.empty())
+              io::check_output_path(a->output, a->overwrite, {a->p.profiles.wheel, a->p.profiles.rail});
             const auto setup = a->p.resolved_setup();
             const auto options = io::parse_lateral_range(a->range);
             const auto wheel = io::load_wheel_profile(a->p.profiles);

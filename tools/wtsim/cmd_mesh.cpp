@@ -1,11 +1,11 @@
 // `wtsim mesh rail [CASE.toml] [--length L --axial-elements N] --export FILE.inp`: the rail
 // section of the case extruded to a 3D quadratic-wedge mesh in Abaqus/CalculiX format.
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "io/abaqus_export.hpp"
 #include "io/input_error.hpp"
+#include "io/output_file.hpp"
 #include "io/rail_section_factory.hpp"
 #include "io/wheelset_factory.hpp"
 #include "model/wheelset/revolved_mesh.hpp"
@@ -36,24 +36,23 @@ Command add_mesh_command(CLI::App& app) {
             const auto c = a->case_file.empty() ? io::default_case(a->overrides) : io::load_case(a->case_file, a->overrides);
             if (a->component == "wheelset") {
               const auto section = geometry::build_wheelset_section(io::wheelset_parameters(c));
-              std::ofstream out(a->output);
-              if (!out) throw io::InputError(a->output + ": error: cannot write the mesh file");
               if (a->segments < 8 || a->segments > 720)
                 throw io::InputError("--segments " + std::to_string(a->segments) + ": error: expected 8..720");
-              wheelset::write_wheelset_inp(out, section, a->segments);
+              io::write_text_file(a->output, true, io::case_input_files(c),
+                                  [&](std::ostream& out) { wheelset::write_wheelset_inp(out, section, a->segments); });
               std::cout << "wheelset mesh: " << section.mesh.element_count() << " half-section elements revolved in "
                         << a->segments << " segments, mirrored -> " << a->output << "\n";
               return 0;
             }
             const auto s = io::rail_section(c);
-            std::ofstream out(a->output);
-            if (!out) throw io::InputError(a->output + ": error: cannot write the mesh file");
             try {
-              io::write_extruded_section_inp(out, *s.mesh, a->length, a->axial, c.real("track.rail.youngs_modulus"),
-                                             c.real("track.rail.poisson_ratio"), c.real("track.rail.density"),
-                                             "wtsim rail " + c.text("track.rail.profile") + ", " +
-                                                 std::to_string(a->axial) + " C3D15 layers over " +
-                                                 std::to_string(a->length) + " m");
+              io::write_text_file(a->output, true, io::case_input_files(c), [&](std::ostream& out) {
+                io::write_extruded_section_inp(out, *s.mesh, a->length, a->axial, c.real("track.rail.youngs_modulus"),
+                                               c.real("track.rail.poisson_ratio"), c.real("track.rail.density"),
+                                               "wtsim rail " + c.text("track.rail.profile") + ", " +
+                                                   std::to_string(a->axial) + " C3D15 layers over " +
+                                                   std::to_string(a->length) + " m");
+              });
             } catch (const std::invalid_argument& e) {
               throw io::InputError(std::string("wtsim mesh rail: ") + e.what());
             }

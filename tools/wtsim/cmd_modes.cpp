@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/output_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/netcdf_dataset.hpp"
@@ -28,8 +29,9 @@ struct Args {
 
 int rail_modes(const Args& a) {
   const auto c = a.c.load();
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, io::case_input_files(c));  // before the build
   io::ModalCacheOptions cache;
-  cache.enabled = !a.no_cache;
+  cache.enabled = cache.enabled && !a.no_cache;  // wtsim --no-cache or modes --no-cache
   cache.directory = a.cache_dir;
   const auto b = io::rail_basis(c, cache);
   const auto& basis = *b.basis;
@@ -91,8 +93,9 @@ int rail_modes(const Args& a) {
 
 int wheelset_modes(const Args& a) {
   const auto c = a.c.load();
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, io::case_input_files(c));  // before the build
   io::ModalCacheOptions cache;
-  cache.enabled = !a.no_cache;
+  cache.enabled = cache.enabled && !a.no_cache;  // wtsim --no-cache or modes --no-cache
   cache.directory = a.cache_dir;
   const auto b = io::wheelset_basis(c, cache);
   const auto params = io::wheelset_parameters(c);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "io/output_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/netcdf_dataset.hpp"
@@ -53,7 +54,10 @@ int run_receptance(const Args& a) {
   const auto c = a.c.load();
   if (c.text("track.support") != "discrete")
     c.reject("track.support", "wtsim receptance computes the discretely supported track (set track.support = \"discrete\")");
-  io::ModalCacheOptions cache{!a.no_cache, a.cache_dir};
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, io::case_input_files(c));  // before the build
+  io::ModalCacheOptions cache;
+  cache.enabled = cache.enabled && !a.no_cache;  // wtsim --no-cache or receptance --no-cache
+  cache.directory = a.cache_dir;
   const auto rail = io::rail_basis(c, cache);
   const auto params = io::support_parameters(c);
   const auto variations = io::sleeper_variations(c, rail.basis->window().bays);

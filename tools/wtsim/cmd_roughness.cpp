@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/output_file.hpp"
 #include "io/model_factory.hpp"
 #include "io/netcdf_dataset.hpp"
 #include "model/excitation/band_spectrum_roughness.hpp"
@@ -28,6 +29,7 @@ Command add_roughness_command(CLI::App& app) {
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");
   return {sub, [a] {
             const auto c = a->c.load();
+            io::check_output_path(a->output, a->overwrite, io::case_input_files(c));
             const auto rough = io::build_roughness(c);
             const double x0 = -c.real("solver.run_in_distance");
             const double x1 = c.real("wheelset.speed") * c.real("solver.end_time");

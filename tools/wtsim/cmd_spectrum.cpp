@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/output_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/parameter_schema.hpp"
@@ -61,6 +62,7 @@ std::vector<double> select_series(const io::NetcdfReader& nc, const Args& a, std
 }
 
 int run_spectrum(const Args& a) {
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, {a.file});
   io::NetcdfReader nc(a.file);
   std::string label;
   const auto x = select_series(nc, a, label);

@@ -3,20 +3,34 @@
 // 2 invalid input).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
+#include "io/modal_cache.hpp"
+#include "io/netcdf_status.hpp"
 #include "tools/wtsim/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Progress and summaries go to pipes (`wtsim run 2>&1 | head`): a reader that goes away must
+  // not end a run by SIGPIPE, writes then fail with EPIPE and are dropped.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"wtsim: high-frequency wheelset-track interaction in the time domain"};
   app.require_subcommand(1);
+  app.fallthrough();  // global options are accepted after the subcommand too
   app.set_help_all_flag("--help-all", "Help for every subcommand");
+  bool no_cache = false;
+  app.add_flag("--no-cache", no_cache,
+               "Neither read nor write the modal cache ($WTSIM_CACHE_DIR, else ~/.cache/wtsim): bases are rebuilt");
   wtsim::cli::register_all(app);
+  int rc = 0;
   try {
     app.parse(argc, argv);
+    wtsim::io::set_modal_cache_enabled_by_default(!no_cache);
+    rc = wtsim::cli::run_selected(app);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    rc = app.exit(e) == 0 ? 0 : 2;
   }
-  return wtsim::cli::run_selected(app);
+  // After a write failure HDF5 may still hold a file it could not close; its exit handler
+  // would then crash (exit 139) — exit_process skips it in that case only.
+  wtsim::io::exit_process(rc);
 }
