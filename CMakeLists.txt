@@ -14,6 +14,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WTSIM_BUILD_TESTS "Build the test suite" ON)
 option(WTSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 
+# Sanitizer build (scripts/setup.sh --sanitize → build-asan): AddressSanitizer + UBSan on
+# every target, stopping at the first report so that a clean run means zero reports.
+option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(WTSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(wtsim_warnings INTERFACE)
 target_compile_options(wtsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 

@@ -11,6 +11,7 @@
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/sha256.hpp"
+#include "quickstart_case_text.hpp"
 
 namespace wtsim::io {
 namespace {
@@ -283,6 +284,10 @@ std::vector<std::string> case_input_files(const CaseParameters& c) {
     if (!value.empty() && std::filesystem::is_regular_file(value, ec)) files.push_back(value);
   }
   return files;
+}
+
+CaseParameters quickstart_case(const std::vector<std::string>& overrides) {
+  return parse_case_text(quickstart_case_text, quickstart_case_name, overrides);
 }
 
 CaseParameters default_case(const std::vector<std::string>& overrides) {

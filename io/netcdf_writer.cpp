@@ -38,7 +38,7 @@ NetcdfTimeSeriesWriter::NetcdfTimeSeriesWriter(const std::string& path,
   check_output_path(path, options.overwrite, options.inputs);
   // Closing writes the final attributes (case text, event log ≤ 64 kB, statistics) and the
   // HDF5 metadata of every variable: keep room for them whatever happens to the records.
-  reserve_bytes_ = (std::uint64_t(1) << 20) + std::uint64_t(channels.size() + scalars.size()) * 16384;
+  reserve_bytes_ = (std::uint64_t(1) << 20) + std::uint64_t(channels.size()) * 16384;
   require_space(0, "creating the file");
   stopped_.clear();
   errno = 0;

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -22,20 +23,29 @@ std::string out_path(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("wtsim run with no case runs the default case and writes a completed NetCDF file") {
+TEST_CASE("wtsim run with no case runs the built-in quickstart case: the real model, with a physics summary") {
+  // cases/quickstart.toml compiled in: flexible wheelset, SAFE rails on discrete supports, EKP +
+  // FASTSIM, random roughness. 20 ms here (three sleeper bays) instead of its 50 ms.
+  setenv("WTSIM_CACHE_DIR", WTSIM_BINARY_DIR "/modal_cache", 0);
   const auto path = out_path("default");
-  const auto r = run("run -o " + path + " --overwrite --progress none --set solver.end_time=0.01");
+  const auto r = run("run -o " + path + " --overwrite --progress none --set solver.end_time=0.02");
   CAPTURE(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("(completed)") != std::string::npos);
-  CHECK(r.output.find("normal_contact_force") != std::string::npos);
   CHECK(r.output.find("nst=") != std::string::npos);  // solver statistics at the end
+  CHECK(r.output.find("sleeper passing V/a = 138.9 Hz") != std::string::npos);
+  CHECK(r.output.find("pinned-pinned range") != std::string::npos);
+  CHECK(r.output.find("plot:") != std::string::npos);
   wtsim::io::NetcdfReader nc(path);
   CHECK(nc.attribute("", "run_status") == "completed");
-  CHECK(nc.dimension_length("time") == 501);  // 0.01 s at 50 kHz, both ends included
-  const auto f = nc.read("normal_contact_force");
-  CHECK(f.front() == doctest::Approx(60e3).epsilon(1e-9));  // static start: P = axle load / 2
-  CHECK(nc.attribute("", "case_toml").find("[wheelset]") != std::string::npos);
+  CHECK(nc.attribute("", "case_file") == "(built-in cases/quickstart.toml)");
+  CHECK(nc.dimension_length("time") == 1001);  // 0.02 s at 50 kHz, both ends included
+  const auto f = nc.read("normal_contact_force");  // (time, wheel)
+  double mean = 0.0;
+  for (double v : f) mean += v / double(f.size());
+  // the mean wheel load is the static one, P = 120 kN axle load / 2, up to the dynamic part
+  CHECK(mean == doctest::Approx(60e3).epsilon(0.05));
+  CHECK(nc.attribute("", "model").find("flexible") != std::string::npos);
   CHECK(nc.attribute("", "case_sha256").size() == 64);
 }
 
@@ -48,8 +58,9 @@ TEST_CASE("exit codes: invalid input 2, existing output without --overwrite 1, h
   CHECK(run("--help").exit_code == 0);
   CHECK(run("version --json").output.find("\"git_commit\"") != std::string::npos);
   const auto path = out_path("exists");
-  REQUIRE(run("run --progress none --set solver.end_time=0.001 --overwrite -o " + path).exit_code == 0);
-  const auto again = run("run --progress none --set solver.end_time=0.001 -o " + path);
+  const std::string lumped = WTSIM_SOURCE_DIR "/cases/lumped_quickstart.toml";
+  REQUIRE(run("run " + lumped + " --progress none --set solver.end_time=0.001 --overwrite -o " + path).exit_code == 0);
+  const auto again = run("run " + lumped + " --progress none --set solver.end_time=0.001 -o " + path);
   CHECK(again.exit_code == 1);
   CHECK(again.output.find("output file exists") != std::string::npos);
 }
@@ -74,7 +85,7 @@ TEST_CASE("SIGTERM stops a run cleanly: file flagged interrupted, non-zero exit"
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(WTSIM_EXE, WTSIM_EXE, "run", "--progress", "none", "--overwrite", "-o", path.c_str(), "--set",
+    execl(WTSIM_EXE, WTSIM_EXE, "run", WTSIM_SOURCE_DIR "/cases/lumped_quickstart.toml", "--progress", "none", "--overwrite", "-o", path.c_str(), "--set",
           "solver.end_time=1000", "--set", "excitation.type=sinusoid", nullptr);
     _exit(127);
   }

@@ -81,9 +81,10 @@ TEST_CASE("wtsim run: contact-patch snapshots of the coupled model at chosen tim
   // nearest to each requested time carries the Hertz load of the static start (±10 %: 1 ms of
   // sleeper-passing dynamics) and the patch maps; a bad time is refused naming the key.
   const auto out = in_build("cli_patch_run.nc");
-  const std::string c = " --set track.model=\\\"flexible\\\" --set track.rail.section=\\\"timoshenko\\\""
+  const std::string c = " " WTSIM_SOURCE_DIR "/cases/lumped_quickstart.toml --set track.model=\\\"flexible\\\" --set track.rail.section=\\\"timoshenko\\\""
                         " --set track.rail.f_max=1500 --set track.window_length=24 --set solver.end_time=0.001"
-                        " --set output.rate=20000 --progress none --overwrite";
+                        " --set output.rate=20000 --set solver.run_in_distance=0"
+                        " --set excitation.type=\\\"none\\\" --progress none --overwrite";
   REQUIRE(run_wtsim("run" + c + " --set output.patch_snapshot_times=\\\"0.0005,0.00099\\\" -o " + out).exit_code == 0);
   for (const char* name : {"cli_patch_run_patch_left_0.000500.nc", "cli_patch_run_patch_right_0.001000.nc"}) {
     CAPTURE(name);

@@ -6,7 +6,7 @@ wtsim=$1 src=$2 work=$3
 py=/usr/bin/python3
 mkdir -p "$work" && cd "$work"
 "$py" -c "import matplotlib, netCDF4" 2>/dev/null || { echo "skipped: python3-matplotlib / python3-netcdf4 missing"; exit 77; }
-"$wtsim" run "$src/cases/quickstart.toml" --set solver.end_time=0.01 --progress none --overwrite -o run.nc >/dev/null
+"$wtsim" run "$src/cases/lumped_quickstart.toml" --set solver.end_time=0.01 --progress none --overwrite -o run.nc >/dev/null
 "$wtsim" geometry --overwrite -o table.nc >/dev/null
 "$wtsim" contact --load 60e3 --creepage 0.001,0.001,0 --overwrite --patch patch.nc >/dev/null
 "$wtsim" contact --strip-study --overwrite -o study.nc >/dev/null

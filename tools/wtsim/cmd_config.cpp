@@ -5,6 +5,7 @@
 #include "io/case_file.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/run_case_options.hpp"
 
 namespace wtsim::cli {
 
@@ -31,7 +32,7 @@ Command add_config_command(CLI::App& app) {
               return 0;
             }
             if (a->show) {
-              std::cout << a->c.load().canonical_toml();
+              std::cout << load_run_case(a->c).canonical_toml();
               return 0;
             }
             std::cerr << "wtsim config: give --template or --show [CASE]\n";

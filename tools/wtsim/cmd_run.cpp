@@ -7,6 +7,7 @@
 #include "runner/run_driver.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/run_case_options.hpp"
 #include "tools/wtsim/run_summary.hpp"
 
 namespace wtsim::cli {
@@ -25,7 +26,7 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "bar", "log", "none"}));
   sub->add_flag("--overwrite", a->overwrite, "Replace an existing output file");
   return {sub, [a] {
-            const auto c = a->c.load();
+            const auto c = load_run_case(a->c);
             runner::RunOptions o;
             o.output_path = a->output;
             o.overwrite = a->overwrite;
