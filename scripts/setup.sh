@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Set up wtsim on a Debian 12 machine: install the Debian packages that are missing
 # (apt-get update only when something must be installed), configure and build (Release).
-# Usage: scripts/setup.sh [--no-build]    Environment: BUILD_DIR (default: build), JOBS.
+# Usage: scripts/setup.sh [--no-build | --sanitize]
+#   --sanitize: instead of the Release build, build a second tree (ASAN_BUILD_DIR, default
+#               build-asan) with -fsanitize=address,undefined and run tests/sanitize/run.sh in it
+#               (unit tests and a short run of every cases/paper case; fails on any report).
+# Environment: BUILD_DIR (default: build), ASAN_BUILD_DIR (default: build-asan), JOBS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,7 +14,7 @@ packages=(
   libsundials-dev libsuitesparse-dev libeigen3-dev
   libnetcdf-dev netcdf-bin
   libcli11-dev libtomlplusplus-dev doctest-dev libbenchmark-dev libspectra-dev
-  python3 python3-numpy python3-matplotlib python3-netcdf4
+  python3 python3-numpy python3-matplotlib python3-netcdf4 python3-xarray
   calculix-ccx
 )
 
@@ -29,6 +33,12 @@ if ((${#missing[@]})); then
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0
+if [ "${1:-}" = "--sanitize" ]; then
+  asan_dir=${ASAN_BUILD_DIR:-build-asan}
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$asan_dir" -j "${JOBS:-$(nproc)}"
+  exec tests/sanitize/run.sh "$asan_dir"
+fi
 build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" -j "${JOBS:-$(nproc)}"
