@@ -4,12 +4,20 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <map>
 
 #include "io/netcdf_status.hpp"
 #include "io/output_file.hpp"
 
 namespace wtsim::io {
+namespace {
+std::uint64_t file_size(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : std::uint64_t(size);
+}
+}  // namespace
 
 void NetcdfTimeSeriesWriter::check(int status, const std::string& what) {
   const int saved_errno = errno;
@@ -22,7 +30,11 @@ void NetcdfTimeSeriesWriter::check(int status, const std::string& what) {
 
 void NetcdfTimeSeriesWriter::require_space(std::uint64_t bytes, const std::string& what) {
   const auto space = writable_space(path_);
-  const std::uint64_t needed = bytes + unsynced_bytes_ + reserve_bytes_;
+  // records handed to NetCDF since the last sync that HDF5 may still hold in its chunk cache:
+  // those not yet seen as growth of the file
+  const std::uint64_t grown = file_size(path_) > synced_file_size_ ? file_size(path_) - synced_file_size_ : 0;
+  const std::uint64_t pending = unsynced_bytes_ > grown ? unsynced_bytes_ - grown : 0;
+  const std::uint64_t needed = bytes + pending + reserve_bytes_;
   if (space.bytes >= needed) return;
   stopped_ = std::string(std::strerror(space.limit_errno)) + ": " + what + " needs about " +
              std::to_string(needed / 1024) + " KiB, " + std::to_string(space.bytes / 1024) + " KiB can be written" +
@@ -162,6 +174,7 @@ void NetcdfTimeSeriesWriter::flush_and_sync() {
   errno = 0;
   check(nc_sync(ncid_), "sync to disk");
   unsynced_bytes_ = 0;
+  synced_file_size_ = file_size(path_);
   last_sync_ = std::chrono::steady_clock::now();
 }
 

@@ -73,6 +73,7 @@ class NetcdfTimeSeriesWriter {
   std::size_t buffered_ = 0, written_ = 0;
   std::chrono::steady_clock::time_point last_sync_;
   std::uint64_t unsynced_bytes_ = 0;  ///< handed to NetCDF since the last sync (maybe not on disk yet)
+  std::uint64_t synced_file_size_ = 0;  ///< file size at the last sync
   std::uint64_t reserve_bytes_ = 0;   ///< kept free for the closing attributes and metadata
   std::string stopped_;  ///< why writing stopped (space check); the file is still open and valid
   std::string broken_;   ///< why the file was abandoned (a NetCDF call failed)
