@@ -58,7 +58,7 @@ CaseParameters parse_case_text(std::string_view text, const std::string& name,
 /// (profiles, roughness, sleeper variations). Outputs must never replace them.
 std::vector<std::string> case_input_files(const CaseParameters& c);
 /// The first-run case: cases/quickstart.toml as compiled into the program, with overrides
-/// (what `wtsim run`, `check`, `config --show` use without a CASE argument).
+/// (what `wtsim run` and `config --show` use without a CASE argument).
 CaseParameters quickstart_case(const std::vector<std::string>& overrides = {});
 /// The name quickstart_case() carries in messages and in the output's case_file attribute.
 inline constexpr const char* quickstart_case_name = "(built-in cases/quickstart.toml)";

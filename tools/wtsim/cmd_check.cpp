@@ -8,7 +8,6 @@
 #include "runner/run_driver.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
-#include "tools/wtsim/run_case_options.hpp"
 
 namespace wtsim::cli {
 
@@ -22,7 +21,7 @@ Command add_check_command(CLI::App& app) {
   a->c.add_to(sub, true);
   sub->add_flag("--json", a->json, "Print one JSON object");
   return {sub, [a] {
-            const auto c = load_run_case(a->c);
+            const auto c = a->c.load();
             auto model = io::build_model(c);
             const auto opt = io::integrator_options(c);
             (void)model->static_equilibrium(0.0);  // exercises the static solve

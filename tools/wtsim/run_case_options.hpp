@@ -1,5 +1,5 @@
 #pragma once
-// The case that `wtsim run`, `wtsim check` and `wtsim config --show` work on: the CASE argument,
+// The case that `wtsim run` and `wtsim config --show` work on: the CASE argument,
 // or without one the first-run case cases/quickstart.toml (compiled in), with --set overrides.
 // Other subcommands (modes, receptance, mesh) keep the plain schema defaults without CASE.
 #include "tools/wtsim/case_options.hpp"
