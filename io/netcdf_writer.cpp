@@ -181,10 +181,8 @@ void NetcdfTimeSeriesWriter::flush_and_sync() {
 void NetcdfTimeSeriesWriter::mark_failed_after_abandon(const std::string& run_status) {
   // Best effort: HDF5 may have left the file unreadable; if it opens, say that it failed.
   int id = -1;
-  if (nc_open(path_.c_str(), NC_WRITE, &id) != NC_NOERR) {
-    close_after_failure(id);
+  if (nc_open(path_.c_str(), NC_WRITE, &id) != NC_NOERR)
     throw OutputError(path_ + ": " + broken_ + "; the file could not be reopened to mark it failed and may be unreadable");
-  }
   const std::string status = run_status.rfind("failed", 0) == 0 ? run_status : "failed: " + broken_;
   const int put = nc_put_att_text(id, NC_GLOBAL, "run_status", status.size(), status.c_str());
   const int closed = nc_close(id);

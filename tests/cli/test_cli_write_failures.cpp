@@ -150,10 +150,10 @@ TEST_CASE("the modal cache is an optimisation: unwritable directory warns, corru
   CHECK(second.output.find("note: modal cache entry " + entry.string()) != std::string::npos);
   CHECK(second.output.find("rebuilding it") != std::string::npos);
   const auto third = run_limited("modes" + small, 0, env);
-  CHECK(third.output.find("\"from_cache\": true") != std::string::npos);
+  CHECK(third.output.find("\"from_cache\":true") != std::string::npos);
   CHECK(third.output.find("note:") == std::string::npos);
   // --no-cache (global option, before or after the subcommand) neither reads nor writes it
   const auto none = run_limited("--no-cache modes" + small, 0, env);
-  CHECK(none.output.find("\"from_cache\": false") != std::string::npos);
-  CHECK(none.output.find("\"cache_file\": \"\"") != std::string::npos);
+  CHECK(none.output.find("\"from_cache\":false") != std::string::npos);
+  CHECK(none.output.find("\"cache_file\":\"\"") != std::string::npos);
 }
