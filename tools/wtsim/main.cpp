@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   // Progress and summaries go to pipes (`wtsim run 2>&1 | head`): a reader that goes away must
   // not end a run by SIGPIPE, writes then fail with EPIPE and are dropped.
   std::signal(SIGPIPE, SIG_IGN);
+  // Beyond a file-size limit (ulimit -f) a write then fails with EFBIG, which every writer
+  // reports ("File too large", path, exit 1) and survives, instead of the process being killed.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"wtsim: high-frequency wheelset-track interaction in the time domain"};
   app.require_subcommand(1);
   app.fallthrough();  // global options are accepted after the subcommand too
