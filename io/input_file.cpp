@@ -12,7 +12,7 @@ namespace wtsim::io {
 
 void require_readable_file(const std::string& path, const std::string& role) {
   const auto fail = [&](const std::string& reason) {
-    throw InputError(path + ": error: cannot read the " + role + ": " + reason);
+    throw InputError(path + ": error: cannot open the " + role + ": " + reason);
   };
   if (path.empty()) throw InputError("error: empty file name given for the " + role);
   struct stat st {};
@@ -25,7 +25,7 @@ void require_readable_file(const std::string& path, const std::string& role) {
 std::ifstream open_input_file(const std::string& path, const std::string& role, std::ios::openmode mode) {
   require_readable_file(path, role);
   std::ifstream in(path, mode);
-  if (!in) throw InputError(path + ": error: cannot read the " + role + ": " + std::strerror(errno));
+  if (!in) throw InputError(path + ": error: cannot open the " + role + ": " + std::strerror(errno));
   return in;
 }
 

@@ -7,7 +7,7 @@
 
 namespace wtsim::io {
 
-/// Throws InputError "<path>: error: cannot read the <role>: <reason>" unless `path` is a
+/// Throws InputError "<path>: error: cannot open the <role>: <reason>" unless `path` is a
 /// readable regular file (or a character device / pipe such as /dev/stdin).
 void require_readable_file(const std::string& path, const std::string& role);
 /// require_readable_file, then the opened stream.

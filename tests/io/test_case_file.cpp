@@ -103,7 +103,7 @@ TEST_CASE("the template parses back to the defaults; the canonical text and its 
 
 TEST_CASE("missing case file is an input error naming the path") {
   CHECK_THROWS_WITH_AS(load_case("/nonexistent/x.toml"),
-                       doctest::Contains("/nonexistent/x.toml: error: cannot open the case file"), InputError);
+                       doctest::Contains("/nonexistent/x.toml: error: cannot open the case file: No such file or directory"), InputError);
 }
 
 TEST_CASE("docs/case-files.md is the current schema reference") {
