@@ -21,7 +21,7 @@ mkdir -p "$log_dir" "$build/case_runs"
 exclude=$(grep -v '^#' "$src/tests/sanitize/excluded_tests.txt" | sed '/^$/d' | paste -sd, -)
 status=0
 echo "sanitize: unit tests (excluded: ${exclude:-none})"
-(cd "$build" && ./wtsim_tests ${exclude:+--test-case-exclude="$exclude"} --no-intro) >"$log_dir/unit.log" 2>&1 || status=1
+(cd "$build" && ./tests/wtsim_tests ${exclude:+--test-case-exclude="$exclude"} --no-intro) >"$log_dir/unit.log" 2>&1 || status=1
 tail -3 "$log_dir/unit.log"
 
 for case_file in "$src"/cases/paper/*.toml; do
