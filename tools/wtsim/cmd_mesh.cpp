@@ -11,6 +11,7 @@
 #include "model/wheelset/revolved_mesh.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/ranged_option.hpp"
 
 namespace wtsim::cli {
 
@@ -27,9 +28,9 @@ Command add_mesh_command(CLI::App& app) {
   sub->add_option("COMPONENT", a->component, "rail or wheelset")->required()->check(CLI::IsMember({"rail", "wheelset"}));
   sub->add_option("CASE", a->case_file, "Case file (default: built-in case) for track.rail.* keys");
   sub->add_option("--set", a->overrides, "Override a case parameter: key=value")->take_all();
-  sub->add_option("--length", a->length, "Rail length to extrude, m")->capture_default_str();
-  sub->add_option("--axial-elements", a->axial, "Quadratic elements along the length")->capture_default_str();
-  sub->add_option("--segments", a->segments, "Wheelset: circumferential segments of the revolved mesh")
+  add_ranged_option(sub, "--length", a->length, "Rail length to extrude, m")->capture_default_str();
+  add_ranged_option(sub, "--axial-elements", a->axial, "Quadratic elements along the length")->capture_default_str();
+  add_ranged_option(sub, "--segments", a->segments, "Wheelset: circumferential segments of the revolved mesh")
       ->capture_default_str();
   sub->add_option("--export", a->output, "Output .inp file")->required();
   return {sub, [a] {

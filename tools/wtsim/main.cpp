@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <iostream>
+#include <string>
 
 #include "io/modal_cache.hpp"
 #include "io/netcdf_status.hpp"
@@ -25,6 +26,18 @@ int main(int argc, char** argv) {
   app.add_flag("--no-cache", no_cache,
                "Neither read nor write the modal cache ($WTSIM_CACHE_DIR, else ~/.cache/wtsim): bases are rebuilt");
   wtsim::cli::register_all(app);
+  // CLI11 would call an unknown first word a missing subcommand: name it and list the real ones
+  const auto is_subcommand = [&](const std::string& name) {
+    for (const auto* sub : app.get_subcommands({}))
+      if (sub->check_name(name)) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+    std::cerr << "wtsim: error: unknown subcommand '" << argv[1] << "'; the subcommands are:";
+    for (const auto* sub : app.get_subcommands({})) std::cerr << " " << sub->get_name();
+    std::cerr << " (see wtsim --help)\n";
+    return 2;
+  }
   int rc = 0;
   try {
     app.parse(argc, argv);
