@@ -54,6 +54,14 @@ CaseParameters load_case(const std::string& path, const std::vector<std::string>
 /// Same for TOML text (name is used in messages in place of a file path).
 CaseParameters parse_case_text(std::string_view text, const std::string& name,
                                const std::vector<std::string>& overrides = {});
+/// The files a case reads: the case file itself and every existing file a text parameter names
+/// (profiles, roughness, sleeper variations). Outputs must never replace them.
+std::vector<std::string> case_input_files(const CaseParameters& c);
+/// The first-run case: cases/quickstart.toml as compiled into the program, with overrides
+/// (what `wtsim run` and `config --show` use without a CASE argument).
+CaseParameters quickstart_case(const std::vector<std::string>& overrides = {});
+/// The name quickstart_case() carries in messages and in the output's case_file attribute.
+inline constexpr const char* quickstart_case_name = "(built-in cases/quickstart.toml)";
 /// The built-in default case (all defaults) with overrides.
 CaseParameters default_case(const std::vector<std::string>& overrides = {});
 

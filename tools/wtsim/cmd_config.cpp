@@ -7,6 +7,7 @@
 #include "io/option_schema.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
+#include "tools/wtsim/run_case_options.hpp"
 
 namespace wtsim::cli {
 namespace {
@@ -78,7 +79,7 @@ Command add_config_command(CLI::App& app) {
               return 0;
             }
             if (a->show) {
-              std::cout << a->c.load().canonical_toml();
+              std::cout << load_run_case(a->c).canonical_toml();
               return 0;
             }
             std::cerr << "wtsim config: give --template, --show [CASE], --reference or --schema\n";

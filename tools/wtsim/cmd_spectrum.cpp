@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/output_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/parameter_schema.hpp"
@@ -85,6 +86,7 @@ void note_run_status(const io::NetcdfReader& nc, const std::string& file) {
 }
 
 int run_spectrum(const Args& a) {
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, {a.file});
   io::NetcdfReader nc(a.file);
   note_run_status(nc, a.file);
   std::string label;
