@@ -35,6 +35,23 @@ SourceLocation CaseParameters::location(const std::string& key) const {
   return it == locations_.end() ? SourceLocation{} : it->second;
 }
 
+double TableEntry::real(const std::string& leaf) const { return std::get<double>(values.at(leaf)); }
+long long TableEntry::integer(const std::string& leaf) const { return std::get<long long>(values.at(leaf)); }
+
+const std::vector<TableEntry>& CaseParameters::table_array(const std::string& section) const {
+  static const std::vector<TableEntry> none;
+  const auto it = table_arrays_.find(section);
+  return it == table_arrays_.end() ? none : it->second;
+}
+
+void CaseParameters::reject_entry(const TableEntry& e, const std::string& leaf, const std::string& problem) const {
+  const auto it = e.locations.find(leaf);
+  const std::string where = it != e.locations.end() ? it->second.str()
+                                                    : (source_file.empty() ? "(default case)" : source_file);
+  throw InputError(where + ": error: [[" + e.section + "]] entry " + std::to_string(e.index + 1) + ": " + leaf +
+                   " = " + format_value(e.values.at(leaf)) + ": " + problem);
+}
+
 void CaseParameters::reject(const std::string& key, const std::string& problem) const {
   const auto loc = location(key);
   std::string where = loc.file.empty() ? (source_file.empty() ? "(default case)" : source_file) : loc.str();
@@ -45,6 +62,7 @@ std::string CaseParameters::canonical_toml() const {
   // group by section (everything before the last dot); std::map keeps keys sorted
   std::map<std::string, std::map<std::string, std::string>> sections;
   for (const auto& [key, v] : values_) {
+    if (!table_array_of(key).empty()) continue;  // per entry, below
     const auto dot = key.rfind('.');
     sections[key.substr(0, dot)][key.substr(dot + 1)] = format_value(v);
   }
@@ -53,6 +71,11 @@ std::string CaseParameters::canonical_toml() const {
     out += "[" + section + "]\n";
     for (const auto& [k, v] : entries) out += k + " = " + v + "\n";
   }
+  for (const auto& [section, list] : table_arrays_)
+    for (const auto& e : list) {
+      out += "[[" + section + "]]\n";
+      for (const auto& [k, v] : e.values) out += k + " = " + format_value(v) + "\n";
+    }
   return out;
 }
 
@@ -72,6 +95,10 @@ class CaseBuilder {
     for (auto&& [k, node] : table) {
       const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       const auto& region = k.source();
+      if (is_table_array(key)) {
+        read_table_array(key, node, region);
+        continue;
+      }
       if (const auto* sub = node.as_table()) {
         if (!is_section(key)) {
           unknown(key, region);
@@ -101,6 +128,11 @@ class CaseBuilder {
     }
     std::string key = assignment.substr(0, eq), raw = assignment.substr(eq + 1);
     const ParameterSpec* spec = find_parameter(key);
+    if (spec && !table_array_of(key).empty()) {
+      errors_.push_back("--set '" + assignment + "': error: '" + key + "' is a key of each [[" + table_array_of(key) +
+                        "]] entry; set it in the case file");
+      return;
+    }
     if (!spec) {
       std::string msg = "--set '" + assignment + "': error: unknown key '" + key + "'";
       const auto near = similar_keys(key);
@@ -141,6 +173,48 @@ class CaseBuilder {
   CaseParameters& result() { return result_; }
 
  private:
+  static bool is_table_array(const std::string& key) {
+    const auto& secs = table_array_sections();
+    return std::find(secs.begin(), secs.end(), key) != secs.end();
+  }
+
+  /// [[section]] entries: each table's keys are validated like single values (same messages),
+  /// stored per entry with the schema defaults filled in.
+  void read_table_array(const std::string& section, const toml::node& node, const toml::source_region& region) {
+    const auto* array = node.as_array();
+    if (array == nullptr || !array->is_array_of_tables()) {
+      error(region, "'" + section + "' must be given as an array of tables: [[" + section + "]]");
+      return;
+    }
+    auto& list = result_.table_arrays_[section];
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const auto& table = *array->get(i)->as_table();
+      TableEntry entry;
+      entry.section = section;
+      entry.index = int(i);
+      for (const auto& p : case_schema())
+        if (table_array_of(p.key) == section) entry.values[p.key.substr(section.size() + 1)] = p.default_value;
+      for (auto&& [k, value] : table) {
+        const std::string key = section + "." + std::string(k.str());
+        const ParameterSpec* spec = find_parameter(key);
+        if (!spec || value.is_table() || value.is_array()) {
+          unknown(key, k.source());
+          continue;
+        }
+        const SourceLocation where{name_, int(value.source().begin.line), int(value.source().begin.column)};
+        const std::size_t before = errors_.size();
+        set_from_node(*spec, value, where);
+        if (errors_.size() != before) continue;
+        const std::string leaf(k.str());
+        entry.values[leaf] = result_.values_[key];
+        entry.locations[leaf] = where;
+        result_.values_[key] = spec->default_value;  // the single value stays the default
+        result_.locations_.erase(key);
+      }
+      list.push_back(std::move(entry));
+    }
+  }
+
   static bool is_section(const std::string& key) {
     for (const auto& p : case_schema())
       if (p.key.rfind(key + ".", 0) == 0) return true;

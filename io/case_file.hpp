@@ -18,6 +18,18 @@ struct SourceLocation {
   [[nodiscard]] std::string str() const;  ///< "file:line:column"
 };
 
+/// One entry of a table array ([[growth.traffic]]): every key of the section with its value
+/// (schema default when not given). Keys are the leaf names ("speed").
+struct TableEntry {
+  std::string section;  ///< e.g. "growth.traffic"
+  int index = 0;        ///< 0-based position in the file
+  std::map<std::string, ParameterValue> values;
+  std::map<std::string, SourceLocation> locations;
+  [[nodiscard]] double real(const std::string& leaf) const;
+  [[nodiscard]] long long integer(const std::string& leaf) const;
+  [[nodiscard]] bool is_set(const std::string& leaf) const { return locations.count(leaf) != 0; }
+};
+
 class CaseParameters {
  public:
   [[nodiscard]] const ParameterValue& value(const std::string& key) const;
@@ -32,6 +44,11 @@ class CaseParameters {
   /// Throws InputError for a constraint between parameters, pointing at where `key` was set.
   [[noreturn]] void reject(const std::string& key, const std::string& problem) const;
 
+  /// Entries of a table-array section, in file order (empty when none was given).
+  [[nodiscard]] const std::vector<TableEntry>& table_array(const std::string& section) const;
+  /// Throws InputError for a problem of one entry's key, pointing at where it was set.
+  [[noreturn]] void reject_entry(const TableEntry& entry, const std::string& leaf, const std::string& problem) const;
+
   /// Resolved case as TOML: sections and keys sorted, numbers with round-trip precision, no
   /// comments; the same text for the same parameters whatever the input file looked like.
   [[nodiscard]] std::string canonical_toml() const;
@@ -45,6 +62,7 @@ class CaseParameters {
   friend class CaseBuilder;
   std::map<std::string, ParameterValue> values_;
   std::map<std::string, SourceLocation> locations_;
+  std::map<std::string, std::vector<TableEntry>> table_arrays_;
 };
 
 /// Loads and validates a case file, then applies `--set key=value` overrides (values in TOML

@@ -174,6 +174,9 @@ std::vector<ParameterSpec> build_schema() {
            "Flexible track: wheel profile for the contact geometry: s1002 or a .prw / two-column file (mm)"),
       text("contact.rail_profile", "uic60",
            "Flexible track: rail head profile for the contact geometry: uic60 or a .prr / two-column file (mm)"),
+      real("contact.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
+           "Flexible track: steady longitudinal creepage added to the kinematic one on both wheels (traction < 0, "
+           "braking > 0; the wheelset has no spin degree of freedom, so a torque is given as this creepage)"),
       real("contact.youngs_modulus", "Pa", 2.1e11, above(0.0), at_most(1e12), "Young's modulus of wheel and rail steel"),
       real("contact.poisson_ratio", "1", 0.28, at_least(0.0), below(0.5), "Poisson's ratio of wheel and rail steel"),
       real("contact.lumped.wheel_transverse_curvature", "m-1", 0.0, at_least(0.0), at_most(1000.0),
@@ -211,6 +214,94 @@ std::vector<ParameterSpec> build_schema() {
            "Flexible track: centre of that band on the rail profile (from the crown, + toward the field side)"),
       real("excitation.measured.height_scale", "1", 1.0, above(0.0), at_most(1.0),
            "Factor from the file's second column to m (1 for m, 1e-6 for um)"),
+
+      // [wear] — rail wear laws (model/wear/wear_law.hpp, docs/growth.md), used by `wtsim grow`
+      choice("wear.model", "usfd", {"usfd", "archard", "frictional_work"},
+             "Rail wear law per contact cell: USFD/Braghin function of the frictional power density T gamma/A, "
+             "Archard with a Jendel-type wear map, or wear proportional to the frictional work"),
+      real("wear.density", "kg m-3", 7800.0, above(0.0), at_most(30000.0),
+           "Rail steel density converting worn mass to depth (USFD, frictional work; Braghin et al. 2006)"),
+      real("wear.calibration", "1", 1.0, at_least(0.0), at_most(1e6),
+           "Factor on every wear law, for matching a measured mean wear rate"),
+      real("wear.usfd.k1", "ug m-1 mm-2 N-1 mm2", 5.3, at_least(0.0), at_most(1e6),
+           "USFD mild regime: rate = k1 T gamma/A below bound_mild (Lewis & Olofsson 2004; Braghin et al. 2006)"),
+      real("wear.usfd.k2", "ug m-1 mm-2", 55.0, at_least(0.0), at_most(1e6),
+           "USFD severe regime: constant rate between bound_mild and bound_severe (same sources)"),
+      real("wear.usfd.k3", "ug m-1 mm-2 N-1 mm2", 61.9, at_least(0.0), at_most(1e6),
+           "USFD catastrophic regime: rate = k3 T gamma/A - k3_offset above bound_severe (same sources)"),
+      real("wear.usfd.k3_offset", "ug m-1 mm-2", 4778.7, at_least(0.0), at_most(1e8),
+           "USFD catastrophic regime offset (same sources)"),
+      real("wear.usfd.bound_mild", "N mm-2", 10.4, at_least(0.0), at_most(1e4),
+           "USFD mild/severe boundary of the frictional power density T gamma/A"),
+      real("wear.usfd.bound_severe", "N mm-2", 77.2, above(0.0), at_most(1e4),
+           "USFD severe/catastrophic boundary of T gamma/A (must exceed bound_mild)"),
+      real("wear.archard.hardness", "Pa", 2.6e9, above(0.0), at_most(2e10),
+           "Archard: rail hardness H (about 265 HB for R260 rail steel)"),
+      real("wear.archard.k_low_speed", "1", 5e-4, at_least(0.0), at_most(1.0),
+           "Archard wear coefficient for sliding below velocity_low (Jendel 2002 map: 1-10e-4)"),
+      real("wear.archard.k_mid_speed", "1", 35e-4, at_least(0.0), at_most(1.0),
+           "Archard wear coefficient between velocity_low and velocity_high (Jendel 2002: 30-40e-4)"),
+      real("wear.archard.k_high_speed", "1", 5e-4, at_least(0.0), at_most(1.0),
+           "Archard wear coefficient above velocity_high (Jendel 2002: 1-10e-4)"),
+      real("wear.archard.k_seizure", "1", 350e-4, at_least(0.0), at_most(1.0),
+           "Archard wear coefficient where the pressure exceeds pressure_fraction x H (Jendel 2002: 300-400e-4)"),
+      real("wear.archard.velocity_low", "m s-1", 0.2, at_least(0.0), at_most(100.0),
+           "Archard map: lower sliding-velocity bound (Jendel 2002: 0.2 m/s)"),
+      real("wear.archard.velocity_high", "m s-1", 0.7, above(0.0), at_most(100.0),
+           "Archard map: upper sliding-velocity bound (Jendel 2002: 0.7 m/s; must exceed velocity_low)"),
+      real("wear.archard.pressure_fraction", "1", 0.8, above(0.0), at_most(10.0),
+           "Archard map: seizure region where p > pressure_fraction x H (Jendel 2002: 0.8)"),
+      real("wear.frictional_work.energy_coefficient", "kg J-1", 5.3e-9, at_least(0.0), at_most(1e-3),
+           "Frictional-work law: worn mass per frictional work k_E (5.3e-9 = the USFD mild-regime slope)"),
+
+      // [growth] — long-run corrugation growth (`wtsim grow`, docs/growth.md)
+      real("growth.section_start", "m", 1.0, at_least(0.0), at_most(1e5),
+           "Start X of the growth section on which wear is recorded (material track coordinate)"),
+      real("growth.section_end", "m", 7.0, above(0.0), at_most(1e5),
+           "End X of the growth section (the passage runs to section_end + growth.run_out_distance)"),
+      real("growth.run_out_distance", "m", 0.05, at_least(0.0), at_most(100.0),
+           "Distance run past section_end so that the patch leaves the section"),
+      real("growth.dx", "m", 5e-4, at_least(1e-5), at_most(1e-3), "Wear grid step along X (<= 1 mm)"),
+      real("growth.ds", "m", 1e-3, at_least(1e-5), at_most(1e-3), "Wear grid step across the rail head (<= 1 mm)"),
+      real("growth.lateral_min", "m", -0.03, at_least(-0.05), at_most(0.05),
+           "Wear grid: lateral band from this rail-profile coordinate (crown = 0, + toward the field side)"),
+      real("growth.lateral_max", "m", 0.03, at_least(-0.05), at_most(0.05), "Wear grid: lateral band to this coordinate"),
+      choice("growth.rail", "left", {"left", "right"},
+             "Rail whose wear is recorded and fed back (the roughness is applied to both rails)"),
+      integer("growth.generations", 10, at_least(1), at_most(100000),
+              "Stop after this many generations (the --generations option overrides it)"),
+      choice("growth.update", "adaptive", {"adaptive", "fixed"},
+             "Axles per generation: fixed (the traffic entries' axles) or adaptive (the traffic mix scaled so that "
+             "the largest roughness change is growth.max_update)"),
+      real("growth.max_update", "m", 1e-7, at_least(0.0), at_most(1e-3),
+           "Adaptive update: largest change of r(X, s) in one generation (0: use max_update_rms_fraction only)"),
+      real("growth.max_update_rms_fraction", "1", 0.0, at_least(0.0), at_most(1.0),
+           "Adaptive update: largest change as a fraction of the current rms roughness (0: off; with max_update "
+           "the smaller limit applies)"),
+      real("growth.max_axles", "1", 0.0, at_least(0.0), at_most(1e12),
+           "Stop when the cumulative number of axles reaches this (0: no limit)"),
+      real("growth.max_tonnage", "t", 0.0, at_least(0.0), at_most(1e12),
+           "Stop when the cumulative tonnage (axle loads / g) reaches this (0: no limit)"),
+      real("growth.roughness_limit", "dB", 0.0, at_least(-100.0), at_most(100.0),
+           "Stop when any one-third-octave band of r(X) exceeds this level re 1 um (0: no limit)"),
+      {"growth.keep_passage_outputs", ParameterType::boolean, "", false, {}, {}, {},
+       "Keep every passage's full NetCDF output in the work directory (<output>.work/)"},
+      real("growth.traffic.speed", "m s-1", 0.0, at_least(0.0), at_most(150.0),
+           "Per [[growth.traffic]] entry: speed (0: wheelset.speed)"),
+      real("growth.traffic.axle_load", "N", 0.0, at_least(0.0), at_most(500e3),
+           "Per [[growth.traffic]] entry: static axle load (0: wheelset.axle_load)"),
+      real("growth.traffic.friction_coefficient", "1", 0.0, at_least(0.0), at_most(1.0),
+           "Per [[growth.traffic]] entry: friction coefficient (0: contact.friction_coefficient)"),
+      real("growth.traffic.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
+           "Per [[growth.traffic]] entry: steady traction (< 0) or braking (> 0) creepage added to the kinematic one"),
+      real("growth.traffic.phase", "1", -1.0, at_least(-1.0), below(1.0),
+           "Per [[growth.traffic]] entry: start position in the sleeper bay as a fraction of track.sleeper_spacing "
+           "(-1: the entries' passages are spread uniformly over the bay)"),
+      real("growth.traffic.axles", "1", 1.0, above(0.0), at_most(1e9),
+           "Per [[growth.traffic]] entry: axles of this kind one generation stands for (fixed update) or their "
+           "share of the mix (adaptive update); > 0"),
+      integer("growth.traffic.passages", 1, at_least(1), at_most(64),
+              "Per [[growth.traffic]] entry: passages simulated per generation (each stands for axles / passages)"),
 
       // [solver]
       choice("solver.method", "imex-ark", {"imex-ark", "erk", "cvode-bdf", "cvode-adams"},
@@ -309,6 +400,17 @@ std::vector<std::string> similar_keys(const std::string& key, std::size_t max_co
   std::vector<std::string> out;
   for (std::size_t i = 0; i < scored.size() && i < max_count; ++i) out.push_back(scored[i].second);
   return out;
+}
+
+const std::vector<std::string>& table_array_sections() {
+  static const std::vector<std::string> sections = {"growth.traffic"};
+  return sections;
+}
+
+std::string table_array_of(const std::string& key) {
+  for (const auto& sec : table_array_sections())
+    if (key.rfind(sec + ".", 0) == 0) return sec;
+  return "";
 }
 
 std::string type_name(ParameterType t) {

@@ -36,6 +36,12 @@ const ParameterSpec* find_parameter(const std::string& key);
 /// Closest schema keys to an unknown key (edit distance), for "did you mean …".
 std::vector<std::string> similar_keys(const std::string& key, std::size_t max_count = 3);
 
+/// Sections written as TOML arrays of tables ([[growth.traffic]]): their keys are per entry
+/// (the schema default applies inside each entry), never single values.
+const std::vector<std::string>& table_array_sections();
+/// The table-array section that `key` belongs to ("" if none), e.g. "growth.traffic".
+std::string table_array_of(const std::string& key);
+
 std::string type_name(ParameterType t);
 /// Human description of the admissible range, e.g. "> 0 N m-1", "in [0, 0.5) 1", "one of a, b".
 std::string admissible_range(const ParameterSpec& spec);

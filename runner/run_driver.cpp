@@ -38,7 +38,7 @@ std::string host_name() {
 std::vector<ScalarVariable> case_scalars(const CaseParameters& c) {
   std::vector<ScalarVariable> out;
   for (const auto& p : case_schema()) {
-    if (p.type != ParameterType::real) continue;
+    if (p.type != ParameterType::real || !table_array_of(p.key).empty()) continue;
     std::string name = p.key;
     for (char& ch : name)
       if (ch == '.') ch = '_';
@@ -180,6 +180,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
       }
       model->evaluate_outputs(t, y.data(), record.data());
       writer.append(t, record.data());
+      if (options.record_observer) options.record_observer(*model, t, y.data());
       write_patch_snapshots(*model, snapshot_times, t, 0.5 / rate, y.data(), result.output_path, options.overwrite);
       for (std::size_t i = 0; i < width; ++i) {
         sum[i] += record[i];

@@ -3,11 +3,13 @@
 /// optional run-in (not written), integrate to the end time writing every output record on
 /// a fixed grid, and close the NetCDF file with its final run_status. Failures leave a valid,
 /// flagged file ("failed: <reason>" / "interrupted").
+#include <functional>
 #include <map>
 #include <string>
 
 #include "io/case_file.hpp"
 #include "io/progress.hpp"
+#include "model/system/simulation_model.hpp"
 #include "solver/integrator.hpp"
 
 namespace wtsim::runner {
@@ -20,6 +22,9 @@ struct RunOptions {
   bool overwrite = false;
   ProgressMode progress = ProgressMode::automatic;
   std::string command_line;  ///< recorded in the history attribute
+  /// Called after each output record with the state of that record (not during the run-in);
+  /// `wtsim grow` samples the contact patches for the wear accumulation here.
+  std::function<void(system::SimulationModel& model, double t, const double* y)> record_observer;
 };
 
 /// Running statistics of one output value over the written records.

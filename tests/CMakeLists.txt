@@ -12,6 +12,8 @@ doctest_discover_tests(wtsim_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Every case in cases/ must pass `wtsim check` and run end to end with a short end time.
 file(GLOB_RECURSE WTSIM_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.toml)
+# growth cases (cases/growth/, `wtsim grow`) have their own tests below
+list(FILTER WTSIM_CASES EXCLUDE REGEX "/cases/growth/")
 foreach(case_file ${WTSIM_CASES})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/cases ${case_file})
   string(REGEX REPLACE "[/.]" "_" case_id ${rel})
@@ -22,6 +24,21 @@ foreach(case_file ${WTSIM_CASES})
   set_tests_properties(case_run_${case_id} PROPERTIES FIXTURES_REQUIRED case_runs_dir)
   # modal bases of the flexible-track cases are built once and shared through this cache
   set_tests_properties(case_check_${case_id} case_run_${case_id} PROPERTIES
+                       ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
+endforeach()
+# Every growth case must pass `wtsim check` (growth settings included) and grow one short
+# generation end to end: section and modes cut down, the case's traffic and wear law kept.
+file(GLOB WTSIM_GROWTH_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/growth/*.toml)
+foreach(case_file ${WTSIM_GROWTH_CASES})
+  get_filename_component(case_id ${case_file} NAME_WE)
+  add_test(NAME growth_case_check_${case_id} COMMAND wtsim check ${case_file})
+  add_test(NAME growth_case_run_${case_id}
+           COMMAND wtsim grow ${case_file} --generations 1 --jobs 2 --progress none --overwrite
+                   --set growth.section_end=1.15 --set solver.run_in_distance=0.05 --set track.rail.f_max=3000
+                   --set track.window_length=12
+                   -o ${CMAKE_BINARY_DIR}/case_runs/growth_${case_id}.nc)
+  set_tests_properties(growth_case_run_${case_id} PROPERTIES FIXTURES_REQUIRED case_runs_dir)
+  set_tests_properties(growth_case_check_${case_id} growth_case_run_${case_id} PROPERTIES
                        ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
 endforeach()
 add_test(NAME case_runs_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/case_runs)

@@ -43,6 +43,7 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     s.lateral_potential_force = contact_.lateral_potential_force;
     s.solver = contact_.solver;
     s.friction_coefficient = contact_.friction_coefficient;
+    s.imposed_longitudinal_creepage = contact_.imposed_longitudinal_creepage;
     s.speed = track_->speed();
     s.contact_x = contact_.contact_x;
     s.wheelset_q_offset = wheelset_q_offset();

@@ -35,6 +35,7 @@ struct CoupledContactSetup {
   bool lateral_potential_force = true;  ///< −dU/dΔy (WheelRailCouplingSettings)
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
+  double imposed_longitudinal_creepage = 0.0;  ///< WheelRailCouplingSettings
   double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails
   double axle_load = 120e3;  ///< N, static load of the wheelset on the rails (for the static start)
   RoughnessLateralExtent roughness_extent;
@@ -81,6 +82,9 @@ class CoupledModel final : public SimulationModel {
   const WheelRailContactState& contact_state(int w, double t, const double* y);
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
+  /// The coupling of wheel w: its state() and patch() are those of its last evaluation (wear
+  /// accumulation reads the patch of the contact_state() call it just made).
+  [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_[std::size_t(w)]; }
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
   /// 1 (default) or 2 threads: the left rail with its contact and the right rail with its
   /// contact are evaluated concurrently; results do not depend on the count.

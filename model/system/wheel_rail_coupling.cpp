@@ -186,6 +186,7 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
   ck.contact_angle = s.contact_angle;
   ck.side = settings_.side;
   s.creepages = contact::creepages(ck);
+  s.creepages.longitudinal += settings_.imposed_longitudinal_creepage;
   const contact::ContactPatchField* field;
   if (settings_.normal == NormalContactModel::ekp) {
     field = &solver_.evaluate_ekp(sample_.gap, s.approach, 0.0, settings_.side, s.creepages,

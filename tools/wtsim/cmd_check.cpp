@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/growth_settings.hpp"
 #include "io/json.hpp"
 #include "io/model_factory.hpp"
 #include "runner/run_driver.hpp"
@@ -22,6 +23,9 @@ Command add_check_command(CLI::App& app) {
   sub->add_flag("--json", a->json, "Print one JSON object");
   return {sub, [a] {
             const auto c = a->c.load();
+            // a growth case (wtsim grow) is also validated as one: traffic, grid, wear law
+            const bool growth = io::is_growth_case(c);
+            const io::GrowthSettings gs = growth ? io::growth_settings(c) : io::GrowthSettings{};
             auto model = io::build_model(c);
             const auto opt = io::integrator_options(c);
             (void)model->static_equilibrium(0.0);  // exercises the static solve
@@ -52,6 +56,11 @@ Command add_check_command(CLI::App& app) {
               w.key("output_records").value(static_cast<long long>(records));
               w.key("output_bytes_uncompressed").value(bytes);
               w.key("output_file").value(runner::output_path_for(c, {}));
+              if (growth) {
+                w.key("growth_passages_per_generation").value(gs.passages.size());
+                w.key("growth_grid_cells").value(gs.grid.nx() * gs.grid.ns());
+                w.key("wear_model").value(std::string(wear::wear_model_name(gs.law.model)));
+              }
               w.key("resolved_case").value(c.canonical_toml());
               w.end_object();
               std::cout << "\n";
@@ -69,6 +78,11 @@ Command add_check_command(CLI::App& app) {
                       << (opt.fixed_step ? ", fixed step " + std::to_string(opt.step) + " s" : ", adaptive") << "\n";
             std::cout << "output: " << runner::output_path_for(c, {}) << ", " << static_cast<long long>(records)
                       << " records, ~" << bytes / 1e6 << " MB before compression\n";
+            if (growth)
+              std::cout << "growth: " << gs.passages.size() << " passages per generation, wear grid " << gs.grid.nx()
+                        << " x " << gs.grid.ns() << " cells over X in [" << gs.grid.x_start << ", " << gs.grid.x_end
+                        << "] m, wear law " << wear::wear_model_name(gs.law.model) << ", Hertz patch estimate 2a = "
+                        << 2e3 * gs.patch_semi_axis_x << " mm\n";
             std::cout << "case OK\n";
             return 0;
           }};

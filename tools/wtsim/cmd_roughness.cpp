@@ -9,6 +9,7 @@
 #include "io/model_factory.hpp"
 #include "io/netcdf_dataset.hpp"
 #include "model/excitation/band_spectrum_roughness.hpp"
+#include "model/spectrum/wavelength_bands.hpp"
 #include "model/spectrum/spectrum.hpp"
 #include "tools/wtsim/case_options.hpp"
 #include "tools/wtsim/commands.hpp"
@@ -48,26 +49,18 @@ Command add_roughness_command(CLI::App& app) {
             nc.add_variable("roughness", {"x"}, r, "m", "rail roughness (positive = material on the rail head)");
             // re-analysis in wavenumber (cycles per metre) one-third-octave bands; a band of
             // nominal centre n /m is the wavelength band 1/n m
-            spectrum::WelchOptions wo;
-            wo.segment_length = std::size_t(1) << std::min<int>(20, int(std::floor(std::log2(std::max<double>(16.0, n / 4.0)))));
-            std::vector<double> wl, level, target;
-            double rms = 0.0;
-            if (n >= 64) {
-              const auto psd = spectrum::welch_psd(r, 1.0 / dx, wo);
-              rms = std::sqrt(psd.total_power());
-              const double n_lo = std::max(4.0 * psd.resolution, 1.0 / 2.0), n_hi = 1.0 / (2.5 * dx);
-              const auto bands = spectrum::standard_bands(spectrum::BandType::third_octave, n_lo, n_hi);
-              const auto p = spectrum::band_powers(psd, bands);
-              const auto* random = dynamic_cast<const excitation::BandSpectrumRoughness*>(rough.get());
-              for (std::size_t b = bands.size(); b-- > 0;) {  // high wavenumber first: ascending wavelength
-                wl.push_back(1.0 / bands[b].nominal);
-                level.push_back(spectrum::level_db(p[b], 1e-6));
-                double t = std::nan("");
-                if (random)
-                  for (const auto& rb : random->bands())
-                    if (std::abs(rb.wavelength * bands[b].nominal - 1.0) < 0.02) t = rb.level;
-                target.push_back(t);
-              }
+            const auto spec = spectrum::roughness_band_spectrum(r, dx);
+            const std::vector<double>& wl = spec.wavelength;
+            const std::vector<double>& level = spec.level;
+            const double rms = spec.rms;
+            std::vector<double> target;
+            const auto* random = dynamic_cast<const excitation::BandSpectrumRoughness*>(rough.get());
+            for (double nominal : spec.wavenumber_nominal) {
+              double t = std::nan("");
+              if (random)
+                for (const auto& rb : random->bands())
+                  if (std::abs(rb.wavelength * nominal - 1.0) < 0.02) t = rb.level;
+              target.push_back(t);
             }
             nc.add_coordinate("wavelength", wl, "m", "one-third-octave band (nominal centre wavelength)");
             nc.add_variable("level", {"wavelength"}, level, "dB", "roughness level of the realisation, dB re 1 um");

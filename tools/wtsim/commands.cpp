@@ -25,6 +25,8 @@ void register_all(CLI::App& app) {
   r.push_back(add_modes_command(app));
   r.push_back(add_mesh_command(app));
   r.push_back(add_receptance_command(app));
+  r.push_back(add_grow_command(app));
+  r.push_back(add_grow_passage_command(app));
   r.push_back(add_version_command(app));
 }
 

@@ -1,0 +1,63 @@
+#pragma once
+/// The NetCDF-4 (CF) file of `wtsim grow` (docs/growth.md "Output"): dimension `generation`
+/// unlimited, fixed dimensions x, s, band, passage; one record per generation written whole
+/// and synced, with `generation_complete` set last, so a killed run leaves every completed
+/// generation readable and `--resume` restarts after the last complete one.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wtsim::io {
+
+/// A per-generation variable: its dimensions after `generation` (subset of x, s, band, passage).
+struct GrowthVariable {
+  std::string name, units, long_name;
+  std::vector<std::string> dimensions;
+};
+
+struct GrowthFileLayout {
+  std::vector<double> x;           ///< m, grid cell centres along the section
+  std::vector<double> s;           ///< m, lateral cell centres
+  std::vector<double> wavelength;  ///< m, one-third-octave band centres
+  /// ISO 3095 limit level per band, dB re 1 µm (growth_output_fill where ISO 3095 gives none)
+  std::vector<double> iso3095_limit;
+  std::vector<std::string> passage_labels;
+  std::vector<GrowthVariable> variables;
+};
+
+constexpr double growth_output_fill = -999.0;  ///< _FillValue of iso3095_limit
+
+/// Values of one generation: variable name → data (row-major over its dimensions).
+using GenerationRecord = std::map<std::string, std::vector<double>>;
+
+class GrowthOutput {
+ public:
+  /// New file (refuses to replace an existing one unless overwrite).
+  GrowthOutput(const std::string& path, const GrowthFileLayout& layout, bool overwrite);
+  /// Existing file, opened for appending (resume); the layout's variables must all exist.
+  GrowthOutput(const std::string& path, const GrowthFileLayout& layout);
+  ~GrowthOutput();
+  GrowthOutput(const GrowthOutput&) = delete;
+  GrowthOutput& operator=(const GrowthOutput&) = delete;
+
+  /// Writes generation g (every layout variable must be in the record), then marks it complete
+  /// and syncs the file.
+  void write(std::size_t g, const GenerationRecord& record);
+  /// Number of leading generations marked complete.
+  [[nodiscard]] std::size_t completed_generations() const;
+  [[nodiscard]] GenerationRecord read(std::size_t g) const;
+  void set_attribute(const std::string& name, const std::string& value);
+  [[nodiscard]] std::string attribute(const std::string& name) const;  ///< "" if missing
+  void close();
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  void check(int status, const std::string& what) const;
+  std::vector<std::size_t> shape(const GrowthVariable& v) const;
+  std::string path_;
+  GrowthFileLayout layout_;
+  int ncid_ = -1;
+  std::map<std::string, int> dims_;
+};
+
+}  // namespace wtsim::io

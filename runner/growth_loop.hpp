@@ -1,0 +1,35 @@
+#pragma once
+/// `wtsim grow`: the corrugation-growth loop (docs/growth.md). Each generation writes the current
+/// roughness as a file, runs the generation's passages as child processes (`wtsim grow-passage`,
+/// through the process pool), reads their wear grids, updates r(X, s) (model/wear/
+/// roughness_update.hpp) and appends the generation to the output file, synced. Everything a
+/// generation needs is in the file, so `--resume` continues bitwise identically.
+#include <string>
+
+#include "io/case_file.hpp"
+#include "io/progress.hpp"
+
+namespace wtsim::runner {
+
+struct GrowthOptions {
+  std::string output_path;   ///< growth NetCDF file
+  std::string resume_path;   ///< "" → new run; else continue this file (copied to output_path if different)
+  int generations = 0;       ///< total generations to reach; 0 → growth.generations
+  int jobs = 0;              ///< concurrent passages; 0 → available cores
+  bool overwrite = false;
+  io::ProgressMode progress = io::ProgressMode::automatic;
+  std::string command_line;
+};
+
+struct GrowthResult {
+  std::string status;        ///< completed | interrupted | failed: …
+  std::string stop_reason;   ///< why the loop ended (generations, axles, tonnage, roughness limit)
+  std::size_t generations = 0;  ///< complete generations in the file (generation 0 = the initial roughness)
+  double cumulative_axles = 0.0;
+  double wall_time = 0.0;       ///< s
+};
+
+/// Throws InputError for invalid input (bad growth keys, resume from another case).
+GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& options);
+
+}  // namespace wtsim::runner

@@ -1,0 +1,153 @@
+// `wtsim grow` end to end: bad growth input exits 2; a run killed mid-generation and resumed
+// gives bitwise the same variables as an uninterrupted run; the file after a kill is readable.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/netcdf_reader.hpp"
+#include "tests/cli/run_wtsim.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path work_dir() {
+  const auto d = fs::path(WTSIM_BINARY_DIR) / "cli_grow";
+  fs::create_directories(d);
+  return d;
+}
+
+// A small but complete growth case: rigid wheelset, Timoshenko rails to 3 kHz in a 12 m window,
+// continuous support, Hertz + FASTSIM, 0.15 m section, two passages per generation.
+const char* small_case = R"([case]
+name = "grow_small"
+[wheelset]
+model = "rigid"
+[track]
+model = "flexible"
+rail.section = "timoshenko"
+support = "continuous"
+rail.f_max = 3000.0
+window_length = 12.0
+[contact]
+normal = "hertz"
+[excitation]
+type = "random"
+random.seed = 5
+[solver]
+step_control = "fixed"
+fixed_step = 1e-5
+run_in_distance = 0.05
+[growth]
+section_start = 0.1
+section_end = 0.25
+lateral_min = -0.015
+lateral_max = 0.015
+max_update = 5e-8
+[[growth.traffic]]
+axles = 1000.0
+passages = 2
+)";
+
+std::string write_case(const std::string& name, const std::string& text) {
+  const auto p = (work_dir() / name).string();
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("wtsim grow: bad growth input is rejected with exit code 2") {
+  const std::string base = small_case;
+  const auto bad = [&](const std::string& name, const std::string& text, const std::string& expected) {
+    const auto path = write_case(name, text);
+    const auto r = wtsim::test::run_wtsim("grow " + path + " --progress none --overwrite -o " +
+                                          (work_dir() / (name + ".nc")).string());
+    INFO(name << ": " << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(expected) != std::string::npos);
+    CHECK(wtsim::test::run_wtsim("check " + path).exit_code == 2);
+  };
+  bad("unknown_model.toml", base + "[wear]\nmodel = \"usdf\"\n", "wear.model");
+  bad("negative_coefficient.toml", base + "[wear]\nusfd.k1 = -5.3\n", "wear.usfd.k1");
+  bad("bounds.toml", base + "[wear]\nusfd.bound_severe = 5.0\n", "wear.usfd.bound_severe");
+  bad("zero_axles.toml", base + "[[growth.traffic]]\naxles = 0.0\n", "axles");
+  bad("short_section.toml",
+      std::string(small_case).replace(std::string(small_case).find("section_end = 0.25"), 18, "section_end = 0.12"),
+      "patch lengths");
+  bad("coarse_grid.toml", std::string(small_case).replace(std::string(small_case).find("lateral_min"), 0, "dx = 2e-3\n"),
+      "growth.dx");
+  bad("no_traffic.toml", std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")),
+      "[[growth.traffic]]");
+  bad("traffic_as_table.toml",
+      std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")) + "[growth.traffic]\naxles = 1.0\n",
+      "array of tables");
+}
+
+TEST_CASE("wtsim grow: killed mid-generation, --resume gives bitwise the same file content") {
+  const auto c = write_case("resume.toml", small_case);
+  const auto full = (work_dir() / "full.nc").string(), cut = (work_dir() / "cut.nc").string();
+  const auto r = wtsim::test::run_wtsim("grow " + c + " --generations 3 --jobs 2 --progress none --overwrite -o " + full);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+
+  fs::remove_all(cut + ".work");
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    setpgid(0, 0);  // the test kills the loop and its passages together
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(WTSIM_EXE, WTSIM_EXE, "grow", c.c_str(), "--generations", "3", "--jobs", "2", "--progress", "none",
+          "--overwrite", "-o", cut.c_str(), nullptr);
+    _exit(127);
+  }
+  // generation 2's passages have started once their logs exist: generation 1 is complete
+  const auto started = fs::path(cut + ".work") / "g00002_p1.log";
+  for (int i = 0; i < 6000 && !fs::exists(started); ++i) usleep(20 * 1000);
+  REQUIRE(fs::exists(started));
+  usleep(300 * 1000);
+  kill(-pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  {
+    const wtsim::io::NetcdfReader nc(cut);  // readable after SIGKILL, with the completed generations
+    const auto done = nc.read("generation_complete");
+    REQUIRE(done.size() >= 2);
+    CHECK(done[0] == 1.0);
+    CHECK(done[1] == 1.0);
+  }
+  const auto resumed =
+      wtsim::test::run_wtsim("grow " + c + " --generations 3 --jobs 1 --progress none -o " + cut + " --resume " + cut);
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+  const wtsim::io::NetcdfReader a(full), b(cut);
+  for (const char* v : {"roughness", "roughness_map", "lateral_weight", "generation_axles", "cumulative_axles",
+                        "cumulative_tonnage", "mean_worn_depth", "roughness_rms", "roughness_level", "growth_rate",
+                        "passage_axles", "passage_phase", "passage_worn_volume", "passage_normal_force_mean",
+                        "passage_normal_force_rms", "passage_contact_losses", "generation_complete", "x", "s",
+                        "wavelength", "iso3095_limit"}) {
+    INFO(v);
+    const auto va = a.read(v), vb = b.read(v);
+    REQUIRE(va.size() == vb.size());
+    CHECK(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0);  // bitwise
+  }
+  CHECK(a.read("generation_complete").size() == 4);  // generation 0 (initial) + 3
+  // passage_wall_time is the only per-generation variable that differs (timing)
+
+  // a different case cannot resume this file
+  const auto other = write_case("other.toml", std::string(small_case) + "[wear]\ncalibration = 2.0\n");
+  const auto wrong = wtsim::test::run_wtsim("grow " + other + " --generations 4 --progress none -o " + cut +
+                                            " --resume " + cut);
+  CHECK(wrong.exit_code == 2);
+  CHECK(wrong.output.find("different case") != std::string::npos);
+}
