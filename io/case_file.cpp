@@ -363,14 +363,17 @@ std::string case_template() {
     if (std::find(sections.begin(), sections.end(), sec) == sections.end()) sections.push_back(sec);
   }
   for (const auto& sec : sections) {
-    out += "\n[" + sec + "]\n";
+    // a table array is shown as one commented-out entry: a case has none unless it says so
+    const bool array = table_array_of(sec + ".x") == sec;
+    const std::string off = array ? "# " : "";
+    out += array ? "\n# [[" + sec + "]]   (one entry per kind; uncomment to use)\n" : "\n[" + sec + "]\n";
     for (const auto& p : case_schema()) {
       const auto dot = p.key.rfind('.');
       if (p.key.substr(0, dot) != sec) continue;
       out += "# " + p.description + "\n#   " + type_name(p.type);
       if (!p.unit.empty() && p.unit != "1") out += ", unit " + p.unit;
       out += ", " + admissible_range(p) + "\n";
-      out += p.key.substr(dot + 1) + " = " + format_value(p.default_value) + "\n";
+      out += off + p.key.substr(dot + 1) + " = " + format_value(p.default_value) + "\n";
     }
   }
   return out;

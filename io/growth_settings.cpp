@@ -25,12 +25,7 @@ std::string num(double v) {
 
 }  // namespace
 
-bool is_growth_case(const CaseParameters& c) {
-  if (!c.table_array("growth.traffic").empty()) return true;
-  for (const auto& p : case_schema())
-    if ((p.key.rfind("growth.", 0) == 0 || p.key.rfind("wear.", 0) == 0) && c.is_set(p.key)) return true;
-  return false;
-}
+bool is_growth_case(const CaseParameters& c) { return !c.table_array("growth.traffic").empty(); }
 
 GrowthSettings growth_settings(const CaseParameters& c) {
   GrowthSettings g;

@@ -41,7 +41,8 @@ struct GrowthSettings {
   double x_min = 0.0, x_max = 0.0;
 };
 
-/// True if the case has growth content: a [[growth.traffic]] entry or any growth.* key set.
+/// True if the case has traffic ([[growth.traffic]] entries): `wtsim check` then validates it
+/// as a growth case too.
 bool is_growth_case(const CaseParameters& c);
 
 /// Validates and converts; throws InputError pointing at the offending key.

@@ -12,6 +12,7 @@
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
 #include "io/model_factory.hpp"
+#include "io/netcdf_writer.hpp"
 #include "model/excitation/band_spectrum_roughness.hpp"
 #include "model/spectrum/wavelength_bands.hpp"
 #include "model/wear/roughness_update.hpp"
@@ -177,7 +178,7 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
 
   const fs::path work = fs::path(options.output_path + ".work");
   fs::create_directories(work);
-  install_interrupt_handlers();
+  io::install_interrupt_handlers();
   GrowthResult result;
   result.status = "completed";
   result.stop_reason = "generations (" + std::to_string(total_generations) + ")";
@@ -229,7 +230,9 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
            "solver.end_time=" + num((g.grid.x_end + g.run_out_distance) / tp.speed),
            "output.rate=" + num(1.0 / wear_sample_interval(c, g.grid.dx, tp.speed)), "output.patch_snapshot_times=\"\"", "excitation.type=\"measured\"",
            "excitation.measured.file=\"" + fs::absolute(rough_path).string() + "\"",
-           "excitation.measured.height_scale=1.0"});
+           "excitation.measured.height_scale=1.0",
+           // concurrent passages share the cores: one thread each (results are bitwise the same)
+           jobs > 1 ? "solver.threads=1" : "solver.threads=" + std::to_string(c.integer("solver.threads"))});
       const std::string toml_path = base + ".toml";
       std::ofstream(toml_path) << pc.canonical_toml();
       wear_paths.push_back(base + "_wear.nc");
