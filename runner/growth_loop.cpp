@@ -18,6 +18,7 @@
 #include "model/wear/roughness_update.hpp"
 #include "runner/growth_passage.hpp"
 #include "runner/process_pool.hpp"
+#include "runner/run_driver.hpp"
 
 namespace wtsim::runner {
 namespace fs = std::filesystem;
@@ -72,13 +73,6 @@ double wear_sample_interval(const io::CaseParameters& c, double dx, double speed
   if (c.text("solver.step_control") != "fixed") return dt;
   const double h = c.real("solver.fixed_step");
   return h * std::max(1.0, std::ceil(dt / h * (1.0 - 1e-12)));
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return buf;
 }
 
 }  // namespace

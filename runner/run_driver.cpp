@@ -19,14 +19,14 @@
 
 namespace wtsim::runner {
 using namespace io;  // the driver composes io (case, NetCDF, factories) with the solver
-namespace {
-
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return buf;
 }
+
+namespace {
 
 std::string host_name() {
   char buf[256] = {};

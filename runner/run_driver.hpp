@@ -48,6 +48,9 @@ struct RunResult {
 /// throws InputError for invalid input and OutputError when the file cannot be written.
 RunResult run_case(const CaseParameters& c, const RunOptions& options);
 
+/// Current UTC time as ISO 8601 ("2026-01-31T12:00:00Z"), for history attributes.
+std::string utc_now();
+
 /// The path the run will write: options.output_path, else output.file, else <case.name>.nc.
 std::string output_path_for(const CaseParameters& c, const RunOptions& options);
 

@@ -130,6 +130,7 @@ TEST_CASE("wtsim grow: killed mid-generation, --resume gives bitwise the same fi
       wtsim::test::run_wtsim("grow " + c + " --generations 3 --jobs 1 --progress none -o " + cut + " --resume " + cut);
   INFO(resumed.output);
   REQUIRE(resumed.exit_code == 0);
+  {
   const wtsim::io::NetcdfReader a(full), b(cut);
   for (const char* v : {"roughness", "roughness_map", "lateral_weight", "generation_axles", "cumulative_axles",
                         "cumulative_tonnage", "mean_worn_depth", "roughness_rms", "roughness_level", "growth_rate",
@@ -143,6 +144,7 @@ TEST_CASE("wtsim grow: killed mid-generation, --resume gives bitwise the same fi
   }
   CHECK(a.read("generation_complete").size() == 4);  // generation 0 (initial) + 3
   // passage_wall_time is the only per-generation variable that differs (timing)
+  }  // readers closed: HDF5 would refuse to open the file for writing below
 
   // a different case cannot resume this file
   const auto other = write_case("other.toml", std::string(small_case) + "[wear]\ncalibration = 2.0\n");

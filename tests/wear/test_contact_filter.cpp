@@ -37,7 +37,7 @@ std::complex<double> component(const std::vector<double>& X, const std::vector<d
 
 TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution x sampled wear rate") {
   const std::vector<double> wavelengths = {0.010, 0.0125, 0.020, 0.025, 0.040, 0.050, 0.100, 0.200};  // m
-  const double amplitude = 0.3e-6;  // m per component: small, linear force response
+  const double amplitude = 2e-6;  // m per component: small (force amplitude a few % of the load)
   const auto dir = std::filesystem::path(WTSIM_BINARY_DIR) / "contact_filter";
   std::filesystem::create_directories(dir);
   const auto rough_path = (dir / "multisine.txt").string();
@@ -87,7 +87,7 @@ TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution 
   };
   const auto r = runner::run_case(c, o);
   REQUIRE(r.status == "completed");
-  // D(X): worn volume per unit length on the grid
+  // D(X): worn volume per unit length on the grid (conservation in the window checked below)
   const auto& spec = grid.spec();
   std::vector<double> X(spec.nx()), D(spec.nx(), 0.0);
   for (std::size_t i = 0; i < X.size(); ++i) {
@@ -102,6 +102,13 @@ TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution 
     if (q[b] > 1e-6 * q_total) x_lo = std::min(x_lo, -0.02 + b * bin), x_hi = std::max(x_hi, -0.02 + (b + 1) * bin);
   a_equiv = 0.5 * (x_hi - x_lo);
   MESSAGE("wear-carrying patch length 2a = " << 2e3 * a_equiv << " mm");
+  // Noise floor of the sampled wear rate: FASTSIM cells switching between adhesion and slip make
+  // A(X) step from record to record (broadband). Its level in the window is the rms of A's
+  // components at whole-cycle wavenumbers between the tones (orthogonal to them).
+  double noise = 0.0;
+  const std::vector<int> noise_cycles = {7, 13, 17, 33, 45, 60, 70, 90};  // cycles per metre window
+  for (int m : noise_cycles) noise += std::norm(component(sample_x, sample_volume, 2 * pi * m, 0.6, 1.6));
+  noise = std::sqrt(noise / double(noise_cycles.size()));
   for (double lambda : wavelengths) {
     const double k = 2 * pi / lambda;
     const auto Dk = component(X, D, k, 0.6, 1.6), Ak = component(sample_x, sample_volume, k, 0.6, 1.6);
@@ -111,6 +118,10 @@ TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution 
     const double measured = std::abs(Dk / Ak), analytic = std::abs(Q);
     MESSAGE("lambda " << lambda * 1e3 << " mm: |D/A| = " << measured << " (" << 20 * std::log10(measured)
                       << " dB), patch filter |Q| = " << analytic << " (" << 20 * std::log10(analytic) << " dB)");
-    CHECK(std::abs(measured - analytic) < 0.05);
+    // 3σ of the noise in both projections, plus the 0.01 discretisation bound of the deposit
+    // (test "wear grid: the contact filter comes out of the deposit")
+    const double tolerance = 3.0 * noise * (1.0 + analytic) / std::abs(Ak) + 0.01;
+    MESSAGE("   noise/|A| = " << noise / std::abs(Ak) << ", tolerance " << tolerance);
+    CHECK(std::abs(measured - analytic) < tolerance);
   }
 }
