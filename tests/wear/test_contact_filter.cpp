@@ -94,6 +94,10 @@ TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution 
     X[i] = spec.x_centre(i);
     for (std::size_t j = 0; j < spec.ns(); ++j) D[i] += grid.depth()[i * spec.ns() + j] * spec.ds;
   }
+  // the k = 0 component: what the grid holds in the window is what the patch wore there (the
+  // patch is ≤ 20 mm long, so ≤ 2 % of the window sees partial transits at its ends)
+  CHECK(component(X, D, 0.0, 0.6, 1.6).real() ==
+        doctest::Approx(component(sample_x, sample_volume, 0.0, 0.6, 1.6).real()).epsilon(0.02));
   double q_total = 0.0, a_equiv = 0.0;
   for (double v : q) q_total += v;
   REQUIRE(q_total > 0.0);
