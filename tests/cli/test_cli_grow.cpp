@@ -67,14 +67,17 @@ std::string write_case(const std::string& name, const std::string& text) {
 
 TEST_CASE("wtsim grow: bad growth input is rejected with exit code 2") {
   const std::string base = small_case;
-  const auto bad = [&](const std::string& name, const std::string& text, const std::string& expected) {
+  // check_too: `wtsim check` rejects it as well (a case without traffic is not a growth case for
+  // check, only for grow)
+  const auto bad = [&](const std::string& name, const std::string& text, const std::string& expected,
+                       bool check_too = true) {
     const auto path = write_case(name, text);
     const auto r = wtsim::test::run_wtsim("grow " + path + " --progress none --overwrite -o " +
                                           (work_dir() / (name + ".nc")).string());
     INFO(name << ": " << r.output);
     CHECK(r.exit_code == 2);
     CHECK(r.output.find(expected) != std::string::npos);
-    CHECK(wtsim::test::run_wtsim("check " + path).exit_code == 2);
+    if (check_too) CHECK(wtsim::test::run_wtsim("check " + path).exit_code == 2);
   };
   bad("unknown_model.toml", base + "[wear]\nmodel = \"usdf\"\n", "wear.model");
   bad("negative_coefficient.toml", base + "[wear]\nusfd.k1 = -5.3\n", "wear.usfd.k1");
@@ -86,7 +89,7 @@ TEST_CASE("wtsim grow: bad growth input is rejected with exit code 2") {
   bad("coarse_grid.toml", std::string(small_case).replace(std::string(small_case).find("lateral_min"), 0, "dx = 2e-3\n"),
       "growth.dx");
   bad("no_traffic.toml", std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")),
-      "[[growth.traffic]]");
+      "[[growth.traffic]]", false);
   bad("traffic_as_table.toml",
       std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")) + "[growth.traffic]\naxles = 1.0\n",
       "array of tables");
