@@ -62,8 +62,11 @@ def main():
 
     speeds = np.unique(np.asarray(variable(ds, "passage_speed")[1:done]).ravel()) if done > 1 else []
     rate = np.asarray(variable(ds, "growth_rate")[1:done]) if done > 1 else np.zeros((1, len(wl)))
+    # bands the initial roughness does not populate (below -40 dB re 1 um, e.g. shorter than the
+    # realised ISO 3095 range) grow from numerical dust: their rates are meaningless, not shown
+    shown = level[0] > -40.0
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.semilogx(wl * 1e3, rate.mean(axis=0), "o-", ms=3, label="mean over generations")
+    ax.semilogx(wl[shown] * 1e3, rate.mean(axis=0)[shown], "o-", ms=3, label="mean over generations")
     ax.axhline(0.0, color="k", lw=0.6)
     bay = parse_case_value(getattr(ds, "case_toml", ""), "track", "sleeper_spacing", 0.6)
     for v in speeds:
