@@ -37,6 +37,7 @@ struct CoupledContactSetup {
   double probe_grid_step = 1e-3;  ///< m, spacing of the contact probe points across tread and head
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
+  double imposed_longitudinal_creepage = 0.0;  ///< WheelRailCouplingSettings
   double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails
   double axle_load = 120e3;  ///< N, static load of the wheelset on the rails (for the static start)
   RoughnessLateralExtent roughness_extent;
@@ -88,6 +89,9 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_.at(std::size_t(w)); }
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
+  /// The coupling of wheel w: its state() and patch() are those of its last evaluation (wear
+  /// accumulation reads the patch of the contact_state() call it just made).
+  [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_[std::size_t(w)]; }
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
   /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
   /// for, negative-stiffness support coordinates solved); false: the plain static start that
