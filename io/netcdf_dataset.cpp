@@ -58,9 +58,8 @@ void NetcdfDataset::add_labels(const std::string& name, const std::vector<std::s
   check(nc_put_var_string(ncid_, v, p.data()), path_, "write " + name);
 }
 
-void NetcdfDataset::add_variable(const std::string& name, const std::vector<std::string>& dimensions,
-                                 const std::vector<double>& data, const std::string& units,
-                                 const std::string& long_name) {
+std::vector<int> NetcdfDataset::dimension_ids(const std::string& variable, const std::vector<std::string>& dimensions,
+                                              std::size_t expected_size) const {
   std::vector<int> ids;
   std::size_t total = 1;
   for (const auto& d : dimensions) {
@@ -68,9 +67,35 @@ void NetcdfDataset::add_variable(const std::string& name, const std::vector<std:
     ids.push_back(dimension_id(d, &len));
     total *= len;
   }
-  if (total != data.size())
-    throw OutputError(path_ + ": variable " + name + " has " + std::to_string(data.size()) + " values, its dimensions " +
-                      std::to_string(total));
+  if (total != expected_size)
+    throw OutputError(path_ + ": variable " + variable + " has " + std::to_string(expected_size) +
+                      " values, its dimensions " + std::to_string(total));
+  return ids;
+}
+
+void NetcdfDataset::add_string_variable(const std::string& name, const std::vector<std::string>& dimensions,
+                                        const std::vector<std::string>& data, const std::string& long_name) {
+  const auto ids = dimension_ids(name, dimensions, data.size());
+  int v = -1;
+  check(nc_def_var(ncid_, name.c_str(), NC_STRING, int(ids.size()), ids.data(), &v), path_, "define " + name);
+  check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), path_, "long_name of " + name);
+  std::vector<const char*> p;
+  for (const auto& s : data) p.push_back(s.c_str());
+  if (!p.empty()) check(nc_put_var_string(ncid_, v, p.data()), path_, "write " + name);
+}
+
+void NetcdfDataset::set_variable_attribute(const std::string& variable, const std::string& name,
+                                           const std::string& value) {
+  int v = -1;
+  check(nc_inq_varid(ncid_, variable.c_str(), &v), path_, "no variable '" + variable + "'");
+  check(nc_put_att_text(ncid_, v, name.c_str(), value.size(), value.c_str()), path_, name + " of " + variable);
+}
+
+void NetcdfDataset::add_variable(const std::string& name, const std::vector<std::string>& dimensions,
+                                 const std::vector<double>& data, const std::string& units,
+                                 const std::string& long_name) {
+  const auto ids = dimension_ids(name, dimensions, data.size());
+  const std::size_t total = data.size();
   int v = -1;
   check(nc_def_var(ncid_, name.c_str(), NC_DOUBLE, int(ids.size()), ids.data(), &v), path_, "define " + name);
   if (!dimensions.empty()) check(nc_def_var_deflate(ncid_, v, 1, 1, 1), path_, "deflate " + name);

@@ -25,6 +25,11 @@ class NetcdfDataset {
   /// A double variable over existing dimensions (row-major data, size = product of lengths).
   void add_variable(const std::string& name, const std::vector<std::string>& dimensions,
                     const std::vector<double>& data, const std::string& units, const std::string& long_name);
+  /// A string variable over existing dimensions (row-major), e.g. a status per sweep member.
+  void add_string_variable(const std::string& name, const std::vector<std::string>& dimensions,
+                           const std::vector<std::string>& data, const std::string& long_name);
+  /// Text attribute of an existing variable (e.g. CF `coordinates`).
+  void set_variable_attribute(const std::string& variable, const std::string& name, const std::string& value);
   void set_attribute(const std::string& name, const std::string& value);
   void set_attribute(const std::string& name, double value);
   void close();
@@ -32,6 +37,8 @@ class NetcdfDataset {
 
  private:
   int dimension_id(const std::string& name, std::size_t* length) const;
+  std::vector<int> dimension_ids(const std::string& variable, const std::vector<std::string>& dimensions,
+                                 std::size_t expected_size) const;
   std::string path_;
   int ncid_ = -1;
 };

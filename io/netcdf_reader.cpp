@@ -30,6 +30,18 @@ bool NetcdfReader::has_variable(const std::string& name) const {
   return nc_inq_varid(ncid_, name.c_str(), &id) == NC_NOERR;
 }
 
+std::vector<std::string> NetcdfReader::variable_names() const {
+  int n = 0;
+  check(nc_inq_nvars(ncid_, &n), path_, "number of variables");
+  std::vector<std::string> out;
+  for (int id = 0; id < n; ++id) {
+    char buf[NC_MAX_NAME + 1] = {};
+    check(nc_inq_varname(ncid_, id, buf), path_, "variable name");
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
 std::vector<std::size_t> NetcdfReader::shape(const std::string& name) const {
   const int id = var_id(name);
   int ndims = 0;

@@ -14,6 +14,8 @@ class NetcdfReader {
   NetcdfReader& operator=(const NetcdfReader&) = delete;
 
   [[nodiscard]] bool has_variable(const std::string& name) const;
+  /// Names of all variables, in definition order.
+  [[nodiscard]] std::vector<std::string> variable_names() const;
   /// All values of a numeric variable, row-major, as double.
   [[nodiscard]] std::vector<double> read(const std::string& name) const;
   /// Lengths of the variable's dimensions, in order.

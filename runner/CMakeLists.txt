@@ -3,4 +3,5 @@ file(GLOB WTSIM_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(wtsim_runner STATIC ${WTSIM_RUNNER_SOURCES})
 target_link_libraries(wtsim_runner
   PUBLIC wtsim_io wtsim_model wtsim_solver
+  PRIVATE nlohmann_json::nlohmann_json
   PRIVATE wtsim_warnings)

@@ -147,6 +147,11 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   writer.set_attribute("case_file", c.source_file.empty() ? "(built-in default case)" : c.source_file);
   writer.set_attribute("case_file_sha256", sha256_hex(c.source_text));
   writer.set_attribute("git_commit", info.git_commit);
+  writer.set_attribute("wtsim_version", info.version);
+  std::string libraries;
+  for (const auto& [name, version] : info.libraries) libraries += (libraries.empty() ? "" : "; ") + name + " " + version;
+  writer.set_attribute("library_versions", libraries);
+  for (const auto& [name, text] : options.provenance) writer.set_attribute(name, text);
   writer.set_attribute("host", host_name());
   writer.set_attribute("start_time_utc", utc_now());
   writer.flush_and_sync();

@@ -5,6 +5,8 @@
 /// flagged file ("failed: <reason>" / "interrupted").
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/case_file.hpp"
 #include "io/progress.hpp"
@@ -20,6 +22,8 @@ struct RunOptions {
   bool overwrite = false;
   ProgressMode progress = ProgressMode::automatic;
   std::string command_line;  ///< recorded in the history attribute
+  /// Extra global attributes (name, text), e.g. a sweep member's sweep_sha256 and index.
+  std::vector<std::pair<std::string, std::string>> provenance;
 };
 
 /// Running statistics of one output value over the written records.

@@ -119,4 +119,15 @@ Window parse_window(const std::string& s) {
   throw std::invalid_argument("window must be hann or rectangular (got '" + s + "')");
 }
 
+double default_level_reference(const std::string& units) {
+  if (units == "m s-1") return 1e-9;
+  if (units == "m") return 1e-6;
+  if (units == "m s-2") return 1e-6;
+  return 1.0;
+}
+
+BandRange default_band_range(double sample_rate, double resolution) {
+  return {std::max(10.0, 4.0 * resolution), sample_rate / 2.0 / 1.13};
+}
+
 }  // namespace wtsim::spectrum

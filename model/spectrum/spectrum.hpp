@@ -51,6 +51,18 @@ std::vector<double> band_powers(const PowerSpectralDensity& psd, const std::vect
 /// 10 log10(power / reference²), dB; −inf for zero power.
 double level_db(double power, double reference);
 
+/// Default dB reference for a signal in `units` (UDUNITS text): force 1 N, velocity 1e-9 m/s,
+/// displacement/roughness 1 µm, acceleration 1e-6 m/s² (EN/ISO conventions for rail vibration
+/// and roughness), otherwise 1.
+double default_level_reference(const std::string& units);
+
+/// Default band range (nominal centres, Hz) of a PSD: from max(10 Hz, 4 PSD lines) up to the
+/// band whose upper edge (≈ 1.12 × centre) stays below Nyquist.
+struct BandRange {
+  double fmin, fmax;
+};
+BandRange default_band_range(double sample_rate, double resolution);
+
 BandType parse_band_type(const std::string& s);  ///< "third-octave" | "octave"
 Window parse_window(const std::string& s);       ///< "hann" | "rectangular"
 

@@ -25,15 +25,6 @@ struct Args {
   bool json = false, overwrite = false;
 };
 
-/// Default dB references: force 1 N, velocity 1e-9 m/s, displacement/roughness 1 µm,
-/// acceleration 1e-6 m/s² (EN/ISO conventions for rail vibration and roughness).
-double default_reference(const std::string& units) {
-  if (units == "m s-1") return 1e-9;
-  if (units == "m") return 1e-6;
-  if (units == "m s-2") return 1e-6;
-  return 1.0;
-}
-
 std::vector<double> select_series(const io::NetcdfReader& nc, const Args& a, std::string& label) {
   if (!nc.has_variable(a.var)) throw io::InputError(a.file + ": error: no variable '" + a.var + "' (--var)");
   const auto dims = nc.dimension_names(a.var);
@@ -71,14 +62,15 @@ int run_spectrum(const Args& a) {
     if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt) throw io::InputError(a.file + ": error: time is not uniformly sampled");
   const double fs = 1.0 / dt;
   const std::string units = nc.attribute(a.var, "units");
-  const double ref = a.reference > 0.0 ? a.reference : default_reference(units);
+  const double ref = a.reference > 0.0 ? a.reference : spectrum::default_level_reference(units);
   spectrum::WelchOptions wo;
   wo.segment_length = a.segment;
   wo.window = spectrum::parse_window(a.window);
   const auto psd = spectrum::welch_psd(x, fs, wo);
   const double rms = std::sqrt(psd.total_power());
-  const double fmax = a.fmax > 0.0 ? a.fmax : fs / 2.0 / 1.13;  // upper band edge below Nyquist
-  const double fmin = a.fmin > 0.0 ? a.fmin : std::max(10.0, 4.0 * psd.resolution);
+  const auto range = spectrum::default_band_range(fs, psd.resolution);
+  const double fmax = a.fmax > 0.0 ? a.fmax : range.fmax;
+  const double fmin = a.fmin > 0.0 ? a.fmin : range.fmin;
   if (!(fmin < fmax)) throw io::InputError("--fmin/--fmax: error: need fmin < fmax (Hz)");
   std::string case_name;
   try {

@@ -25,6 +25,7 @@ void register_all(CLI::App& app) {
   r.push_back(add_modes_command(app));
   r.push_back(add_mesh_command(app));
   r.push_back(add_receptance_command(app));
+  r.push_back(add_sweep_command(app));
   r.push_back(add_version_command(app));
 }
 

@@ -28,5 +28,6 @@ Command add_roughness_command(CLI::App& app);
 Command add_modes_command(CLI::App& app);
 Command add_mesh_command(CLI::App& app);
 Command add_receptance_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 }  // namespace wtsim::cli

@@ -1,0 +1,19 @@
+#pragma once
+/// Is a sweep member's output file complete? "Complete" = the file opens, run_status is
+/// "completed" and its case_sha256 is the one the manifest planned. Resumable runs skip
+/// complete members and rerun everything else (missing, running/killed, interrupted, failed,
+/// or written for another case).
+#include <string>
+
+namespace wtsim::runner {
+
+struct MemberOutputState {
+  bool exists = false;
+  bool complete = false;
+  std::string run_status;  ///< as in the file; "missing" / "unreadable: …" / "case changed"
+  double wall_time = 0.0;  ///< s, wall_time_s attribute (0 if absent)
+};
+
+MemberOutputState inspect_member_output(const std::string& path, const std::string& expected_case_sha256);
+
+}  // namespace wtsim::runner
