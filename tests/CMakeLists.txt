@@ -12,6 +12,7 @@ doctest_discover_tests(wtsim_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Every case in cases/ must pass `wtsim check` and run end to end with a short end time.
 file(GLOB_RECURSE WTSIM_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.toml)
+list(FILTER WTSIM_CASES EXCLUDE REGEX "\\.sweep\\.toml$")  # sweep files are not cases: see below
 foreach(case_file ${WTSIM_CASES})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/cases ${case_file})
   string(REGEX REPLACE "[/.]" "_" case_id ${rel})
@@ -26,6 +27,28 @@ foreach(case_file ${WTSIM_CASES})
 endforeach()
 add_test(NAME case_runs_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/case_runs)
 set_tests_properties(case_runs_dir PROPERTIES FIXTURES_SETUP case_runs_dir)
+
+# Every sweep file in cases/ must expand and validate (all members) with `wtsim sweep plan`.
+file(GLOB_RECURSE WTSIM_SWEEPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.sweep.toml)
+foreach(sweep_file ${WTSIM_SWEEPS})
+  file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/cases ${sweep_file})
+  string(REGEX REPLACE "[/.]" "_" sweep_id ${rel})
+  add_test(NAME sweep_plan_${sweep_id}
+           COMMAND wtsim sweep plan ${sweep_file} --no-calibrate --dir ${CMAKE_BINARY_DIR}/sweep_plans/${sweep_id})
+  set_tests_properties(sweep_plan_${sweep_id} PROPERTIES ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
+endforeach()
+
+# sweep.nc with xarray (open_dataset + sel by value, open_mfdataset recipe) and the sweep plot script.
+add_test(NAME sweep_xarray
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/runner/sweep_xarray.sh $<TARGET_FILE:wtsim> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/sweep_xarray_test)
+set_tests_properties(sweep_xarray PROPERTIES SKIP_RETURN_CODE 77)
+
+# `wtsim sweep slurm --submit` on a private one-node Slurm cluster (skipped without the packages).
+add_test(NAME sweep_slurm
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/runner/slurm_cluster.sh $<TARGET_FILE:wtsim> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/slurm_test)
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
 
 # Plot scripts run on small outputs (skipped, not failed, where matplotlib is missing).
 add_test(NAME plot_scripts
