@@ -54,13 +54,22 @@ std::string replace_all(std::string s, const std::string& what, const std::strin
   return s;
 }
 
+/// Appends a word to a command line, space-separated.
+void append_word(std::string& line, const std::string& word) {
+  if (!line.empty()) line += ' ';
+  line += word;
+}
+
 }  // namespace
 
 std::string shell_quote(const std::string& word) {
   if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") ==
                            std::string::npos)
     return word;
-  return "'" + replace_all(word, "'", "'\\''") + "'";
+  std::string quoted = "'";
+  quoted += replace_all(word, "'", "'\\''");
+  quoted += '\'';
+  return quoted;
 }
 
 std::size_t cluster_max_array_size() {
@@ -98,7 +107,7 @@ std::vector<SlurmArrayScript> write_array_scripts(const SlurmOptions& options, s
     SlurmArrayScript s{script_stem + "_" + std::to_string(k) + ".sbatch", first, count};
     std::string text = header(options, options.job_name);
     text += "#SBATCH --array=0-" + std::to_string(count - 1) +
-            (options.max_concurrent > 0 ? "%" + std::to_string(options.max_concurrent) : "") + "\n";
+            (options.max_concurrent > 0 ? std::string("%") + std::to_string(options.max_concurrent) : std::string()) + "\n";
     text += "#SBATCH --requeue\n";
     text += "#SBATCH --signal=B:TERM@" + std::to_string(options.signal_seconds) + "\n";
     text += "#SBATCH --output=" + log_dir + "/" + options.job_name + "_%A_%a.out\n";
@@ -120,7 +129,7 @@ std::vector<SlurmArrayScript> write_task_list_scripts(const SlurmOptions& option
   std::string list;
   for (const auto& argv : tasks) {
     std::string line;
-    for (const auto& w : argv) line += (line.empty() ? "" : " ") + shell_quote(w);
+    for (const auto& w : argv) append_word(line, shell_quote(w));
     list += line + "\n";
   }
   const std::string list_path = fs::absolute(script_stem + ".tasks").string();
@@ -137,15 +146,15 @@ void write_single_job_script(const SlurmOptions& options, const std::vector<std:
   const std::string log_dir = options.log_dir.empty() ? "." : options.log_dir;
   text += "#SBATCH --output=" + log_dir + "/" + options.job_name + "_%j.out\n";
   std::string line;
-  for (const auto& w : argv) line += (line.empty() ? "" : " ") + shell_quote(w);
+  for (const auto& w : argv) append_word(line, shell_quote(w));
   text += "exec " + line + "\n";
   write_file(script_path, text, true);
 }
 
 std::string submit_sbatch(const std::string& script, const std::vector<std::string>& extra_arguments) {
   std::string cmd = "sbatch --parsable";
-  for (const auto& a : extra_arguments) cmd += " " + shell_quote(a);
-  cmd += " " + shell_quote(script);
+  for (const auto& a : extra_arguments) append_word(cmd, shell_quote(a));
+  append_word(cmd, shell_quote(script));
   const auto [rc, out] = capture(cmd);
   if (rc != 0) throw std::runtime_error("sbatch failed (" + cmd + "): " + out);
   std::string id = out.substr(0, out.find_first_of(";\n"));

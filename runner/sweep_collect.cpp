@@ -255,7 +255,9 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
     study.push_back(m.axes.front().name);
     for (const auto& a : m.axes) {
       add_axis_coordinate(out, a, study.front());
-      if (a.name != study.front()) coordinates += (coordinates.empty() ? "" : " ") + a.name;
+      if (a.name == study.front()) continue;
+      if (!coordinates.empty()) coordinates += ' ';
+      coordinates += a.name;
     }
   } else {
     for (const auto& a : m.axes) {
@@ -269,7 +271,7 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
     out.add_coordinate("realization", r, "1", "realisation of the random roughness (index)");
     out.add_variable("seed", {"realization"}, seed, "1", "excitation.random.seed of the realisation");
     study.push_back("realization");
-    coordinates += (coordinates.empty() ? "" : " ") + std::string("seed");
+    coordinates += coordinates.empty() ? "seed" : " seed";
   }
   const auto with = [&](std::vector<std::string> tail) {
     std::vector<std::string> d = study;

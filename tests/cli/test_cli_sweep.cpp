@@ -66,8 +66,8 @@ TEST_CASE("wtsim sweep: plan, run --jobs 2, resume, collect, provenance") {
     CHECK(nc.attribute("", "run_status") == "completed");
     CHECK(nc.attribute("", "sweep_member_index") == "3");
     CHECK(nc.attribute("", "sweep_sha256").size() == 64);
-    CHECK(nc.attribute("", "sweep_member_values") == "speed = 60.0, pad_stiffness = 500000000.0");
-    CHECK(nc.attribute("", "case_toml").find("vertical_stiffness = 500000000.0") != std::string::npos);
+    CHECK(nc.attribute("", "sweep_member_values") == "speed = 60.0, pad_stiffness = 5e+08");
+    CHECK(nc.attribute("", "case_toml").find("vertical_stiffness = 5e+08") != std::string::npos);
     CHECK(nc.attribute("", "case_sha256").size() == 64);
     CHECK(!nc.attribute("", "wtsim_version").empty());
     CHECK(nc.attribute("", "library_versions").find("netCDF") != std::string::npos);
@@ -105,7 +105,7 @@ TEST_CASE("wtsim sweep: a failing member is listed with its message, exit 1, and
   INFO(run.output);
   CHECK(run.exit_code == 1);
   CHECK(run.output.find("5 completed now, 1 failed") != std::string::npos);
-  CHECK(run.output.find("member 2 (speed = 60.0, pad_stiffness = 200000000.0)") != std::string::npos);
+  CHECK(run.output.find("member 2 (speed = 60.0, pad_stiffness = 2e+08)") != std::string::npos);
   CHECK(run.output.find("exit code 1") != std::string::npos);
   // collect reports the missing member and still writes the others
   const auto col = run_wtsim("sweep collect " + sweep_file + d + " -o " + (dir / "partial.nc").string());
