@@ -10,7 +10,7 @@ packages=(
   libsundials-dev libsuitesparse-dev libeigen3-dev
   libnetcdf-dev netcdf-bin
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev doctest-dev libbenchmark-dev libspectra-dev
-  python3 python3-numpy python3-matplotlib python3-netcdf4 python3-xarray
+  python3 python3-numpy python3-matplotlib python3-netcdf4 python3-xarray python3-dask
   slurmctld slurmd slurm-client munge
   calculix-ccx
 )

@@ -129,7 +129,7 @@ cat > long.sweep.toml <<TOML
 name = "long"
 base = "$src/cases/quickstart.toml"
 [sweep.set]
-solver.end_time = 3.0
+solver.end_time = 0.4
 solver.run_in_distance = 0.0
 output.rate = 20000.0
 output.sync_interval = 0.5

@@ -5,7 +5,7 @@
 set -euo pipefail
 wtsim=$1 src=$2 work=$3
 py=/usr/bin/python3
-"$py" -c "import xarray, matplotlib, netCDF4" 2>/dev/null || { echo "skipped: python3-xarray/matplotlib/netCDF4 missing"; exit 77; }
+"$py" -c "import xarray, dask, matplotlib, netCDF4" 2>/dev/null || { echo "skipped: python3-xarray/dask/matplotlib/netCDF4 missing"; exit 77; }
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$wtsim" sweep run "$src/tests/data/sweeps/lumped_speeds.sweep.toml" --dir grid --jobs 2 >/dev/null 2>&1
 "$wtsim" sweep collect "$src/tests/data/sweeps/lumped_speeds.sweep.toml" --dir grid -o grid.nc >/dev/null
@@ -35,8 +35,7 @@ r = s.normal_contact_force_rms.sel(speed=83.333333333333329)
 assert r.dims == ("realization",) and len(set(np.round(r.values, 6))) == 3, r.values  # seeds differ
 # open_mfdataset recipe of docs/sweeps.md on the full member files
 files = sorted(glob.glob("grid/members/member_*.nc"))
-mf = xr.open_mfdataset(files, combine="nested", concat_dim="case", data_vars="minimal", coords="minimal",
-                       compat="override")
+mf = xr.open_mfdataset(files, combine="nested", concat_dim="case")
 assert mf.sizes["case"] == 6
 assert np.allclose(mf.wheelset_speed.values, ds.case_speed.values)
 print("xarray checks OK")
