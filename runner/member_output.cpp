@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
-#include "io/netcdf_reader.hpp"
 
 namespace wtsim::runner {
 
-MemberOutputState inspect_member_output(const std::string& path, const std::string& expected_case_sha256) {
+MemberOutputState inspect_member_output(const std::string& path, const std::string& expected_case_sha256,
+                                        std::unique_ptr<io::NetcdfReader>* keep_open) {
   MemberOutputState s;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
@@ -15,7 +15,8 @@ MemberOutputState inspect_member_output(const std::string& path, const std::stri
   }
   s.exists = true;
   try {
-    const io::NetcdfReader nc(path);
+    auto reader = std::make_unique<io::NetcdfReader>(path);
+    const io::NetcdfReader& nc = *reader;
     s.run_status = nc.attribute("", "run_status");
     const std::string sha = nc.attribute("", "case_sha256");
     try {
@@ -27,6 +28,7 @@ MemberOutputState inspect_member_output(const std::string& path, const std::stri
       return s;
     }
     s.complete = s.run_status == "completed";
+    if (s.complete && keep_open) *keep_open = std::move(reader);
   } catch (const std::exception& e) {
     s.run_status = std::string("unreadable: ") + e.what();
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 
 #include "io/input_error.hpp"
 #include "io/netcdf_dataset.hpp"
@@ -132,28 +133,22 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
   CollectReport report;
   report.members = n;
 
-  // member states; the first complete member defines channels, time axis and bands
+  // one pass, each file opened once; the first complete member defines channels, time axis and bands
   std::vector<MemberOutputState> states(n);
   std::size_t reference = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    states[i] = inspect_member_output(m.members[i].output_path, m.members[i].case_sha256);
-    if (states[i].complete) {
-      ++report.complete;
-      if (reference == n) reference = i;
-    } else {
-      report.incomplete.emplace_back(i, states[i].run_status);
-    }
-  }
   std::vector<Channel> channels;
   std::vector<std::string> wheels;
   std::vector<double> time;
   std::vector<spectrum::Band> bands;
-  double sample_rate = 0.0;
-  if (reference < n) {
-    const io::NetcdfReader nc(m.members[reference].output_path);
+  std::vector<double> run_time(n, nan), records(n, 0.0), contact_loss;
+  std::vector<std::string> status(n);
+  std::size_t nw = 1;
+  bool series = options.time_series;
+  const auto set_up = [&](const io::NetcdfReader& nc, std::size_t i) {
+    reference = i;
     channels = channels_of(nc, wheels);
     time = nc.read("time");
-    if (time.size() >= 2) sample_rate = double(time.size() - 1) / (time.back() - time.front());
+    const double sample_rate = time.size() >= 2 ? double(time.size() - 1) / (time.back() - time.front()) : 0.0;
     if (time.size() >= 64) {
       const auto psd = spectrum::welch_psd(std::vector<double>(time.size(), 0.0), sample_rate);
       const auto range = spectrum::default_band_range(sample_rate, psd.resolution);
@@ -161,24 +156,28 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
     } else {
       report.notes.push_back("fewer than 64 records per member: no band levels");
     }
-  }
-  bool series = options.time_series && reference < n;
-  for (auto& c : channels) {
-    c.min.assign(n * c.width, nan);
-    c.max.assign(n * c.width, nan);
-    c.rms.assign(n * c.width, nan);
-    if (c.bands) c.level.assign(n * c.width * bands.size(), nan);
-  }
-  std::vector<double> run_time(n, nan), records(n, 0.0);
-  const std::size_t nw = std::max<std::size_t>(wheels.size(), 1);
-  std::vector<double> contact_loss(n * nw, nan);
-  std::vector<std::string> status(n);
+    for (auto& c : channels) {
+      c.min.assign(n * c.width, nan);
+      c.max.assign(n * c.width, nan);
+      c.rms.assign(n * c.width, nan);
+      if (c.bands) c.level.assign(n * c.width * bands.size(), nan);
+    }
+    nw = std::max<std::size_t>(wheels.size(), 1);
+    contact_loss.assign(n * nw, nan);
+  };
 
   for (std::size_t i = 0; i < n; ++i) {
+    std::unique_ptr<io::NetcdfReader> reader;
+    states[i] = inspect_member_output(m.members[i].output_path, m.members[i].case_sha256, &reader);
     status[i] = states[i].run_status;
     if (states[i].exists && states[i].wall_time > 0.0) run_time[i] = states[i].wall_time;
-    if (!states[i].complete) continue;
-    const io::NetcdfReader nc(m.members[i].output_path);
+    if (!states[i].complete) {
+      report.incomplete.emplace_back(i, states[i].run_status);
+      continue;
+    }
+    ++report.complete;
+    const io::NetcdfReader& nc = *reader;
+    if (reference == n) set_up(nc, i);
     const auto t = nc.read("time");
     records[i] = double(t.size());
     const bool same_time = t.size() == time.size() && std::equal(t.begin(), t.end(), time.begin(), [](double a, double b) {
@@ -225,6 +224,10 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
     for (std::size_t w = 0; w < nw; ++w)
       contact_loss[i * nw + w] =
           double(count_events(events, "contact loss", wheels.empty() ? "" : wheels[w] + " wheel"));
+  }
+  if (reference == n) {
+    series = false;
+    contact_loss.assign(n, nan);
   }
   if (series) {  // second pass: the full time series (only once all members are known to fit)
     for (auto& c : channels) c.series.assign(n * time.size() * c.width, nan);
