@@ -165,8 +165,7 @@ class SweepParser {
   }
 
   std::string expected(const io::ParameterSpec& spec) const {
-    return "expected " + io::type_name(spec.type) + " " + io::admissible_range(spec) +
-           (spec.unit.empty() || spec.unit == "1" ? "" : " (unit " + spec.unit + ")");
+    return "expected " + io::type_name(spec.type) + " " + io::admissible_range(spec);  // the range names the unit
   }
 
   void parse_set(const toml::table& t, const std::string& prefix) {

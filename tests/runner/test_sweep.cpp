@@ -140,13 +140,13 @@ TEST_CASE("sweep file: bad input is reported with file, line, key, value and ran
       load_sweep(write_sweep(dir, "[[sweep.axis]]\nkey = \"wheelset.speed\"\nvalues = [40.0, \"fast\"]\n"));
     });
     CHECK(e.find("test.sweep.toml:5:") != std::string::npos);
-    CHECK(e.find("axis 1 (wheelset.speed): value \"fast\": expected real") != std::string::npos);
+    CHECK(e.find("axis 1 (wheelset.speed): value 'fast': expected number in (0, 150] m s-1") != std::string::npos);
     CHECK(e.find("m s-1") != std::string::npos);
   }
   SUBCASE("an out-of-range value is caught at plan time naming member and axis") {
     const auto s = load_sweep(write_sweep(dir, "[[sweep.axis]]\nkey = \"wheelset.speed\"\nvalues = [40.0, 200.0]\n"));
     const auto e = error_of([&] { expand_sweep(s, dir.string(), false); });
-    CHECK(e.find("member 1 (axis 'wheelset.speed' = 200)") != std::string::npos);
+    CHECK(e.find("member 1 (axis 'wheelset.speed' = 200.0)") != std::string::npos);
     CHECK(e.find("out of range") != std::string::npos);
     CHECK(e.find("1 of 2 members invalid") != std::string::npos);
   }
