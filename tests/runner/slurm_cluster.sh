@@ -129,7 +129,7 @@ cat > long.sweep.toml <<TOML
 name = "long"
 base = "$src/cases/quickstart.toml"
 [sweep.set]
-solver.end_time = 0.4
+solver.end_time = 2.0
 solver.run_in_distance = 0.0
 output.rate = 20000.0
 output.sync_interval = 0.5
@@ -140,7 +140,7 @@ TOML
 out=$("$wtsim" sweep slurm long.sweep.toml --dir "$work/long" --submit) || fail "long sweep submit: $out"
 job=$(echo "$out" | sed -n 's/^job //p')
 for _ in $(seq 100); do squeue -h -t R -j "$job" -o %i | grep -q "_1$" && break; sleep 0.2; done
-sleep 1.5
+sleep 1
 scancel "${job}_1"
 wait_jobs 60 "$job" || fail "cancelled job did not end"
 "$wtsim" sweep collect long.sweep.toml --dir "$work/long" -o long1.nc | tee long1.txt
