@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A private one-node Slurm cluster on localhost (munged, slurmctld, slurmd in a temporary
 # directory, non-default ports, nothing system-wide changed), used to test `wtsim sweep slurm`:
-#  1. a 6-member lumped sweep submitted with --submit (MaxArraySize = 5 → two array chunks),
+#  1. a 6-member lumped sweep submitted with --submit (MaxArraySize = 5 → two array chunks) and a
+#     collect job chained with --dependency=afterok (its file must equal a later collect),
 #     collected, must equal `sweep run --jobs 2` of the same sweep (timings and paths excluded);
 #  2. a member cancelled with scancel mid-run is reported (status interrupted, not completed)
 #     and a following `sweep run` completes it.
@@ -93,16 +94,26 @@ wait_jobs() {  # wait_jobs SECONDS ID... : until none of the jobs is queued or r
 
 cd "$work"
 sweep=$src/tests/data/sweeps/lumped_speeds.sweep.toml
-out=$("$wtsim" sweep slurm "$sweep" --dir "$work/on_slurm" --submit --max-concurrent 2 --time 00:05:00) \
-  || fail "sweep slurm --submit: $out"
+out=$("$wtsim" sweep slurm "$sweep" --dir "$work/on_slurm" --submit --max-concurrent 2 --time 00:05:00 \
+  --collect "$work/chained.nc") || fail "sweep slurm --submit: $out"
 echo "$out"
 [ "$(ls "$work/on_slurm/slurm/"members_*.sbatch | wc -l)" -eq 2 ] || fail "expected two array chunks (MaxArraySize 5)"
 jobs=$(echo "$out" | sed -n 's/^job //p')
-[ -n "$jobs" ] || fail "no job id printed"
+collect_job=$(echo "$out" | sed -n 's/^submitted .*collect.sbatch as job \([0-9]*\) .*/\1/p')
+[ -n "$jobs" ] && [ -n "$collect_job" ] || fail "no job ids printed"
 # shellcheck disable=SC2086
-wait_jobs 90 $jobs || fail "array jobs did not finish"
+wait_jobs 90 $jobs $collect_job || fail "array and collect jobs did not finish"
 "$wtsim" sweep collect "$sweep" --dir "$work/on_slurm" -o slurm.nc | tee collect_slurm.txt
 grep -q "collected 6 of 6 members" collect_slurm.txt || fail "slurm members incomplete"
+[ -s "$work/chained.nc" ] || fail "the collect job chained with --dependency=afterok wrote nothing"
+"$py" - <<'PY' || fail "chained collect differs from collect"
+import netCDF4, numpy as np
+a, b = netCDF4.Dataset("chained.nc"), netCDF4.Dataset("slurm.nc")
+assert set(a.variables) == set(b.variables)
+for name in a.variables:
+    x, y = np.asarray(a.variables[name][:]), np.asarray(b.variables[name][:])
+    assert (x == y).all() if x.dtype.kind in "OUS" else np.array_equal(x.astype(float), y.astype(float), equal_nan=True), name
+PY
 "$wtsim" sweep run "$sweep" --dir "$work/local" --jobs 2 >/dev/null 2>&1 || fail "sweep run --jobs 2"
 "$wtsim" sweep collect "$sweep" --dir "$work/local" -o local.nc >/dev/null || fail "collect local"
 "$py" - <<'PY' || fail "slurm and local collections differ"
