@@ -2,6 +2,7 @@
 
 #include <netcdf.h>
 
+#include "io/input_error.hpp"
 #include "io/netcdf_writer.hpp"
 
 namespace wtsim::io {
@@ -12,7 +13,9 @@ void check(int status, const std::string& path, const std::string& what) {
 }  // namespace
 
 NetcdfReader::NetcdfReader(const std::string& path) : path_(path) {
-  check(nc_open(path.c_str(), NC_NOWRITE, &ncid_), path, "cannot open");
+  // the file is the user's input: a missing, unreadable or non-NetCDF file is an input error
+  if (const int status = nc_open(path.c_str(), NC_NOWRITE, &ncid_); status != NC_NOERR)
+    throw InputError(path + ": error: cannot open as a NetCDF file: " + nc_strerror(status));
 }
 
 NetcdfReader::~NetcdfReader() {
@@ -31,10 +34,10 @@ bool NetcdfReader::has_variable(const std::string& name) const {
 }
 
 std::vector<std::string> NetcdfReader::variable_names() const {
-  int n = 0;
-  check(nc_inq_nvars(ncid_, &n), path_, "number of variables");
+  int count = 0;
+  check(nc_inq_nvars(ncid_, &count), path_, "number of variables");
   std::vector<std::string> out;
-  for (int id = 0; id < n; ++id) {
+  for (int id = 0; id < count; ++id) {
     char buf[NC_MAX_NAME + 1] = {};
     check(nc_inq_varname(ncid_, id, buf), path_, "variable name");
     out.emplace_back(buf);
