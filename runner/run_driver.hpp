@@ -6,6 +6,8 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/case_file.hpp"
 #include "io/progress.hpp"
@@ -25,6 +27,8 @@ struct RunOptions {
   /// Called after each output record with the state of that record (not during the run-in);
   /// `wtsim grow` samples the contact patches for the wear accumulation here.
   std::function<void(system::SimulationModel& model, double t, const double* y)> record_observer;
+  /// Extra global attributes (name, text), e.g. a sweep member's sweep_sha256 and index.
+  std::vector<std::pair<std::string, std::string>> provenance;
 };
 
 /// Running statistics of one output value over the written records.
