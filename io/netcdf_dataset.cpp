@@ -102,7 +102,7 @@ void NetcdfDataset::set_variable_attribute(const std::string& variable, const st
                                            const std::string& value) {
   int v = -1;
   check(nc_inq_varid(ncid_, variable.c_str(), &v), "no variable '" + variable + "'");
-  check(nc_put_att_text(ncid_, v, name.c_str(), value.size(), value.c_str()), path_, name + " of " + variable);
+  check(nc_put_att_text(ncid_, v, name.c_str(), value.size(), value.c_str()), name + " of " + variable);
 }
 
 void NetcdfDataset::add_variable(const std::string& name, const std::vector<std::string>& dimensions,

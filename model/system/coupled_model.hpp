@@ -85,8 +85,6 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::size_t wheelset_v_offset() const { return track_->size() + std::size_t(wheelset_->dof_count()); }
   /// Contact of wheel w (0 left, 1 right) at (t, y), without adding forces.
   const WheelRailContactState& contact_state(int w, double t, const double* y);
-  /// The contact coupling of wheel w (its last evaluation; for tests and diagnostics).
-  [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_.at(std::size_t(w)); }
   /// Contact patch of wheel w at (t, y) (for snapshots; valid until the next evaluation).
   const contact::ContactPatchField& contact_patch(int w, double t, const double* y);
   /// The coupling of wheel w: its state() and patch() are those of its last evaluation (wear
