@@ -6,7 +6,7 @@ usage: bench/run_sweep_overhead.py [--wtsim build/wtsim] [--members 20] [--repea
                                    [--collect-members 1000] [--jobs 2] [--work DIR] [-o table.md]
 
 1. Pool + task overhead per member (whole process). A sweep of --members tiny lumped members
-   (quickstart, 1 ms simulated, no run-in) is run with `wtsim sweep run --jobs 1`; the same
+   (lumped quickstart, 1 ms simulated, no run-in) is run with `wtsim sweep run --jobs 1`; the same
    resolved members are run as plain sequential `wtsim run CASE --set ...` processes. Both are
    whole-process wall times, interleaved, --repeats pairs; overhead per member =
    (sweep run − sum of plain runs) / members, median over the pairs. It contains the manifest
@@ -64,7 +64,7 @@ def main():
     p.add_argument("--work", default="", help="work directory (default: a new temporary one)")
     p.add_argument("-o", "--output", default="")
     a = p.parse_args()
-    base = os.path.join(SRC, "cases", "quickstart.toml")
+    base = os.path.join(SRC, "cases", "lumped_quickstart.toml")
     work = a.work or tempfile.mkdtemp(prefix="wtsim_sweep_bench_")
     os.makedirs(work, exist_ok=True)
     lines = ["| quantity | value | command |", "|---|---|---|"]

@@ -126,7 +126,7 @@ TEST_CASE("wtsim sweep: bad input exits 2 and runs nothing") {
       std::ifstream in(sweep_file);
       text.assign(std::istreambuf_iterator<char>(in), {});
     }
-    const std::string base = "base = \"" + std::string(WTSIM_SOURCE_DIR) + "/cases/quickstart.toml\"";
+    const std::string base = "base = \"" + std::string(WTSIM_SOURCE_DIR) + "/cases/lumped_quickstart.toml\"";
     text.replace(text.find("base = "), text.find('\n', text.find("base = ")) - text.find("base = "), base);
     std::ofstream(copy) << text;
     const std::string d = " --dir " + (dir / "sw").string();
@@ -162,7 +162,7 @@ TEST_CASE("wtsim sweep: bad input exits 2 and runs nothing") {
   }
   SUBCASE("too many members without --force") {
     const fs::path big = dir / "big.sweep.toml";
-    std::ofstream(big) << "[sweep]\nbase = \"" << WTSIM_SOURCE_DIR << "/cases/quickstart.toml\"\n"
+    std::ofstream(big) << "[sweep]\nbase = \"" << WTSIM_SOURCE_DIR << "/cases/lumped_quickstart.toml\"\n"
                        << "[[sweep.axis]]\nkey = \"wheelset.speed\"\nstart = 10.0\nstop = 80.0\nnum = 400\n"
                        << "[[sweep.axis]]\nkey = \"track.pad.vertical_stiffness\"\nstart = 1e8\nstop = 1e9\nnum = 300\n";
     const auto r = run_wtsim("sweep plan " + big.string() + " --dir " + dir.string());

@@ -138,7 +138,7 @@ PY
 cat > long.sweep.toml <<TOML
 [sweep]
 name = "long"
-base = "$src/cases/quickstart.toml"
+base = "$src/cases/lumped_quickstart.toml"
 [sweep.set]
 solver.end_time = 2.0
 solver.run_in_distance = 0.0

@@ -27,8 +27,8 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// A sweep file on the quickstart case (lumped, sinusoid) or the random lumped case.
-std::string write_sweep(const fs::path& dir, const std::string& body, const std::string& base = "quickstart.toml") {
+/// A sweep file on the lumped quickstart case (sinusoid) or the random lumped case.
+std::string write_sweep(const fs::path& dir, const std::string& body, const std::string& base = "lumped_quickstart.toml") {
   const fs::path p = dir / "test.sweep.toml";
   std::ofstream(p) << "[sweep]\nbase = \"" << (fs::path(WTSIM_SOURCE_DIR) / "cases" / base).string() << "\"\n" << body;
   return p.string();
@@ -109,7 +109,7 @@ values = [0.04, 0.06, 0.08]
   const auto members = expand_sweep(s, dir.string(), false);
   REQUIRE(members.size() == 3);
   CHECK(std::get<double>(members[2].values[1]) == 0.08);
-  const auto direct = io::load_case((fs::path(WTSIM_SOURCE_DIR) / "cases/quickstart.toml").string(),
+  const auto direct = io::load_case((fs::path(WTSIM_SOURCE_DIR) / "cases/lumped_quickstart.toml").string(),
                                     {"wheelset.speed=80.0", "excitation.sinusoid.wavelength=0.08"});
   CHECK(members[2].case_sha256 == direct.sha256());
 }
