@@ -23,7 +23,7 @@ double json_number(const std::string& json, const std::string& key) {
 }
 }  // namespace
 
-TEST_CASE("wtsim contact --json has every contracted key; the load is met") {
+TEST_CASE("wtsim contact --json has every contracted key, the load is met") {
   const auto r = run_wtsim("contact --load 60e3 --creepage 0.001,0.001,0 --json");
   CAPTURE(r.output);
   REQUIRE(r.exit_code == 0);
@@ -43,7 +43,7 @@ TEST_CASE("wtsim contact --json has every contracted key; the load is met") {
   CHECK(json_number(h.output, "normal_force") == doctest::Approx(60e3).epsilon(1e-10));
 }
 
-TEST_CASE("wtsim contact: approach <= 0 gives zero forces; bad input exits 2 with a message") {
+TEST_CASE("wtsim contact: approach <= 0 gives zero forces, bad input exits 2 with a message") {
   const auto r = run_wtsim("contact --approach -1e-5 --json");
   REQUIRE(r.exit_code == 0);
   CHECK(json_number(r.output, "normal_force") == 0.0);

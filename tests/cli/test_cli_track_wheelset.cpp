@@ -17,7 +17,7 @@ const std::string coarse_rail =
     " --no-cache --set track.rail.f_max=2500 --set track.rail.mesh_size_head=0.012 --set track.rail.mesh_size=0.016";
 }  // namespace
 
-TEST_CASE("wtsim receptance: pinned-pinned peak at mid-span, not above a sleeper; decay rates written") {
+TEST_CASE("wtsim receptance: pinned-pinned peak at mid-span, not above a sleeper, decay rates written") {
   // The vertical pinned-pinned resonance of UIC60 on 0.6 m bays (≈ 1.0–1.1 kHz, facts §4.1) shows
   // as a peak of the mid-span receptance and a much smaller one above the sleeper.
   const auto mid = in_build("cli_rec_mid.nc"), above = in_build("cli_rec_above.nc");

@@ -140,7 +140,7 @@ TEST_CASE("EKP: the force-approach relation is smooth (no jumps for the time int
   }
 }
 
-TEST_CASE("EKP: approach <= 0 gives zero force and no patch; NaN approach throws") {
+TEST_CASE("EKP: approach <= 0 gives zero force and no patch, NaN approach throws") {
   const auto owned = quadratic_gap(1.0, 1.5);
   for (const double d : {0.0, -1e-5}) {
     const auto f = solve(owned.view(), d, 19, 20);

@@ -87,7 +87,7 @@ TEST_CASE("--set overrides: values in TOML syntax, bare words for text, errors n
                        InputError);
 }
 
-TEST_CASE("the template parses back to the defaults; the canonical text and its hash are stable") {
+TEST_CASE("the template parses back to the defaults, the canonical text and its hash are stable") {
   const auto from_template = parse_case_text(case_template(), "template.toml");
   const auto defaults = default_case();
   CHECK(from_template.canonical_toml() == defaults.canonical_toml());

@@ -55,7 +55,7 @@ TEST_CASE("NetCDF writer: reopened file has CF time, labelled dimensions, units,
   CHECK(r.read("wheelset_speed")[0] == 83.3);
 }
 
-TEST_CASE("NetCDF writer: refuses to overwrite unless asked; a writer not closed marks the file failed") {
+TEST_CASE("NetCDF writer: refuses to overwrite unless asked, a writer not closed marks the file failed") {
   const auto path = temp_path("noclose");
   io::NetcdfWriterOptions o;
   o.overwrite = true;

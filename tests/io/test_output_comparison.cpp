@@ -128,7 +128,7 @@ TEST_CASE("compare: time alignment — offsets reported, only the overlap compar
   for (const auto& c : r.channels) CHECK(c.rms_error < 1e-9 * 60e3);
 }
 
-TEST_CASE("compare: incompatible files are input errors and `wtsim compare` exits 2; compatible ones exit 0") {
+TEST_CASE("compare: incompatible files are input errors and `wtsim compare` exits 2, compatible ones exit 0") {
   const auto b = write_file("ref", 0.0, 0.2, 40960.0, reference_force);
   const auto three = write_file("three", 0.0, 0.2, 40960.0, reference_force, {"left", "right", "middle"});
   const auto renamed = write_file("renamed", 0.0, 0.2, 40960.0, reference_force, {"left", "right"}, "yaw");

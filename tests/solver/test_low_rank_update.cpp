@@ -159,7 +159,7 @@ Eigen::Vector2d integrate(StiffExplicitOscillator& s, double step, bool implicit
 }
 }  // namespace
 
-TEST_CASE("implicit linearised explicit part: a step 6× beyond the explicit stability limit stays stable; at small steps both splittings give the exact solution") {
+TEST_CASE("implicit linearised explicit part: a step 6× beyond the explicit stability limit stays stable, at small steps both splittings give the exact solution") {
   constexpr double pi = std::numbers::pi;
   const double w_soft = 2 * pi * 100.0, w_stiff = 2 * pi * 5000.0;
   StiffExplicitOscillator s(w_soft, w_stiff, 0.02);

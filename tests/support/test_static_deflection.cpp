@@ -156,7 +156,7 @@ double truncated_flexibility(const rail::CyclicRailBasis& b, const rail::Timoshe
 
 }  // namespace
 
-TEST_CASE("supports: static deflection under 60 kN equals an FE beam on discrete supports; reactions sum to the load") {
+TEST_CASE("supports: static deflection under 60 kN equals an FE beam on discrete supports, reactions sum to the load") {
   const auto sec = test::uic60_beam_section();
   const auto b = test::make_basis(sec, kLength, 6000.0);
   const support::SupportParameters par;
