@@ -151,6 +151,10 @@ def generated_cases(exe):
     # probes share one process: each case checks the message line of its own override.
     key_probes = []
     for p in schema["parameters"]:
+        # keys of each [[growth.traffic]] entry cannot be given with --set (the entries are an
+        # array of tables): their ranges are probed by the growth bad-input test
+        if p["key"].startswith("growth.traffic."):
+            continue
         for label, text in out_of_range_probes(p):
             value = f'"{text}"' if p["type"] == "string" else text
             key_probes.append((f"generated/{p['key']}/{label}", f"{p['key']}={value}"))

@@ -106,7 +106,7 @@ TEST_CASE("wtsim sweep: a failing member is listed with its message, exit 1, and
   CHECK(run.exit_code == 1);
   CHECK(run.output.find("5 completed now, 1 failed") != std::string::npos);
   CHECK(run.output.find("member 2 (speed = 60.0, pad_stiffness = 2e+08)") != std::string::npos);
-  CHECK(run.output.find("exit code 1") != std::string::npos);
+  CHECK(run.output.find("exit code 2") != std::string::npos);  // the member refuses a directory as its output (input error)
   // collect reports the missing member and still writes the others
   const auto col = run_wtsim("sweep collect " + sweep_file + d + " -o " + (dir / "partial.nc").string());
   CHECK(col.exit_code == 0);

@@ -7,7 +7,10 @@
 #include <sys/mount.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <cerrno>
+#include <chrono>
+#include <thread>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -76,18 +79,36 @@ TEST_CASE("wtsim run under a file-size limit: exit 1, 'File too large', readable
   check_failed_run_file(file, "File too large");
 }
 
-TEST_CASE("wtsim run on a full tmpfs: 'No space left on device', readable records (skipped if mount is not allowed)") {
+TEST_CASE("wtsim run on a tmpfs filled during the run: exit 1, 'No space left on device' and the path, no crash (skipped if mount is not allowed)") {
   const auto dir = scratch("run_tmpfs");
-  if (mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=2m") != 0) {
+  if (mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=12m") != 0) {
     MESSAGE("tmpfs mount not permitted here: variant skipped (" << std::strerror(errno) << ")");
     return;
   }
   const auto file = dir / "out.nc";
+  // The run refuses up front an output larger than the free space (io/case_plausibility), so
+  // another writer fills the disk while the run writes: a filler thread waits for the first
+  // records on disk, then takes every free block. The clean stop with readable records when
+  // the run's *own* records reach the limit is tested above with RLIMIT_FSIZE; when another
+  // process takes the space at once, HDF5 may be unable to finish the file, and the run must
+  // still exit 1 with the errno text and the path, never crash or claim completion.
+  std::atomic<bool> run_over{false};
+  std::thread filler([&] {
+    std::error_code ec;
+    while (!run_over && !(fs::exists(file, ec) && fs::file_size(file, ec) > 100'000 && !ec))
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::ofstream fill(dir / "fill_during_run", std::ios::binary);
+    const std::string block(65536, 'x');
+    while (!run_over && fill.write(block.data(), std::streamsize(block.size()))) fill.flush();
+  });
   const auto r = run_limited("run " + lumped + big_output + " -o " + file.string());
+  run_over = true;
+  filler.join();
   CAPTURE(r.output);
-  CHECK(r.exit_code == 1);
+  CHECK(r.exit_code == 1);  // not 139 (HDF5 exit handler), not 0
   CHECK(r.output.find("No space left on device") != std::string::npos);
-  check_failed_run_file(file, "No space left on device");
+  CHECK(r.output.find(file.string()) != std::string::npos);
+  CHECK(r.output.find("completed") == std::string::npos);
   // a full disk before the run says so (not "Permission denied")
   {
     std::ofstream fill(dir / "fill", std::ios::binary);
@@ -97,8 +118,9 @@ TEST_CASE("wtsim run on a full tmpfs: 'No space left on device', readable record
   }
   const auto full = run_limited("run " + lumped + " --progress none -o " + (dir / "second.nc").string());
   CAPTURE(full.output);
-  CHECK(full.exit_code == 1);
-  CHECK(full.output.find("No space left on device") != std::string::npos);
+  // refused before the run by the free-space check (input error), never "Permission denied"
+  CHECK(full.exit_code == 2);
+  CHECK(full.output.find("GB free") != std::string::npos);
   CHECK(full.output.find("Permission denied") == std::string::npos);
   umount2(dir.c_str(), MNT_DETACH);
 }

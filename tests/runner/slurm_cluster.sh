@@ -140,9 +140,9 @@ cat > long.sweep.toml <<TOML
 name = "long"
 base = "$src/cases/lumped_quickstart.toml"
 [sweep.set]
-solver.end_time = 2.0
+solver.end_time = 15.0  # about 7 s of run: long enough to be cancelled mid-run
 solver.run_in_distance = 0.0
-output.rate = 20000.0
+output.rate = 5000.0
 output.sync_interval = 0.5
 [[sweep.axis]]
 key = "wheelset.speed"
