@@ -14,6 +14,19 @@
 namespace wtsim::solver::detail {
 namespace {
 
+/// Adds the event counters of `more` to `total` (not last_step): ARKODE's counters restart at
+/// every reset, the run reports the sum.
+void add_counters(SolverStatistics& total, const SolverStatistics& more) {
+  total.steps += more.steps;
+  total.error_test_failures += more.error_test_failures;
+  total.explicit_rhs_evals += more.explicit_rhs_evals;
+  total.implicit_rhs_evals += more.implicit_rhs_evals;
+  total.jacobian_evals += more.jacobian_evals;
+  total.linear_setups += more.linear_setups;
+  total.nonlinear_iterations += more.nonlinear_iterations;
+  total.nonlinear_convergence_failures += more.nonlinear_convergence_failures;
+}
+
 // The IMEX pairs Debian's SUNDIALS 6.4 ships (ARK*L2SA: ESDIRK with constant diagonal, so one
 // factorisation of I − γJ serves every implicit stage of a step).
 struct ImexPair {
@@ -106,14 +119,7 @@ class ArkImexIntegrator final : public Integrator {
   [[nodiscard]] SolverStatistics statistics() const override {
     SolverStatistics s = counted_before_reset_;
     const SolverStatistics now = current_statistics();
-    s.steps += now.steps;
-    s.error_test_failures += now.error_test_failures;
-    s.explicit_rhs_evals += now.explicit_rhs_evals;
-    s.implicit_rhs_evals += now.implicit_rhs_evals;
-    s.jacobian_evals += now.jacobian_evals;
-    s.linear_setups += now.linear_setups;
-    s.nonlinear_iterations += now.nonlinear_iterations;
-    s.nonlinear_convergence_failures += now.nonlinear_convergence_failures;
+    add_counters(s, now);
     s.last_step = now.last_step;
     return s;
   }
@@ -160,14 +166,7 @@ class ArkImexIntegrator final : public Integrator {
     }
     const SolverStatistics now = current_statistics(), before = counted_before_reset_;
     const double h = current_step();
-    counted_before_reset_.steps += now.steps;
-    counted_before_reset_.error_test_failures += now.error_test_failures;
-    counted_before_reset_.explicit_rhs_evals += now.explicit_rhs_evals;
-    counted_before_reset_.implicit_rhs_evals += now.implicit_rhs_evals;
-    counted_before_reset_.jacobian_evals += now.jacobian_evals;
-    counted_before_reset_.linear_setups += now.linear_setups;
-    counted_before_reset_.nonlinear_iterations += now.nonlinear_iterations;
-    counted_before_reset_.nonlinear_convergence_failures += now.nonlinear_convergence_failures;
+    add_counters(counted_before_reset_, now);
     if (fixed_step_ > 0.0) {
       c_.check(ARKStepSetFixedStep(m, fixed_step_), "ARKStepSetFixedStep");
     } else if (h > 0.0) {
