@@ -118,7 +118,9 @@ TEST_CASE("wtsim grow: killed mid-generation, --resume gives bitwise the same fi
   const auto started = fs::path(cut + ".work") / "g00002_p1.log";
   for (int i = 0; i < 6000 && !fs::exists(started); ++i) usleep(20 * 1000);
   REQUIRE(fs::exists(started));
-  usleep(300 * 1000);
+  // kill while the passages run and the loop waits for them: the loop may still be syncing
+  // generation 1 when the first logs appear (a kill inside an HDF5 write is not covered)
+  usleep(1500 * 1000);
   kill(-pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
