@@ -106,11 +106,16 @@ GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layo
   }
 }
 
+void GrowthOutput::ensure_open() const {
+  if (ncid_ < 0) check(nc_open(path_.c_str(), NC_WRITE, &ncid_), "cannot reopen the growth file");
+}
+
 GrowthOutput::~GrowthOutput() {
   if (ncid_ >= 0) nc_close(ncid_);
 }
 
 void GrowthOutput::write(std::size_t g, const GenerationRecord& record) {
+  ensure_open();
   auto vars = layout_.variables;
   for (const auto& var : vars) {
     const auto it = record.find(var.name);
@@ -129,10 +134,11 @@ void GrowthOutput::write(std::size_t g, const GenerationRecord& record) {
   const double one = 1.0;
   const std::size_t start = g;
   check(nc_put_var1_double(ncid_, v, &start, &one), "write generation_complete");
-  check(nc_sync(ncid_), "sync");
+  close();  // closed while the next generation's passages run
 }
 
 std::size_t GrowthOutput::completed_generations() const {
+  ensure_open();
   int v = -1;
   check(nc_inq_varid(ncid_, complete_name, &v), "variable generation_complete");
   std::size_t n = 0;
@@ -145,6 +151,7 @@ std::size_t GrowthOutput::completed_generations() const {
 }
 
 GenerationRecord GrowthOutput::read(std::size_t g) const {
+  ensure_open();
   GenerationRecord r;
   for (const auto& var : layout_.variables) {
     int v = -1;
@@ -160,10 +167,12 @@ GenerationRecord GrowthOutput::read(std::size_t g) const {
 }
 
 void GrowthOutput::set_attribute(const std::string& name, const std::string& value) {
+  ensure_open();
   check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
 }
 
 std::string GrowthOutput::attribute(const std::string& name) const {
+  ensure_open();
   std::size_t len = 0;
   if (nc_inq_attlen(ncid_, NC_GLOBAL, name.c_str(), &len) != NC_NOERR) return "";
   std::string value(len, '\0');

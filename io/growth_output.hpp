@@ -56,7 +56,10 @@ class GrowthOutput {
   std::vector<std::size_t> shape(const GrowthVariable& v) const;
   std::string path_;
   GrowthFileLayout layout_;
-  int ncid_ = -1;
+  /// open only while a generation is written (closed between generations, so a kill while the
+  /// passages run leaves a consistent HDF5 file); reopened on demand
+  mutable int ncid_ = -1;
+  void ensure_open() const;
   std::map<std::string, int> dims_;
 };
 
