@@ -14,11 +14,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WTSIM_BUILD_TESTS "Build the test suite" ON)
 option(WTSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 
-# Sanitizer build (scripts/setup.sh --sanitize → build-asan): AddressSanitizer + UBSan on
-# every target, stopping at the first report so that a clean run means zero reports.
+# Sanitizer build (scripts/setup.sh → build-asan, run by the ctest test `sanitize`):
+# AddressSanitizer + UBSan on every target, stopping at the first report so that a clean run
+# means zero reports. -O1 keeps the instrumented unit tests and case runs affordable in CI while
+# keeping the stack traces exact; asserts (Eigen's index checks) stay on.
 option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(WTSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -33,11 +35,15 @@ find_package(nlohmann_json 3.10 REQUIRED)  # sweep manifests (runner/)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+set(WTSIM_BUILD_LABEL ${CMAKE_BUILD_TYPE})
+if(WTSIM_SANITIZE)
+  set(WTSIM_BUILD_LABEL "${CMAKE_BUILD_TYPE}, -O1 -fsanitize=address,undefined")
+endif()
 # Build-time version header (git describe at build time, so it never goes stale).
 set(WTSIM_VERSION_HPP ${CMAKE_BINARY_DIR}/generated/wtsim_version.hpp)
 add_custom_target(wtsim_version_header
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${WTSIM_VERSION_HPP}
-          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -DVERSION=${PROJECT_VERSION} "-DBUILD_TYPE=${WTSIM_BUILD_LABEL}"
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
           -P ${CMAKE_SOURCE_DIR}/scripts/version_header.cmake
   BYPRODUCTS ${WTSIM_VERSION_HPP}

@@ -16,12 +16,16 @@ std::string three_digits(double v) {
 }
 }  // namespace
 
-void check_case_plausibility(const CaseParameters& c) {
-  // case.name becomes the default output file name <name>.nc in the working directory
+std::string default_output_file(const CaseParameters& c) {
   const auto& name = c.text("case.name");
   if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos)
-    c.reject("case.name", "the default output file is <case.name>.nc in the working directory: give a plain name "
-                          "without '/' (write elsewhere with output.file or -o)");
+    c.reject("case.name", "the default output file is <case.name>.nc in the working directory: give a plain file "
+                          "name (no '/' or '\\', not '.' or '..'); write elsewhere with output.file or -o");
+  return name + ".nc";
+}
+
+void check_case_plausibility(const CaseParameters& c) {
+  (void)default_output_file(c);  // case.name is also the NetCDF title: plain even with output.file set
   const double end_time = c.real("solver.end_time"), rate = c.real("output.rate");
   if (end_time * rate < 1.0 - 1e-9)
     c.reject("output.rate", "the output interval 1/output.rate = " + three_digits(1.0 / rate) +

@@ -10,7 +10,12 @@
 
 namespace wtsim::io {
 
-/// Throws if case.name is not a plain file name (it names the default output file), if the run
+/// The default output file <case.name>.nc in the working directory; throws (naming case.name) if
+/// the name is not a plain file name, so that the default output never lands elsewhere. The one
+/// check of case.name: check_case_plausibility and the run's output path both call it.
+std::string default_output_file(const CaseParameters& c);
+
+/// Throws if case.name is not a plain file name (default_output_file), if the run
 /// would record no interval (solver.end_time · output.rate < 1), if the run-in
 /// would take longer than the longest admissible run (tiny speeds), or if the shortest roughness
 /// wavelength excites frequencies above half the output rate.

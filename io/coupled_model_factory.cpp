@@ -145,6 +145,8 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   ProfileChoice profiles;
   profiles.wheel = c.text("contact.wheel_profile");
   profiles.rail = c.text("contact.rail_profile");
+  profiles.wheel_source = "contact.wheel_profile";
+  profiles.rail_source = "contact.rail_profile";
   system::CoupledContactSetup contact;
   try {
     setup.validate();

@@ -259,8 +259,8 @@ ProfilePoints read_simpack(const std::string& path, std::ifstream& in) {
 
 }  // namespace
 
-ProfilePoints read_profile_file(const std::string& path) {
-  std::ifstream in = open_input_file(path, "profile file");
+ProfilePoints read_profile_file(const std::string& path, const std::string& role) {
+  std::ifstream in = open_input_file(path, role);
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });

@@ -25,6 +25,8 @@ struct ProfilePoints {
   std::string comment;    ///< SIMPACK `comment` key, if any
 };
 
-ProfilePoints read_profile_file(const std::string& path);
+/// `role` names the file in messages, with the case key or option that gave it, e.g.
+/// "wheel profile file (contact.wheel_profile)".
+ProfilePoints read_profile_file(const std::string& path, const std::string& role = "profile file");
 
 }  // namespace wtsim::io

@@ -15,11 +15,11 @@ namespace wtsim::io {
 namespace {
 
 geometry::ProfileCurve from_file(const std::string& path, const ProfileChoice& c, int expected_type,
-                                 const char* what) {
-  const ProfilePoints p = read_profile_file(path);
+                                 const char* what, const std::string& source) {
+  const ProfilePoints p = read_profile_file(path, std::string(what) + " profile file (" + source + ")");
   if (p.type >= 0 && p.type != expected_type)
     throw InputError(path + ": error: this is a " + (p.type == 0 ? "rail" : "wheel") + " profile, expected a " + what +
-                     " profile");
+                     " profile (" + source + ")");
   try {
     if (c.smoothing_length > 0.0) {
       geometry::SmoothingOptions o;
@@ -29,7 +29,7 @@ geometry::ProfileCurve from_file(const std::string& path, const ProfileChoice& c
     }
     return geometry::ProfileCurve(p.y, p.z);
   } catch (const std::exception& e) {
-    throw InputError(path + ": error: cannot use it as a " + what + " profile: " + e.what());
+    throw InputError(path + ": error: cannot use it as a " + what + " profile (" + source + "): " + e.what());
   }
 }
 
@@ -45,12 +45,12 @@ double parse_number(const std::string& s, const std::string& option, const std::
 
 geometry::ProfileCurve load_wheel_profile(const ProfileChoice& c) {
   if (c.wheel == "s1002") return geometry::make_s1002_profile();
-  return from_file(c.wheel, c, 1, "wheel");
+  return from_file(c.wheel, c, 1, "wheel", c.wheel_source);
 }
 
 geometry::ProfileCurve load_rail_profile(const ProfileChoice& c) {
   if (c.rail == "uic60") return geometry::make_uic60_head_profile();
-  return from_file(c.rail, c, 0, "rail");
+  return from_file(c.rail, c, 0, "rail", c.rail_source);
 }
 
 double parse_inclination(const std::string& text, const std::string& option) {

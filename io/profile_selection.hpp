@@ -13,6 +13,8 @@ struct ProfileChoice {
   std::string wheel = "s1002";      ///< "s1002" or a .prw / two-column file
   std::string rail = "uic60";       ///< "uic60" or a .prr / two-column file
   double smoothing_length = 0.0;    ///< m, Gaussian length scale for file profiles (0: none)
+  /// what named the files (a case key or a command-line option), for the messages
+  std::string wheel_source = "--wheel-profile", rail_source = "--rail-profile";
 };
 
 geometry::ProfileCurve load_wheel_profile(const ProfileChoice& c);

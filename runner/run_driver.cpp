@@ -136,12 +136,7 @@ std::string failure_keys(const CaseParameters& c, solver::IntegrationFailure kin
 std::string output_path_for(const CaseParameters& c, const RunOptions& options) {
   if (!options.output_path.empty()) return options.output_path;
   if (!c.text("output.file").empty()) return c.text("output.file");
-  // The default name lands in the working directory, whatever case.name contains.
-  const std::string& name = c.text("case.name");
-  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
-    c.reject("case.name", "names the output file <case.name>.nc in the working directory, so it must be a plain file "
-                          "name (no '/', not '.' or '..'); set output.file or -o to write elsewhere");
-  return name + ".nc";
+  return io::default_output_file(c);
 }
 
 RunResult run_case(const CaseParameters& c, const RunOptions& options) {

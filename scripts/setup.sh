@@ -2,10 +2,15 @@
 # Set up wtsim on a Debian 12 machine: install the Debian packages that are missing
 # (apt-get update only when something must be installed), configure and build (Release).
 # Usage: scripts/setup.sh [--no-build | --sanitize]
-#   --sanitize: instead of the Release build, build a second tree (ASAN_BUILD_DIR, default
-#               build-asan) with -fsanitize=address,undefined and run tests/sanitize/run.sh in it
-#               (unit tests and a short run of every cases/paper case; fails on any report).
-# Environment: BUILD_DIR (default: build), ASAN_BUILD_DIR (default: build-asan), JOBS.
+#   (no option): the Release build in BUILD_DIR (default build), then the sanitizer tree
+#               ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined at -O1 -g, only
+#               the two targets its job runs (wtsim, wtsim_tests). The ctest test `sanitize` of the
+#               Release build runs tests/sanitize/run.sh in it (label sanitize; `ctest -LE sanitize`
+#               leaves it out). WTSIM_SANITIZE_BUILD=0 skips the sanitizer tree (the test is then
+#               skipped).
+#   --sanitize: only the sanitizer tree, then run tests/sanitize/run.sh in it (unit tests and a
+#               short run of every cases/paper case; fails on any report).
+# Environment: BUILD_DIR, ASAN_BUILD_DIR, JOBS (default: nproc), WTSIM_SANITIZE_BUILD.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,12 +39,17 @@ if ((${#missing[@]})); then
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0
+jobs=${JOBS:-$(nproc)}
+asan_dir=${ASAN_BUILD_DIR:-build-asan}
+build_sanitizer_tree() {
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$asan_dir" -j "$jobs" --target wtsim wtsim_tests
+}
 if [ "${1:-}" = "--sanitize" ]; then
-  asan_dir=${ASAN_BUILD_DIR:-build-asan}
-  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$asan_dir" -j "${JOBS:-$(nproc)}"
+  build_sanitizer_tree
   exec tests/sanitize/run.sh "$asan_dir"
 fi
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build_dir" -j "${JOBS:-$(nproc)}"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$(realpath -m "$asan_dir")" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+if [ "${WTSIM_SANITIZE_BUILD:-1}" != 0 ]; then build_sanitizer_tree; fi

@@ -78,7 +78,7 @@ TEST_CASE("wtsim contact --shift: patch maps and strip study at both ends of the
   }
 }
 
-TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry at the same shift") {
+TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry and normal problem at the same shift") {
   // rigid wheelset on cheap flexible rails: only the contact geometry matters here
   const auto c = wtsim::io::parse_case_text(R"([wheelset]
 model = "rigid"
@@ -120,6 +120,18 @@ reference = "point"
       CHECK(json_number(r.output, "rolling_radius") == doctest::Approx(st.rolling_radius).epsilon(1e-12));
       CHECK(json_number(r.output, "contact_y_wheel") == doctest::Approx(st.wheel_y).epsilon(1e-12).scale(1e-3));
       CHECK(json_number(r.output, "contact_y_rail") == doctest::Approx(st.rail_y).epsilon(1e-12).scale(1e-3));
+      // the normal problem at the coupled model's approach δ of this state: the same EKP solve
+      // on the same table gap, so the normal force and the equivalent semi-axes agree to the
+      // printed precision too (no interpolation between them: both look up the same row pair)
+      REQUIRE(st.approach > 0.0);
+      const auto n = run_wtsim("contact --approach " + shift_text(st.approach) + " --side " +
+                               std::string(w == 0 ? "left" : "right") + " --shift " + shift_text(shift) + setup + " --json");
+      CAPTURE(n.output);
+      REQUIRE(n.exit_code == 0);
+      CHECK(json_number(n.output, "normal_force") == doctest::Approx(st.normal_force).epsilon(1e-10));
+      CHECK(json_number(n.output, "ellipse_a") == doctest::Approx(st.semi_axis_x).epsilon(1e-10));
+      CHECK(json_number(n.output, "ellipse_b") == doctest::Approx(st.semi_axis_y).epsilon(1e-10));
+      CHECK(json_number(n.output, "contact_angle") == doctest::Approx(st.geometric_contact_angle).epsilon(1e-12));
     }
   }
 }

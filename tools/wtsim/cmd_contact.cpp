@@ -11,6 +11,7 @@
 #include "io/contact_patch_output.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
+#include "io/output_file.hpp"
 #include "io/parameter_schema.hpp"
 #include "model/contact/contact_geometry_table.hpp"
 #include "model/contact/contact_reference.hpp"
@@ -85,6 +86,11 @@ int run_contact(const Args& a) {
             "--strips/--cells: error: the strip study (--strip-study) sweeps 5..53 strips itself");
     require(a.normal == "ekp", "--normal " + a.normal + ": error: the strip study (--strip-study) uses EKP");
   }
+  // a wrong -o or --patch (a directory, a missing directory, a profile file, an existing file
+  // without --overwrite) is reported before the table build and the solve, as `wtsim run` does
+  const std::vector<std::string> inputs{a.p.profiles.wheel, a.p.profiles.rail};
+  if (!a.output.empty()) io::check_output_path(a.output, a.overwrite, inputs);
+  if (!a.patch.empty()) io::check_output_path(a.patch, a.overwrite, inputs);
   if (by_vertical)
     require(a.vertical_load > 0.0 && std::isfinite(a.vertical_load),
             "--vertical-load " + num(a.vertical_load) + ": error: the vertical load must be > 0 N");
