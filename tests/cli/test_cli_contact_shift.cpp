@@ -101,12 +101,25 @@ reference = "point"
   const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
   const std::string setup = " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " + shift_text(back_to_back);
   auto y = m->static_equilibrium(0.0);
-  const std::size_t lateral = m->wheelset_q_offset() + 0;  // rigid wheelset DOF 0: lateral y
+  const std::size_t lateral = m->wheelset_q_offset() + 0;   // rigid wheelset DOF 0: lateral y
+  const std::size_t vertical = m->wheelset_q_offset() + 1;  // DOF 1: vertical z
   const double y0 = y[lateral];
+  const double static_approach[2] = {m->contact_state(0, 0.0, y.data()).approach,
+                                     m->contact_state(1, 0.0, y.data()).approach};
   for (double wheelset_shift : {-0.009, -0.003, 0.002, 0.007}) {
     y[lateral] = y0 + wheelset_shift;
     for (int w = 0; w < 2; ++w) {
-      const auto st = m->contact_state(w, 0.0, y.data());
+      // a lateral shift alone lifts the wheel off or presses it in (the rolling radius changes):
+      // move the wheelset vertically back to this wheel's static approach (δ is linear in z, so
+      // one secant step is exact; z does not change the lateral shift)
+      auto yw = y;
+      const double dz = 1e-5;
+      const double d0 = m->contact_state(w, 0.0, yw.data()).approach;
+      yw[vertical] += dz;
+      const double d1 = m->contact_state(w, 0.0, yw.data()).approach;
+      yw[vertical] += (static_approach[w] - d1) * dz / (d1 - d0);
+      const auto st = m->contact_state(w, 0.0, yw.data());
+      CHECK(st.approach == doctest::Approx(static_approach[w]).epsilon(1e-9));
       // --shift is toward the queried wheel: Δy for the left wheel, −Δy for the right one
       const double shift = w == 0 ? st.lateral_shift : -st.lateral_shift;
       CAPTURE(w);
