@@ -40,6 +40,9 @@ PassageSummary run_growth_passage(const io::CaseParameters& c, const std::string
   const double distance_per_record = speed / c.real("output.rate");
   const int wheel = g.rail;
   PassageSummary summary;
+  // the patch's wear volume per distance rolled at each record, against the contact X: the
+  // reference for where in the patch the wear falls (bench/growth_physics.py)
+  std::vector<double> sample_x, sample_rate;
 
   RunOptions o;
   o.output_path = run_path;
@@ -51,8 +54,11 @@ PassageSummary run_growth_passage(const io::CaseParameters& c, const std::string
     const auto& state = coupled.contact_state(wheel, t, y);
     if (!(state.normal_force > 0.0)) return;
     // the material point under the contact is X = V t (DESIGN.md §1); the cells sit at x, s from it
-    summary.worn_volume_sampled += grid.deposit(coupled.coupling(wheel).patch(), speed * t, state.rail_y,
-                                                distance_per_record, speed, g.law);
+    const double volume = grid.deposit(coupled.coupling(wheel).patch(), speed * t, state.rail_y,
+                                       distance_per_record, speed, g.law);
+    summary.worn_volume_sampled += volume;
+    sample_x.push_back(speed * t);
+    sample_rate.push_back(volume / distance_per_record);
   };
   const RunResult r = run_case(c, o);
   summary.status = r.status;
@@ -75,6 +81,9 @@ PassageSummary run_growth_passage(const io::CaseParameters& c, const std::string
   nc.add_coordinate("x", x, "m", "material track coordinate X of the cell centre");
   nc.add_coordinate("s", s, "m", "rail profile coordinate of the cell centre (crown = 0, + field side)");
   nc.add_variable("wear_depth", {"x", "s"}, grid.depth(), "m", "worn depth of one passage");
+  nc.add_coordinate("sample_x", sample_x, "m", "contact point X = V t of the wear samples in contact");
+  nc.add_variable("patch_wear_rate", {"sample_x"}, sample_rate, "m2",
+                  "worn volume of the whole patch per distance rolled, at the contact point X");
   nc.add_dimension("scalar", 1);
   for (const auto& f : summary_fields) nc.add_variable(f.name, {"scalar"}, {summary.*(f.member)}, f.units, f.long_name);
   nc.set_attribute("run_status", summary.status);
