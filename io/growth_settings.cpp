@@ -33,8 +33,6 @@ GrowthSettings growth_settings(const CaseParameters& c) {
     c.reject("track.model", "corrugation growth needs the flexible track (FASTSIM contact cells carry the wear)");
   if (c.text("contact.tangential") != "fastsim")
     c.reject("contact.tangential", "corrugation growth needs FASTSIM tangential contact (wear comes from its cells)");
-  if (c.text("excitation.rails") != "equal")
-    c.reject("excitation.rails", "corrugation growth feeds one grown roughness back to both rails: use \"equal\"");
   g.law = wear_law_parameters(c);
   g.rail = c.text("growth.rail") == "left" ? 0 : 1;
   g.generations = int(c.integer("growth.generations"));

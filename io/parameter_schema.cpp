@@ -279,7 +279,8 @@ std::vector<ParameterSpec> build_schema() {
            "Wear grid: lateral band from this rail-profile coordinate (crown = 0, + toward the field side)"),
       real("growth.lateral_max", "m", 0.03, at_least(-0.05), at_most(0.05), "Wear grid: lateral band to this coordinate"),
       choice("growth.rail", "left", {"left", "right"},
-             "Rail whose wear is recorded and fed back (the roughness is applied to both rails)"),
+             "Rail of the main output variables (each rail carries its own roughness fed by its own wear; the other "
+             "rail's variables carry the suffix _opposite)"),
       integer("growth.generations", 10, at_least(1), at_most(100000),
               "Stop after this many generations (the --generations option overrides it)"),
       choice("growth.update", "adaptive", {"adaptive", "fixed"},

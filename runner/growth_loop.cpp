@@ -1,5 +1,6 @@
 #include "runner/growth_loop.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +58,21 @@ std::vector<io::GrowthVariable> growth_variables() {
   };
 }
 
+// Variables of growth.rail that the opposite rail has as well (name + opposite_suffix).
+constexpr const char* per_rail_variables[] = {"roughness",      "roughness_map", "lateral_weight",      "mean_worn_depth",
+                                              "roughness_rms",  "roughness_level", "growth_rate",
+                                              "passage_worn_volume"};
+constexpr const char* opposite_suffix = "_opposite";
+
+std::vector<io::GrowthVariable> growth_variables_both_rails() {
+  auto v = growth_variables();
+  for (const char* name : per_rail_variables)
+    for (const auto& base : growth_variables())
+      if (base.name == name)
+        v.push_back({base.name + opposite_suffix, base.units, base.long_name + " (opposite rail)", base.dimensions});
+  return v;
+}
+
 /// The initial roughness of the case, sampled on the lattice X_k = x_start + (k + ½) dx over
 /// [x_min, x_max] (the passage range).
 struct Lattice {
@@ -89,23 +105,30 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   lat.dx = g.grid.dx;
   lat.k_min = long(std::floor((g.x_min - g.grid.x_start) / g.grid.dx));
   lat.k_max = long(std::ceil((g.x_max - g.grid.x_start) / g.grid.dx));
-  std::vector<double> r0(std::size_t(lat.k_max - lat.k_min + 1));
+  // r0[side][k]: side 0 = growth.rail, 1 = the opposite rail (its own realisation or file
+  // with excitation.rails = "independent", else the same roughness)
+  std::array<std::vector<double>, 2> r0;
   {
     const double v = c.real("wheelset.speed");
     const io::CaseParameters wide = io::parse_case_text(
         c.canonical_toml(), c.source_file,
         {"solver.run_in_distance=" + num(-lat.x(lat.k_min) + g.grid.dx), "solver.end_time=" + num((lat.x(lat.k_max) + g.grid.dx) / v)});
-    const auto rough = io::build_roughness(wide);
-    for (long k = lat.k_min; k <= lat.k_max; ++k) r0[std::size_t(k - lat.k_min)] = rough->height(lat.x(k));
+    const bool independent = c.text("excitation.rails") == "independent";
+    for (int side = 0; side < 2; ++side) {
+      const bool right = (side == 0) == (g.rail == 1);
+      const auto rough = io::build_roughness(wide, independent && right);
+      for (long k = lat.k_min; k <= lat.k_max; ++k) r0[side].push_back(rough->height(lat.x(k)));
+    }
   }
 
   // ---- layout and the state of the last complete generation
   io::GrowthFileLayout layout;
   for (std::size_t i = 0; i < nx; ++i) layout.x.push_back(g.grid.x_centre(i));
   for (std::size_t j = 0; j < ns; ++j) layout.s.push_back(g.grid.s_centre(j));
-  std::vector<double> line0(nx);
-  for (std::size_t i = 0; i < nx; ++i) line0[i] = r0[std::size_t(long(i) - lat.k_min)];
-  const auto spectrum0 = spectrum::roughness_band_spectrum(line0, g.grid.dx);
+  std::array<std::vector<double>, 2> line0;
+  for (int side = 0; side < 2; ++side)
+    for (std::size_t i = 0; i < nx; ++i) line0[side].push_back(r0[side][std::size_t(long(i) - lat.k_min)]);
+  const auto spectrum0 = spectrum::roughness_band_spectrum(line0[0], g.grid.dx);
   layout.wavelength = spectrum0.wavelength;
   for (double nominal : spectrum0.wavenumber_nominal) {
     double level = io::growth_output_fill;
@@ -115,10 +138,12 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   }
   for (const auto& p : g.passages)
     layout.passage_labels.push_back("traffic " + std::to_string(p.entry + 1) + " passage " + std::to_string(p.repeat + 1));
-  layout.variables = growth_variables();
+  layout.variables = growth_variables_both_rails();
+  // the name of a per-rail variable for a side
+  const auto named = [](const std::string& name, int side) { return side == 0 ? name : name + opposite_suffix; };
 
-  wear::RoughnessMap map;
-  map.nx = nx, map.ns = ns, map.dx = g.grid.dx, map.ds = g.grid.ds;
+  std::array<wear::RoughnessMap, 2> maps;
+  for (auto& map : maps) map.nx = nx, map.ns = ns, map.dx = g.grid.dx, map.ds = g.grid.ds;
   std::unique_ptr<io::GrowthOutput> out;
   io::GenerationRecord last;
   std::size_t generation = 0;
@@ -138,8 +163,10 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
     if (done == 0) throw io::InputError(options.resume_path + ": error: --resume: no complete generation in the file");
     generation = done - 1;
     last = out->read(generation);
-    map.height = last.at("roughness_map");
-    map.lateral_weight = last.at("lateral_weight");
+    for (int side = 0; side < 2; ++side) {
+      maps[side].height = last.at(named("roughness_map", side));
+      maps[side].lateral_weight = last.at(named("lateral_weight", side));
+    }
   } else {
     out = std::make_unique<io::GrowthOutput>(options.output_path, layout, options.overwrite);
     const auto info = io::build_info();
@@ -154,17 +181,24 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
     out->set_attribute("git_commit", info.git_commit);
     out->set_attribute("wear_model", wear::wear_model_name(g.law.model));
     out->set_attribute("run_status", "running");
-    map.height.assign(nx * ns, 0.0);
-    for (std::size_t i = 0; i < nx; ++i)
-      for (std::size_t j = 0; j < ns; ++j) map.height[i * ns + j] = line0[i];
-    map.lateral_weight.assign(ns, 0.0);
-    last["roughness"] = line0;
-    last["roughness_map"] = map.height;
-    last["lateral_weight"] = map.lateral_weight;
-    for (const char* k : {"generation_axles", "cumulative_axles", "cumulative_tonnage", "mean_worn_depth"}) last[k] = {0.0};
-    last["roughness_rms"] = {spectrum0.rms};
-    last["roughness_level"] = spectrum0.level;
-    last["growth_rate"].assign(spectrum0.level.size(), 0.0);
+    out->set_attribute("rail", g.rail == 0 ? "left" : "right");
+    out->set_attribute("opposite_rail", g.rail == 0 ? "right" : "left");
+    for (const char* k : {"generation_axles", "cumulative_axles", "cumulative_tonnage"}) last[k] = {0.0};
+    for (int side = 0; side < 2; ++side) {
+      auto& map = maps[side];
+      map.height.assign(nx * ns, 0.0);
+      for (std::size_t i = 0; i < nx; ++i)
+        for (std::size_t j = 0; j < ns; ++j) map.height[i * ns + j] = line0[side][i];
+      map.lateral_weight.assign(ns, 0.0);
+      const auto spec = spectrum::roughness_band_spectrum(line0[side], g.grid.dx);
+      last[named("roughness", side)] = line0[side];
+      last[named("roughness_map", side)] = map.height;
+      last[named("lateral_weight", side)] = map.lateral_weight;
+      last[named("mean_worn_depth", side)] = {0.0};
+      last[named("roughness_rms", side)] = {spec.rms};
+      last[named("roughness_level", side)] = spec.level;
+      last[named("growth_rate", side)].assign(spec.level.size(), 0.0);
+    }
     for (const auto& v : layout.variables)
       if (v.dimensions == std::vector<std::string>{"passage"}) last[v.name].assign(np, 0.0);
     out->write(0, last);
@@ -180,8 +214,9 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   const std::string self = self_executable_path();
   while (true) {
     const double axles = last.at("cumulative_axles")[0], tonnage = last.at("cumulative_tonnage")[0];
-    double peak_level = -HUGE_VAL;
-    for (double l : last.at("roughness_level")) peak_level = std::max(peak_level, l);
+    double peak_level = -HUGE_VAL;  // over both rails
+    for (int side = 0; side < 2; ++side)
+      for (double l : last.at(named("roughness_level", side))) peak_level = std::max(peak_level, l);
     if (int(generation) >= total_generations) break;
     if (g.max_axles > 0.0 && axles >= g.max_axles) {
       result.stop_reason = "growth.max_axles reached";
@@ -198,17 +233,21 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
     const std::size_t next = generation + 1;
     char stem[32];
     std::snprintf(stem, sizeof stem, "g%05zu", next);
-    // ---- the roughness the passages see: the grown contact line inside the section
-    const std::string rough_path = (work / (std::string(stem) + "_roughness.txt")).string();
-    {
-      std::ofstream f(rough_path);
-      f << "# wtsim grow: contact-line roughness of generation " << generation << " (X m, r m)\n";
-      const auto& line = last.at("roughness");
+    // ---- the roughness the passages see: each rail's grown contact line inside the section
+    std::array<std::string, 2> rough_paths;  // by wheel: 0 left, 1 right
+    for (int side = 0; side < 2; ++side) {
+      const int wheel = side == 0 ? g.rail : 1 - g.rail;
+      const std::string& path = rough_paths[wheel] =
+          (work / (std::string(stem) + (wheel == 0 ? "_roughness_left.txt" : "_roughness_right.txt"))).string();
+      std::ofstream f(path);
+      f << "# wtsim grow: contact-line roughness of the " << (wheel == 0 ? "left" : "right") << " rail, generation "
+        << generation << " (X m, r m)\n";
+      const auto& line = last.at(named("roughness", side));
       for (long k = lat.k_min; k <= lat.k_max; ++k) {
         const bool inside = k >= 0 && k < long(nx);
-        f << num(lat.x(k)) << " " << num(inside ? line[std::size_t(k)] : r0[std::size_t(k - lat.k_min)]) << "\n";
+        f << num(lat.x(k)) << " " << num(inside ? line[std::size_t(k)] : r0[side][std::size_t(k - lat.k_min)]) << "\n";
       }
-      if (!f) throw io::OutputError(rough_path + ": cannot write the roughness file");
+      if (!f) throw io::OutputError(path + ": cannot write the roughness file");
     }
     std::vector<ProcessTask> tasks;
     std::vector<std::string> wear_paths, run_paths;
@@ -223,7 +262,9 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
            "solver.run_in_distance=" + num(c.real("solver.run_in_distance") + tp.phase * c.real("track.sleeper_spacing")),
            "solver.end_time=" + num((g.grid.x_end + g.run_out_distance) / tp.speed),
            "output.rate=" + num(1.0 / wear_sample_interval(c, g.grid.dx, tp.speed)), "output.patch_snapshot_times=\"\"", "excitation.type=\"measured\"",
-           "excitation.measured.file=\"" + fs::absolute(rough_path).string() + "\"",
+           "excitation.rails=\"independent\"",
+           "excitation.measured.file=\"" + fs::absolute(rough_paths[0]).string() + "\"",
+           "excitation.measured.file_right=\"" + fs::absolute(rough_paths[1]).string() + "\"",
            "excitation.measured.height_scale=1.0",
            // concurrent passages share the cores: one thread each (results are bitwise the same)
            jobs > 1 ? "solver.threads=1" : "solver.threads=" + std::to_string(c.integer("solver.threads"))});
@@ -250,27 +291,29 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
         failure = tasks[p].label + " (log " + tasks[p].log_path + "): " + outcomes[p].message;
     // ---- the generation's wear: Σ_p axles_p w_p, summaries per passage
     io::GenerationRecord rec;
-    std::vector<double> mix(nx * ns, 0.0);
+    std::array<std::vector<double>, 2> mix{std::vector<double>(nx * ns, 0.0), std::vector<double>(nx * ns, 0.0)};
     double mix_axles = 0.0, mix_tonnage = 0.0;
     for (const char* k : {"passage_axles", "passage_speed", "passage_axle_load", "passage_phase", "passage_worn_volume",
                           "passage_normal_force_mean", "passage_normal_force_rms", "passage_contact_losses",
-                          "passage_wall_time"})
+                          "passage_wall_time", "passage_worn_volume_opposite"})
       rec[k].assign(np, 0.0);
     for (std::size_t p = 0; p < np && failure.empty(); ++p) {
-      std::vector<double> depth;
-      const PassageSummary s = read_passage_wear(wear_paths[p], depth);
+      std::array<std::vector<double>, 2> depth;
+      const PassageSummary s = read_passage_wear(wear_paths[p], depth[0], depth[1]);
       if (s.status != "completed") {
         failure = tasks[p].label + ": run " + s.status;
         break;
       }
       const auto& tp = g.passages[p];
-      for (std::size_t k = 0; k < depth.size(); ++k) mix[k] += tp.axles * depth[k];
+      for (int side = 0; side < 2; ++side)
+        for (std::size_t k = 0; k < depth[side].size(); ++k) mix[side][k] += tp.axles * depth[side][k];
       mix_axles += tp.axles;
       mix_tonnage += tp.axles * tp.axle_load / standard_gravity / 1000.0;
       rec["passage_speed"][p] = tp.speed;
       rec["passage_axle_load"][p] = tp.axle_load;
       rec["passage_phase"][p] = tp.phase;
       rec["passage_worn_volume"][p] = s.worn_volume_grid;
+      rec["passage_worn_volume_opposite"][p] = s.worn_volume_grid_opposite;
       rec["passage_normal_force_mean"][p] = s.normal_force_mean;
       rec["passage_normal_force_rms"][p] = s.normal_force_rms;
       rec["passage_contact_losses"][p] = s.contact_losses;
@@ -280,40 +323,56 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
       result.status = "failed: generation " + std::to_string(next) + ", " + failure;
       break;
     }
-    const double rms = last.at("roughness_rms")[0];
-    double limit = g.max_update;
-    if (g.max_update_rms_fraction > 0.0)
-      limit = limit > 0.0 ? std::min(limit, g.max_update_rms_fraction * rms) : g.max_update_rms_fraction * rms;
-    wear::GenerationUpdate u;
-    try {
-      u = wear::apply_generation_wear(map, mix, g.adaptive, limit);
-    } catch (const std::runtime_error& e) {
-      result.status = "failed: generation " + std::to_string(next) + ": " + e.what();
-      break;
+    // ---- one scale N_g for both rails (the same traffic): fixed 1, or adaptive so that the
+    // largest change of r on either rail is its limit
+    double scale = 1.0;
+    if (g.adaptive) {
+      scale = HUGE_VAL;
+      for (int side = 0; side < 2; ++side) {
+        const double rms = last.at(named("roughness_rms", side))[0];
+        double limit = g.max_update;
+        if (g.max_update_rms_fraction > 0.0)
+          limit = limit > 0.0 ? std::min(limit, g.max_update_rms_fraction * rms) : g.max_update_rms_fraction * rms;
+        const double fluct = wear::largest_wear_fluctuation(maps[side], mix[side]);
+        if (fluct > 0.0) scale = std::min(scale, limit / fluct);
+      }
+      if (!(scale < HUGE_VAL)) {
+        result.status = "failed: generation " + std::to_string(next) +
+                        ": no wear fluctuation on the growth section of either rail in this generation (no contact, "
+                        "or zero wear rate): the adaptive update cannot scale it";
+        break;
+      }
     }
-    for (std::size_t p = 0; p < np; ++p) rec["passage_axles"][p] = u.scale * g.passages[p].axles;
-    const auto line = wear::contact_line_roughness(map);
-    const auto spec = spectrum::roughness_band_spectrum(line, g.grid.dx);
-    const double gen_axles = u.scale * mix_axles;
-    rec["roughness"] = line;
-    rec["roughness_map"] = map.height;
-    rec["lateral_weight"] = map.lateral_weight;
+    for (std::size_t p = 0; p < np; ++p) rec["passage_axles"][p] = scale * g.passages[p].axles;
+    const double gen_axles = scale * mix_axles;
     rec["generation_axles"] = {gen_axles};
     rec["cumulative_axles"] = {axles + gen_axles};
-    rec["cumulative_tonnage"] = {tonnage + u.scale * mix_tonnage};
-    rec["mean_worn_depth"] = {last.at("mean_worn_depth")[0] + u.mean_worn_depth};
-    rec["roughness_rms"] = {spec.rms};
-    rec["roughness_level"] = spec.level;
-    auto& rate = rec["growth_rate"];
-    rate.assign(spec.level.size(), 0.0);
-    for (std::size_t b = 0; b < rate.size(); ++b)
-      rate[b] = (spec.level[b] - last.at("roughness_level")[b]) / gen_axles * axles_per_rate_unit;
+    rec["cumulative_tonnage"] = {tonnage + scale * mix_tonnage};
+    double max_change = 0.0, rms_main = 0.0;
+    for (int side = 0; side < 2; ++side) {
+      const wear::GenerationUpdate u = wear::apply_generation_wear(maps[side], mix[side], scale);
+      max_change = std::max(max_change, u.max_change);
+      const auto line = wear::contact_line_roughness(maps[side]);
+      const auto spec = spectrum::roughness_band_spectrum(line, g.grid.dx);
+      if (side == 0) rms_main = spec.rms;
+      rec[named("roughness", side)] = line;
+      rec[named("roughness_map", side)] = maps[side].height;
+      rec[named("lateral_weight", side)] = maps[side].lateral_weight;
+      rec[named("mean_worn_depth", side)] = {last.at(named("mean_worn_depth", side))[0] + u.mean_worn_depth};
+      rec[named("roughness_rms", side)] = {spec.rms};
+      rec[named("roughness_level", side)] = spec.level;
+      auto& rate = rec[named("growth_rate", side)];
+      rate.assign(spec.level.size(), 0.0);
+      const auto& previous = last.at(named("roughness_level", side));
+      for (std::size_t b = 0; b < rate.size(); ++b)
+        rate[b] = (spec.level[b] - previous[b]) / gen_axles * axles_per_rate_unit;
+    }
     out->write(next, rec);
     generation = next;
     last = std::move(rec);
     if (options.progress != io::ProgressMode::none)
       std::fprintf(stderr, "generation %zu: %.6g axles (cumulative %.6g), rms %.4g um, max change %.3g um\n", next,
-                   gen_axles, last.at("cumulative_axles")[0], spec.rms * 1e6, u.max_change * 1e6);
+                   gen_axles, last.at("cumulative_axles")[0], rms_main * 1e6, max_change * 1e6);
     if (!g.keep_passage_outputs)
       for (std::size_t p = 0; p < np; ++p) fs::remove(run_paths[p]);
   }

@@ -17,18 +17,21 @@ struct PassageSummary {
   double worn_volume_grid = 0.0;     ///< Σ depth ΔX Δs on the grid, m³
   double worn_volume_sampled = 0.0;  ///< Σ over records of the law's volume rate × Δt, m³
   double worn_volume_outside = 0.0;  ///< deposited outside the grid, m³
+  double worn_volume_grid_opposite = 0.0;  ///< Σ depth ΔX Δs on the opposite rail's grid, m³
   double normal_force_mean = 0.0;    ///< recorded wheel, N
   double normal_force_rms = 0.0;     ///< dynamic part (about the mean), N
   double contact_losses = 0.0;       ///< contact-loss events of the recorded wheel
   double wall_time = 0.0;            ///< s
 };
 
-/// Runs the passage, writes the wear grid to `wear_path` (NetCDF: wear_depth(x, s) and the
-/// summary) and the run's own output to `run_path`. Throws InputError for invalid input.
+/// Runs the passage, writes the wear grids to `wear_path` (NetCDF: wear_depth(x, s) of
+/// growth.rail, wear_depth_opposite(x, s) of the other rail, and the summary) and the run's own output to `run_path`. Throws InputError for invalid input.
 PassageSummary run_growth_passage(const io::CaseParameters& c, const std::string& wear_path, const std::string& run_path,
                                   io::ProgressMode progress);
 
-/// Reads a wear file written by run_growth_passage: the depth grid (row-major x, s) and summary.
-PassageSummary read_passage_wear(const std::string& wear_path, std::vector<double>& depth);
+/// Reads a wear file written by run_growth_passage: the depth grids (row-major x, s) of
+/// growth.rail and of the opposite rail, and the summary.
+PassageSummary read_passage_wear(const std::string& wear_path, std::vector<double>& depth,
+                                 std::vector<double>& depth_opposite);
 
 }  // namespace wtsim::runner

@@ -26,6 +26,14 @@ struct GenerationUpdate {
   double max_change = 0.0;       ///< largest |change| of r(X, s), m
 };
 
+/// Largest |Δw(X, s) − mean_X Δw(·, s)| of `mix_wear` (m, same layout as height): the change
+/// of r that one multiple of the mix makes.
+double largest_wear_fluctuation(const RoughnessMap& r, const std::vector<double>& mix_wear);
+
+/// Applies the generation with a given scale N_g (multiples of the mix). Several rails under
+/// the same traffic share one scale (runner/growth_loop: the adaptive limit over all rails).
+GenerationUpdate apply_generation_wear(RoughnessMap& r, const std::vector<double>& mix_wear, double scale);
+
 /// Applies the generation: `mix_wear` = Σ_p axles_p w_p (m, same layout as height).
 /// adaptive: scale = limit / max|fluctuation| (limit > 0, m); else scale = 1.
 /// Throws std::runtime_error when the adaptive update meets a generation without wear.
