@@ -208,15 +208,17 @@ def figures(results, out_dir):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True, sharey=True)
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True, sharey=True, constrained_layout=True)
     vmax = max(np.nanmax(np.abs(r["rate_map"])) for r in results)
     for ax, res in zip(axes.ravel(), results):
         m = ax.pcolormesh(res["centre"], res["wl"] * 1e3, res["rate_map"], shading="nearest", cmap="RdBu_r",
                           vmin=-vmax, vmax=vmax)
         ax.axhline(res["speed"] / PINNED_PINNED_HZ * 1e3, color="k", ls=":", lw=1)
         ax.set_yscale("log")
-        ax.set_title(res["label"], fontsize=9)
+        ax.set_title(res["label"] + " (dotted: V / pinned-pinned)", fontsize=9)
+    for ax in axes[-1]:
         ax.set_xlabel("position in the sleeper bay X mod d / d (sleeper at 0)")
+    for ax in axes[:, 0]:
         ax.set_ylabel("wavelength [mm]")
     fig.colorbar(m, ax=axes, label="growth rate [dB per 1e5 axles]")
     path = os.path.join(out_dir, "growth_rate_map.png")

@@ -34,6 +34,18 @@ void check_case_plausibility(const CaseParameters& c) {
     c.reject("solver.run_in_distance", "at wheelset.speed = " + three_digits(speed) + " m/s the run-in takes " +
                                            three_digits(run_in / speed) + " s, longer than the longest run (" +
                                            three_digits(longest_run) + " s): shorten the run-in or raise the speed");
+  // a driving torque: the rigid wheelset's spin coordinate carries it; below the adhesion limit
+  if (const double torque = c.real("wheelset.drive_torque"); torque != 0.0) {
+    if (c.text("track.model") != "flexible" || c.text("wheelset.model") != "rigid")
+      c.reject("wheelset.drive_torque", "a driving torque needs track.model = \"flexible\" and wheelset.model = "
+                                        "\"rigid\" (the rigid wheelset's spin coordinate carries it; the flexible "
+                                        "wheelset has no torque input)");
+    const double limit = c.real("contact.friction_coefficient") * c.real("wheelset.axle_load") *
+                         c.real("wheelset.nominal_rolling_radius");
+    if (!(std::abs(torque) < limit))
+      c.reject("wheelset.drive_torque", "|" + three_digits(torque) + "| N m must stay below the adhesion limit mu N r0 = " +
+                                            three_digits(limit) + " N m (no steady rolling state beyond it)");
+  }
   // the shortest roughness wavelength passes the contact at V / lambda: above the output
   // Nyquist frequency the recorded response is aliased
   const auto& type = c.text("excitation.type");

@@ -2,6 +2,10 @@
 
 #include <netcdf.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 
@@ -30,7 +34,9 @@ GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layo
     : path_(path), layout_(layout) {
   if (!overwrite && std::filesystem::exists(path))
     throw OutputError(path + ": output file exists (use --overwrite to replace it, or --resume to continue it)");
-  check(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "cannot create the growth output file");
+  // created as the update copy and renamed into place (modify), so the file never exists half-made
+  const std::string partial = path + ".partial";
+  check(nc_create(partial.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "cannot create the growth output file");
   int gdim = -1;
   check(nc_def_dim(ncid_, "generation", NC_UNLIMITED, &gdim), "define dimension generation");
   dims_["generation"] = gdim;
@@ -89,11 +95,11 @@ GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layo
           "long_name of " + var.name);
   }
   check(nc_enddef(ncid_), "end of definitions");
-  check(nc_sync(ncid_), "sync");
+  publish(partial);
 }
 
 GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layout) : path_(path), layout_(layout) {
-  check(nc_open(path.c_str(), NC_WRITE, &ncid_), "cannot open the growth file to resume");
+  check(nc_open(path.c_str(), NC_NOWRITE, &ncid_), "cannot open the growth file to resume");
   for (const char* d : {"generation", "x", "s", "wavelength", "passage"}) {
     int id = -1;
     check(nc_inq_dimid(ncid_, d, &id), std::string("dimension ") + d + " (not a wtsim growth file?)");
@@ -107,7 +113,33 @@ GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layo
 }
 
 void GrowthOutput::ensure_open() const {
-  if (ncid_ < 0) check(nc_open(path_.c_str(), NC_WRITE, &ncid_), "cannot reopen the growth file");
+  if (ncid_ < 0) check(nc_open(path_.c_str(), NC_NOWRITE, &ncid_), "cannot reopen the growth file");
+}
+
+void GrowthOutput::modify(const std::function<void()>& change) {
+  // A kill inside an HDF5 write can leave the file unreadable: change a copy, make it durable,
+  // then rename it over the file (atomic), so the file is always the old or the new version.
+  close();
+  const std::string partial = path_ + ".partial";
+  std::error_code ec;
+  std::filesystem::copy_file(path_, partial, std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw OutputError(partial + ": cannot copy the growth file for the update: " + ec.message());
+  check(nc_open(partial.c_str(), NC_WRITE, &ncid_), "cannot open the update copy " + partial);
+  change();
+  publish(partial);
+}
+
+void GrowthOutput::publish(const std::string& partial) {
+  close();
+  std::error_code ec;
+  const int fd = ::open(partial.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw OutputError(partial + ": cannot sync the update copy: " + std::strerror(errno));
+  }
+  ::close(fd);
+  std::filesystem::rename(partial, path_, ec);
+  if (ec) throw OutputError(path_ + ": cannot replace the growth file by its update: " + ec.message());
 }
 
 GrowthOutput::~GrowthOutput() {
@@ -115,7 +147,10 @@ GrowthOutput::~GrowthOutput() {
 }
 
 void GrowthOutput::write(std::size_t g, const GenerationRecord& record) {
-  ensure_open();
+  modify([&] { write_record(g, record); });
+}
+
+void GrowthOutput::write_record(std::size_t g, const GenerationRecord& record) {
   auto vars = layout_.variables;
   for (const auto& var : vars) {
     const auto it = record.find(var.name);
@@ -134,7 +169,6 @@ void GrowthOutput::write(std::size_t g, const GenerationRecord& record) {
   const double one = 1.0;
   const std::size_t start = g;
   check(nc_put_var1_double(ncid_, v, &start, &one), "write generation_complete");
-  close();  // closed while the next generation's passages run
 }
 
 std::size_t GrowthOutput::completed_generations() const {
@@ -167,8 +201,14 @@ GenerationRecord GrowthOutput::read(std::size_t g) const {
 }
 
 void GrowthOutput::set_attribute(const std::string& name, const std::string& value) {
-  ensure_open();
-  check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
+  set_attributes({{name, value}});
+}
+
+void GrowthOutput::set_attributes(const std::vector<std::pair<std::string, std::string>>& attributes) {
+  modify([&] {
+    for (const auto& [name, value] : attributes)
+      check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
+  });
 }
 
 std::string GrowthOutput::attribute(const std::string& name) const {

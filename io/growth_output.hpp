@@ -1,9 +1,13 @@
 #pragma once
 /// The NetCDF-4 (CF) file of `wtsim grow` (docs/growth.md "Output"): dimension `generation`
-/// unlimited, fixed dimensions x, s, band, passage; one record per generation written whole
-/// and synced, with `generation_complete` set last, so a killed run leaves every completed
-/// generation readable and `--resume` restarts after the last complete one.
+/// unlimited, fixed dimensions x, s, band, passage; one record per generation written whole,
+/// with `generation_complete` set last. Every change after the creation is made on a copy that
+/// is synced and renamed over the file, so a run killed at any point (also inside a write)
+/// leaves the file as it was before or after the change: every completed generation readable,
+/// and `--resume` restarts after the last complete one.
+#include <functional>
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -41,23 +45,28 @@ class GrowthOutput {
   GrowthOutput& operator=(const GrowthOutput&) = delete;
 
   /// Writes generation g (every layout variable must be in the record), then marks it complete
-  /// and syncs the file.
+  /// (on a copy, renamed over the file).
   void write(std::size_t g, const GenerationRecord& record);
   /// Number of leading generations marked complete.
   [[nodiscard]] std::size_t completed_generations() const;
   [[nodiscard]] GenerationRecord read(std::size_t g) const;
   void set_attribute(const std::string& name, const std::string& value);
+  /// Several attributes in one update of the file.
+  void set_attributes(const std::vector<std::pair<std::string, std::string>>& attributes);
   [[nodiscard]] std::string attribute(const std::string& name) const;  ///< "" if missing
   void close();
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
   void check(int status, const std::string& what) const;
+  void modify(const std::function<void()>& change);
+  /// Closes the update copy, syncs it and renames it over the file.
+  void publish(const std::string& partial);
+  void write_record(std::size_t g, const GenerationRecord& record);
   std::vector<std::size_t> shape(const GrowthVariable& v) const;
   std::string path_;
   GrowthFileLayout layout_;
-  /// open only while a generation is written (closed between generations, so a kill while the
-  /// passages run leaves a consistent HDF5 file); reopened on demand
+  /// open for writing only on the update copy (modify); read-only otherwise, reopened on demand
   mutable int ncid_ = -1;
   void ensure_open() const;
   std::map<std::string, int> dims_;

@@ -52,7 +52,7 @@ GrowthSettings growth_settings(const CaseParameters& c) {
   if (entries.empty())
     throw InputError((c.source_file.empty() ? std::string("(default case)") : c.source_file) +
                      ": error: a growth case needs at least one [[growth.traffic]] entry (speed, axle_load, "
-                     "friction_coefficient, longitudinal_creepage, phase, axles, passages)");
+                     "friction_coefficient, longitudinal_creepage, torque, phase, axles, passages)");
   int total = 0;
   for (const auto& e : entries) total += int(e.integer("passages"));
   int k = 0;
@@ -71,6 +71,17 @@ GrowthSettings growth_settings(const CaseParameters& c) {
       // the generation are spread uniformly over the bay
       p.phase = e.real("phase") >= 0.0 ? std::fmod(e.real("phase") + double(j) / n, 1.0) : double(k) / total;
       p.axles = e.real("axles") / n;
+      p.drive_torque = e.real("torque");
+      if (p.drive_torque != 0.0) {
+        if (c.text("wheelset.model") != "rigid")
+          c.reject_entry(e, "torque", "a driving torque needs wheelset.model = \"rigid\" (its spin coordinate carries "
+                                      "it; the flexible wheelset has no torque input)");
+        // beyond the adhesion limit there is no steady rolling state: the wheelset spins up
+        const double limit = p.friction_coefficient * p.axle_load * c.real("wheelset.nominal_rolling_radius");
+        if (!(std::abs(p.drive_torque) < limit))
+          c.reject_entry(e, "torque", "|torque| must stay below the adhesion limit mu N r0 = " + num(limit) +
+                                      " N m (no steady rolling state beyond it)");
+      }
       if (p.longitudinal_creepage != 0.0 && !(c.real("wheelset.suspension.longitudinal_stiffness") > 0.0))
         c.reject_entry(e, "longitudinal_creepage",
                        "a traction/braking creepage needs a longitudinal primary suspension "

@@ -18,6 +18,7 @@ struct TrafficPassage {
   double axle_load = 0.0;            ///< N
   double friction_coefficient = 0.0; ///< 1
   double longitudinal_creepage = 0.0;///< 1
+  double drive_torque = 0.0;         ///< N m about +Y (> 0 traction)
   double phase = 0.0;                ///< start position in the sleeper bay, fraction of the bay
   double axles = 0.0;                ///< axles it stands for (adaptive update: its share of the mix)
 };

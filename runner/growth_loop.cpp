@@ -170,19 +170,19 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   } else {
     out = std::make_unique<io::GrowthOutput>(options.output_path, layout, options.overwrite);
     const auto info = io::build_info();
-    out->set_attribute("Conventions", "CF-1.8");
-    out->set_attribute("title", "wtsim corrugation growth, case " + c.text("case.name"));
-    out->set_attribute("source", info.source_attribute());
-    out->set_attribute("history", utc_now() + ": " + options.command_line);
-    out->set_attribute("comment", c.text("case.description"));
-    out->set_attribute("case_name", c.text("case.name"));
-    out->set_attribute("case_toml", c.canonical_toml());
-    out->set_attribute("case_sha256", c.sha256());
-    out->set_attribute("git_commit", info.git_commit);
-    out->set_attribute("wear_model", wear::wear_model_name(g.law.model));
-    out->set_attribute("run_status", "running");
-    out->set_attribute("rail", g.rail == 0 ? "left" : "right");
-    out->set_attribute("opposite_rail", g.rail == 0 ? "right" : "left");
+    out->set_attributes({{"Conventions", "CF-1.8"},
+                         {"title", "wtsim corrugation growth, case " + c.text("case.name")},
+                         {"source", info.source_attribute()},
+                         {"history", utc_now() + ": " + options.command_line},
+                         {"comment", c.text("case.description")},
+                         {"case_name", c.text("case.name")},
+                         {"case_toml", c.canonical_toml()},
+                         {"case_sha256", c.sha256()},
+                         {"git_commit", info.git_commit},
+                         {"wear_model", wear::wear_model_name(g.law.model)},
+                         {"run_status", "running"},
+                         {"rail", g.rail == 0 ? "left" : "right"},
+                         {"opposite_rail", g.rail == 0 ? "right" : "left"}});
     for (const char* k : {"generation_axles", "cumulative_axles", "cumulative_tonnage"}) last[k] = {0.0};
     for (int side = 0; side < 2; ++side) {
       auto& map = maps[side];
@@ -259,6 +259,7 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
           {"wheelset.speed=" + num(tp.speed), "wheelset.axle_load=" + num(tp.axle_load),
            "contact.friction_coefficient=" + num(tp.friction_coefficient),
            "contact.longitudinal_creepage=" + num(tp.longitudinal_creepage),
+           "wheelset.drive_torque=" + num(tp.drive_torque),
            "solver.run_in_distance=" + num(c.real("solver.run_in_distance") + tp.phase * c.real("track.sleeper_spacing")),
            "solver.end_time=" + num((g.grid.x_end + g.run_out_distance) / tp.speed),
            "output.rate=" + num(1.0 / wear_sample_interval(c, g.grid.dx, tp.speed)), "output.patch_snapshot_times=\"\"", "excitation.type=\"measured\"",
@@ -379,8 +380,7 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   result.generations = generation + 1;
   result.cumulative_axles = last.at("cumulative_axles")[0];
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  out->set_attribute("run_status", result.status);
-  out->set_attribute("stop_reason", result.stop_reason);
+  out->set_attributes({{"run_status", result.status}, {"stop_reason", result.stop_reason}});
   out->close();
   return result;
 }

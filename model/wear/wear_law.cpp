@@ -1,6 +1,8 @@
 #include "model/wear/wear_law.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <stdexcept>
 
 namespace wtsim::wear {
@@ -37,27 +39,25 @@ const char* wear_model_name(WearModel m) {
 }
 
 void validate(const WearLawParameters& p) {
-  positive("wear.density", p.density);
-  non_negative("wear.calibration", p.calibration);
   const auto& u = p.usfd;
-  non_negative("wear.usfd.k1", u.k1);
-  non_negative("wear.usfd.k2", u.k2);
-  non_negative("wear.usfd.k3", u.k3);
-  non_negative("wear.usfd.k3_offset", u.k3_offset);
-  non_negative("wear.usfd.bound_mild", u.bound_mild);
-  require(std::isfinite(u.bound_severe) && u.bound_severe > u.bound_mild, "wear.usfd.bound_severe", u.bound_severe,
-          "> wear.usfd.bound_mild");
   const auto& a = p.archard;
+  positive("wear.density", p.density);
   positive("wear.archard.hardness", a.hardness);
-  non_negative("wear.archard.k_low_speed", a.k_low_speed);
-  non_negative("wear.archard.k_mid_speed", a.k_mid_speed);
-  non_negative("wear.archard.k_high_speed", a.k_high_speed);
-  non_negative("wear.archard.k_seizure", a.k_seizure);
-  non_negative("wear.archard.velocity_low", a.velocity_low);
-  require(std::isfinite(a.velocity_high) && a.velocity_high > a.velocity_low, "wear.archard.velocity_high",
-          a.velocity_high, "> wear.archard.velocity_low");
   positive("wear.archard.pressure_fraction", a.pressure_fraction);
-  non_negative("wear.frictional_work.energy_coefficient", p.energy_coefficient);
+  // every rate coefficient and lower regime bound: finite and >= 0
+  const std::pair<const char*, double> non_negatives[] = {
+      {"wear.calibration", p.calibration}, {"wear.usfd.k1", u.k1}, {"wear.usfd.k2", u.k2}, {"wear.usfd.k3", u.k3},
+      {"wear.usfd.k3_offset", u.k3_offset}, {"wear.usfd.bound_mild", u.bound_mild},
+      {"wear.archard.k_low_speed", a.k_low_speed}, {"wear.archard.k_mid_speed", a.k_mid_speed},
+      {"wear.archard.k_high_speed", a.k_high_speed}, {"wear.archard.k_seizure", a.k_seizure},
+      {"wear.archard.velocity_low", a.velocity_low}, {"wear.frictional_work.energy_coefficient", p.energy_coefficient}};
+  for (const auto& [name, value] : non_negatives) non_negative(name, value);
+  // regime bounds ascending
+  const auto above = [](const char* name, double value, const char* lower_name, double lower) {
+    require(std::isfinite(value) && value > lower, name, value, std::string("> ") + lower_name);
+  };
+  above("wear.usfd.bound_severe", u.bound_severe, "wear.usfd.bound_mild", u.bound_mild);
+  above("wear.archard.velocity_high", a.velocity_high, "wear.archard.velocity_low", a.velocity_low);
 }
 
 double usfd_rate(const UsfdCoefficients& c, double x) {

@@ -1,0 +1,98 @@
+// wheelset.drive_torque (rigid wheelset): in the steady rolling state the torque is balanced by
+// the contact moments about the axle (the spin equation I_p β̈ = M_y + T at rest): Σ F_X r = T up
+// to the axle component of the spin moments, |M_spin sin γ| per wheel (γ the contact angle).
+// The creepage that carries the force lies on FASTSIM's creep curve, whose slope at vanishing
+// creepage is Kalker's linear theory F = G a b C11 |ξ| (FASTSIM's flexibility is derived from
+// C11) and which bends below it at finite creepage and with spin: |ξ| ≥ F / (G a b C11).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/netcdf_reader.hpp"
+#include "model/contact/kalker_coefficients.hpp"
+#include "tests/cli/run_wtsim.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* torque_case = R"([case]
+name = "drive_torque"
+[wheelset]
+model = "rigid"
+drive_torque = TORQUE
+[track]
+model = "flexible"
+rail.section = "timoshenko"
+support = "continuous"
+rail.f_max = 3000.0
+window_length = 12.0
+[contact]
+normal = "hertz"
+[excitation]
+type = "none"
+[solver]
+step_control = "fixed"
+fixed_step = 1e-5
+end_time = 0.01
+[output]
+rate = 10000
+)";
+
+std::string with_torque(double torque) {
+  std::string s = torque_case;
+  s.replace(s.find("TORQUE"), 6, std::to_string(torque));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("drive torque: steady creep force = T / rolling radius, creepage on the creep curve") {
+  const auto dir = fs::path(WTSIM_BINARY_DIR) / "cli_drive_torque";
+  fs::create_directories(dir);
+  const double poisson = 0.28, youngs = 2.1e11, mu = 0.3;  // the case's contact defaults
+  const double shear = youngs / (2.0 * (1.0 + poisson));
+  // traction and braking at 10 % of the adhesion limit μ N r0 = 0.3 · 120 kN · 0.46 m
+  for (const double torque : {1656.0, -1656.0}) {
+    INFO("torque " << torque << " N m");
+    const auto case_path = (dir / "torque.toml").string(), out = (dir / "torque.nc").string();
+    std::ofstream(case_path) << with_torque(torque);
+    const auto r = wtsim::test::run_wtsim("run " + case_path + " --progress none --overwrite -o " + out);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const wtsim::io::NetcdfReader nc(out);
+    const auto fx = nc.read("longitudinal_force"), radius = nc.read("rolling_radius");  // [time][wheel]
+    const auto xi = nc.read("longitudinal_creepage"), normal = nc.read("normal_contact_force");
+    const auto a = nc.read("contact_semi_axis_longitudinal"), b = nc.read("contact_semi_axis_lateral");
+    const auto spin_moment = nc.read("spin_moment"), angle = nc.read("contact_angle");
+    const std::size_t last = fx.size() - 2;  // last record, left wheel (right at last + 1)
+    for (const std::size_t t : {std::size_t(0), last}) {
+      const double moment = fx[t] * radius[t] + fx[t + 1] * radius[t + 1];
+      const double spin_part = std::abs(spin_moment[t] * std::sin(angle[t])) +
+                               std::abs(spin_moment[t + 1] * std::sin(angle[t + 1]));
+      INFO("sum F_X r = " << moment << " N m, spin moments' axle component up to " << spin_part << " N m");
+      // steady state: exact up to the spin moments (and the static solve's residual, 1e-13 m)
+      CHECK(std::abs(moment - torque) <= spin_part + 1e-6 * std::abs(torque));
+      CHECK(fx[t] * torque > 0.0);  // traction pushes the wheels forward, braking back
+    }
+    for (const std::size_t w : {std::size_t(0), std::size_t(1)}) {
+      const std::size_t k = last + w;
+      const double c11 = wtsim::contact::kalker_coefficients(a[k] / b[k], poisson).c11;
+      const double stiffness = shear * a[k] * b[k] * c11;  // N per unit creepage, Kalker linear theory
+      const double xi_linear = std::abs(fx[k]) / stiffness;
+      INFO("wheel " << w << ": xi " << xi[k] << ", linear theory " << xi_linear << " (F / mu N = "
+                    << std::abs(fx[k]) / (mu * normal[k]) << ")");
+      CHECK(xi[k] * torque < 0.0);  // traction: negative creepage (contact.longitudinal_creepage convention)
+      CHECK(std::abs(xi[k]) >= xi_linear * (1.0 - 1e-3));  // 1e-3: the C11 table interpolation
+    }
+  }
+  // beyond the adhesion limit there is no steady rolling state: an input error
+  const auto bad = (dir / "too_much.toml").string();
+  std::ofstream(bad) << with_torque(20000.0);
+  const auto r = wtsim::test::run_wtsim("check " + bad);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("wheelset.drive_torque") != std::string::npos);
+}
