@@ -1,6 +1,8 @@
 // wheelset.drive_torque (rigid wheelset): in the steady rolling state the torque is balanced by
 // the contact moments about the axle (the spin equation I_p β̈ = M_y + T at rest): Σ F_X r = T up
-// to the axle component of the spin moments, |M_spin sin γ| per wheel (γ the contact angle).
+// to the axle component of the spin moments, |M_spin sin γ| per wheel (γ the contact angle), and
+// to the lever: rolling_radius is the undeformed geometry's, the loaded wheel centre is closer to
+// the contact by at most the approach |w_wheel − w_rail|.
 // The creepage that carries the force lies on FASTSIM's creep curve, whose slope at vanishing
 // creepage is Kalker's linear theory F = G a b C11 |ξ| (FASTSIM's flexibility is derived from
 // C11) and which bends below it at finite creepage and with spin: |ξ| ≥ F / (G a b C11).
@@ -68,14 +70,16 @@ TEST_CASE("drive torque: steady creep force = T / rolling radius, creepage on th
     const auto xi = nc.read("longitudinal_creepage"), normal = nc.read("normal_contact_force");
     const auto a = nc.read("contact_semi_axis_longitudinal"), b = nc.read("contact_semi_axis_lateral");
     const auto spin_moment = nc.read("spin_moment"), angle = nc.read("contact_angle");
+    const auto w_wheel = nc.read("wheel_displacement_vertical"), w_rail = nc.read("rail_displacement_vertical");
     const std::size_t last = fx.size() - 2;  // last record, left wheel (right at last + 1)
     for (const std::size_t t : {std::size_t(0), last}) {
       const double moment = fx[t] * radius[t] + fx[t + 1] * radius[t + 1];
-      const double spin_part = std::abs(spin_moment[t] * std::sin(angle[t])) +
-                               std::abs(spin_moment[t + 1] * std::sin(angle[t + 1]));
-      INFO("sum F_X r = " << moment << " N m, spin moments' axle component up to " << spin_part << " N m");
-      // steady state: exact up to the spin moments (and the static solve's residual, 1e-13 m)
-      CHECK(std::abs(moment - torque) <= spin_part + 1e-6 * std::abs(torque));
+      double bound = 1e-6 * std::abs(torque);  // the static solve's residual
+      for (const std::size_t k : {t, t + 1})
+        bound += std::abs(spin_moment[k] * std::sin(angle[k])) + std::abs(fx[k] * (w_wheel[k] - w_rail[k]));
+      MESSAGE("T = " << torque << " N m: sum F_X r = " << moment << " N m, bound on the difference " << bound << " N m");
+      CHECK(std::abs(moment - torque) <= bound);
+      CHECK(std::abs(moment - torque) <= 2e-3 * std::abs(torque));
       CHECK(fx[t] * torque > 0.0);  // traction pushes the wheels forward, braking back
     }
     for (const std::size_t w : {std::size_t(0), std::size_t(1)}) {
@@ -83,8 +87,8 @@ TEST_CASE("drive torque: steady creep force = T / rolling radius, creepage on th
       const double c11 = wtsim::contact::kalker_coefficients(a[k] / b[k], poisson).c11;
       const double stiffness = shear * a[k] * b[k] * c11;  // N per unit creepage, Kalker linear theory
       const double xi_linear = std::abs(fx[k]) / stiffness;
-      INFO("wheel " << w << ": xi " << xi[k] << ", linear theory " << xi_linear << " (F / mu N = "
-                    << std::abs(fx[k]) / (mu * normal[k]) << ")");
+      MESSAGE("T = " << torque << " N m, wheel " << w << ": xi " << xi[k] << ", linear theory " << xi_linear
+                     << " (F / mu N = " << std::abs(fx[k]) / (mu * normal[k]) << ")");
       CHECK(xi[k] * torque < 0.0);  // traction: negative creepage (contact.longitudinal_creepage convention)
       CHECK(std::abs(xi[k]) >= xi_linear * (1.0 - 1e-3));  // 1e-3: the C11 table interpolation
     }

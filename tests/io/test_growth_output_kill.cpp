@@ -58,7 +58,7 @@ TEST_CASE("growth file: readable with every complete generation intact after a S
       }
       _exit(3);
     }
-    usleep(useconds_t(5000 + 9000 * trial));  // 5 ms … 0.2 s: creation, attribute, writes, renames
+    usleep(useconds_t(5000 + 25000 * trial));  // 5 ms … 0.6 s: creation, attribute, writes, renames
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
