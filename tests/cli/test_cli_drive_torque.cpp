@@ -16,40 +16,21 @@
 #include "io/netcdf_reader.hpp"
 #include "model/contact/kalker_coefficients.hpp"
 #include "tests/cli/run_wtsim.hpp"
+#include "tests/cli/small_growth_case.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* torque_case = R"([case]
-name = "drive_torque"
-[wheelset]
-model = "rigid"
-drive_torque = TORQUE
-[track]
-model = "flexible"
-rail.section = "timoshenko"
-support = "continuous"
-rail.f_max = 3000.0
-window_length = 12.0
-[contact]
-normal = "hertz"
-[excitation]
-type = "none"
-[solver]
-step_control = "fixed"
-fixed_step = 1e-5
-end_time = 0.01
-[output]
-rate = 10000
-)";
-
+// The small growth case of the CLI tests without its growth part, on a smooth rail, with a torque.
 std::string with_torque(double torque) {
-  std::string s = torque_case;
-  s.replace(s.find("TORQUE"), 6, std::to_string(torque));
-  return s;
+  std::string s = wtsim::test::small_growth_case({{"model = \"rigid\"", "drive_torque = " + std::to_string(torque)},
+                                                  {"[solver]", "end_time = 0.01"}});
+  s = s.substr(0, s.find("[growth]"));
+  s.replace(s.find("type = \"random\""), 15, "type = \"none\"");
+  s.replace(s.find("run_in_distance = 0.05"), 22, "run_in_distance = 0.0");
+  return s + "[output]\nrate = 10000\n";
 }
-
 }  // namespace
 
 TEST_CASE("drive torque: steady creep force = T / rolling radius, creepage on the creep curve") {

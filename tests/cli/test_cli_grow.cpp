@@ -14,6 +14,7 @@
 
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
+#include "tests/cli/small_growth_case.hpp"
 
 namespace fs = std::filesystem;
 
@@ -25,37 +26,7 @@ fs::path work_dir() {
   return d;
 }
 
-// A small but complete growth case: rigid wheelset, Timoshenko rails to 3 kHz in a 12 m window,
-// continuous support, Hertz + FASTSIM, 0.15 m section, two passages per generation.
-const char* small_case = R"([case]
-name = "grow_small"
-[wheelset]
-model = "rigid"
-[track]
-model = "flexible"
-rail.section = "timoshenko"
-support = "continuous"
-rail.f_max = 3000.0
-window_length = 12.0
-[contact]
-normal = "hertz"
-[excitation]
-type = "random"
-random.seed = 5
-[solver]
-step_control = "fixed"
-fixed_step = 1e-5
-run_in_distance = 0.05
-[growth]
-section_start = 0.1
-section_end = 0.25
-lateral_min = -0.015
-lateral_max = 0.015
-max_update = 5e-8
-[[growth.traffic]]
-axles = 1000.0
-passages = 2
-)";
+const std::string small_case = wtsim::test::small_growth_case();
 
 std::string write_case(const std::string& name, const std::string& text) {
   const auto p = (work_dir() / name).string();

@@ -12,43 +12,17 @@
 
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
+#include "tests/cli/small_growth_case.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// The small case of test_cli_grow.cpp with independent roughness and the passage outputs kept.
-const char* two_rail_case = R"([case]
-name = "grow_two_rails"
-[wheelset]
-model = "rigid"
-[track]
-model = "flexible"
-rail.section = "timoshenko"
-support = "continuous"
-rail.f_max = 3000.0
-window_length = 12.0
-[contact]
-normal = "hertz"
-[excitation]
-type = "random"
-random.seed = 5
-rails = "independent"
-[solver]
-step_control = "fixed"
-fixed_step = 1e-5
-run_in_distance = 0.05
-[growth]
-section_start = 0.1
-section_end = 0.25
-lateral_min = -0.015
-lateral_max = 0.015
-max_update = 5e-8
-keep_passage_outputs = true
-[[growth.traffic]]
-axles = 1000.0
-passages = 2
-)";
+// The small case of the CLI tests with independent roughness and the passage outputs kept.
+std::string two_rail_case() {
+  return wtsim::test::small_growth_case({{"random.seed = 5", "rails = \"independent\""},
+                                         {"[growth]", "keep_passage_outputs = true"}});
+}
 
 double rms(const std::vector<double>& v) {
   double s = 0.0;
@@ -62,7 +36,7 @@ TEST_CASE("wtsim grow: each rail carries its own roughness, fed by its own wheel
   const auto dir = fs::path(WTSIM_BINARY_DIR) / "cli_grow_rails";
   fs::create_directories(dir);
   const auto case_path = (dir / "two_rails.toml").string();
-  std::ofstream(case_path) << two_rail_case;
+  std::ofstream(case_path) << two_rail_case();
   const auto out = (dir / "two_rails.nc").string();
   const auto r = wtsim::test::run_wtsim("grow " + case_path + " --generations 1 --jobs 2 --progress none --overwrite -o " + out);
   INFO(r.output);

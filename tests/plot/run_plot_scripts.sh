@@ -22,37 +22,8 @@ mkdir -p "$work" && cd "$work"
   --set track.rail.mesh_size=0.016 --f 50:2000:40 --overwrite -o rec.nc >/dev/null
 "$py" "$src/tools/plot/plot_receptance.py" rec.nc -o rec.png
 "$py" "$src/tools/plot/paper_figures.py" --wtsim "$wtsim" --quick -o paper >/dev/null
-# a one-generation growth run of a small case (the one of tests/cli/test_cli_grow.cpp, one passage)
-cat > grow.toml <<'EOF_CASE'
-[case]
-name = "plot_grow"
-[wheelset]
-model = "rigid"
-[track]
-model = "flexible"
-rail.section = "timoshenko"
-support = "continuous"
-rail.f_max = 3000.0
-window_length = 12.0
-[contact]
-normal = "hertz"
-[excitation]
-type = "random"
-random.seed = 5
-[solver]
-step_control = "fixed"
-fixed_step = 1e-5
-run_in_distance = 0.05
-[growth]
-section_start = 0.1
-section_end = 0.25
-lateral_min = -0.015
-lateral_max = 0.015
-max_update = 5e-8
-[[growth.traffic]]
-axles = 1000.0
-EOF_CASE
-"$wtsim" grow grow.toml --generations 1 --jobs 1 --progress none --overwrite -o grow.nc >/dev/null
+# a one-generation growth run of the tests' small growth case
+"$wtsim" grow "$src/tests/data/growth_small.toml" --generations 1 --jobs 1 --progress none --overwrite -o grow.nc >/dev/null
 "$py" "$src/tools/plot/plot_growth.py" grow.nc --wear grow.nc.work/g00001_p1_wear.nc -o grow
 for f in paper/fig4_receptance.png paper/fig5_rail_modes.png paper/fig7_strip_study.png paper/fig8_contact_patch.png grow_spectra.png grow_rate.png grow_profile.png grow_wear.png run.png spec.png geometry.png patch.png study.png modes.png rec.png; do [ -s "$f" ] || { echo "missing $f"; exit 1; }; done
 echo "plot scripts OK"
