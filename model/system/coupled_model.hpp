@@ -90,6 +90,8 @@ class CoupledModel final : public SimulationModel {
   /// The coupling of wheel w: its state() and patch() are those of its last evaluation (wear
   /// accumulation reads the patch of the contact_state() call it just made).
   [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_[std::size_t(w)]; }
+  /// Mutable coupling of wheel w, for linearisations about a state (WheelRailCoupling::patch_at).
+  [[nodiscard]] WheelRailCoupling& coupling(int w) { return *wheels_[std::size_t(w)]; }
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
   /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
   /// for, negative-stiffness support coordinates solved); false: the plain static start that

@@ -114,6 +114,31 @@ int TrackReceptance::largest_class() const {
   return static_cast<int>(m);
 }
 
+Eigen::MatrixXcd TrackReceptance::modal_response(double frequency, const Eigen::MatrixXd& modal_forces) const {
+  if (!(frequency > 0.0) || !std::isfinite(frequency))
+    throw std::invalid_argument("track receptance: frequency " + std::to_string(frequency) + " Hz, expected > 0");
+  const double w = 2.0 * std::numbers::pi * frequency;
+  const Eigen::Index cols = modal_forces.cols();
+  Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(modal_forces.rows(), cols);
+  for (const Class& cl : classes_) {
+    const auto n = cl.stiffness.rows();
+    const int nmc = static_cast<int>(cl.modes.size());
+    Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, cols);
+    bool loaded = false;
+    for (int i = 0; i < nmc; ++i)
+      for (Eigen::Index c = 0; c < cols; ++c) {
+        rhs(i, c) = modal_forces(cl.modes[static_cast<std::size_t>(i)], c);
+        loaded = loaded || rhs(i, c) != 0.0;
+      }
+    if (!loaded) continue;
+    const Eigen::MatrixXcd dyn = (cl.stiffness - w * w * cl.mass).cast<std::complex<double>>() +
+                                 std::complex<double>(0.0, w) * cl.damping.cast<std::complex<double>>();
+    const Eigen::MatrixXcd x = dyn.partialPivLu().solve(rhs);
+    for (int i = 0; i < nmc; ++i) out.row(cl.modes[static_cast<std::size_t>(i)]) = x.row(i);
+  }
+  return out;
+}
+
 ReceptanceResult TrackReceptance::compute(const std::vector<double>& frequencies, double force_x, const ReceptancePoint& force,
                                           const std::vector<double>& response_x, const ReceptancePoint& response) const {
   const int nm = basis_->mode_count();
@@ -122,41 +147,40 @@ ReceptanceResult TrackReceptance::compute(const std::vector<double>& frequencies
   unit(static_cast<int>(force.direction)) = 1.0;
   std::vector<double> fm(static_cast<std::size_t>(nm), 0.0);
   pf.add_modal_forces(force_x, unit, fm);
-  std::vector<std::vector<double>> phi(response_x.size(), std::vector<double>(static_cast<std::size_t>(nm)));
+  const Eigen::MatrixXd modal_forces = Eigen::Map<const Eigen::VectorXd>(fm.data(), nm);
+  Eigen::MatrixXd phi(Eigen::Index(response_x.size()), nm);
   std::vector<double> vals(static_cast<std::size_t>(3 * nm));
   for (std::size_t i = 0; i < response_x.size(); ++i) {
     pr.mode_values(response_x[i], vals);
-    for (int m = 0; m < nm; ++m) phi[i][static_cast<std::size_t>(m)] = vals[static_cast<std::size_t>(3 * m + static_cast<int>(response.direction))];
+    for (int m = 0; m < nm; ++m) phi(Eigen::Index(i), m) = vals[static_cast<std::size_t>(3 * m + static_cast<int>(response.direction))];
   }
   ReceptanceResult out;
   out.frequency = frequencies;
   out.response_x = response_x;
   out.values.assign(frequencies.size() * response_x.size(), 0.0);
   for (std::size_t k = 0; k < frequencies.size(); ++k) {
-    const double f = frequencies[k];
-    if (!(f > 0.0) || !std::isfinite(f))
-      throw std::invalid_argument("track receptance: frequency " + std::to_string(f) + " Hz, expected > 0");
-    const double w = 2.0 * std::numbers::pi * f;
-    for (const Class& cl : classes_) {
-      const auto n = cl.stiffness.rows();
-      const int nmc = static_cast<int>(cl.modes.size());
-      const Eigen::MatrixXcd dyn = (cl.stiffness - w * w * cl.mass).cast<std::complex<double>>() +
-                                   std::complex<double>(0.0, w) * cl.damping.cast<std::complex<double>>();
-      Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n);
-      bool loaded = false;
-      for (int i = 0; i < nmc; ++i) {
-        rhs(i) = fm[static_cast<std::size_t>(cl.modes[static_cast<std::size_t>(i)])];
-        loaded = loaded || rhs(i) != 0.0;
-      }
-      if (!loaded) continue;
-      const Eigen::VectorXcd x = dyn.partialPivLu().solve(rhs);
-      for (std::size_t i = 0; i < response_x.size(); ++i) {
-        std::complex<double> u = 0.0;
-        for (int j = 0; j < nmc; ++j) u += phi[i][static_cast<std::size_t>(cl.modes[static_cast<std::size_t>(j)])] * x(j);
-        out.values[k * response_x.size() + i] += u;
-      }
-    }
+    const Eigen::VectorXcd u = phi.cast<std::complex<double>>() * modal_response(frequencies[k], modal_forces);
+    for (std::size_t i = 0; i < response_x.size(); ++i) out.values[k * response_x.size() + i] = u(Eigen::Index(i));
   }
+  return out;
+}
+
+std::vector<Eigen::Matrix3cd> TrackReceptance::point_matrices(const std::vector<double>& frequencies, double x,
+                                                              const rail::RailPointProbe& probe) const {
+  const int nm = basis_->mode_count();
+  if (probe.mode_count() != nm) throw std::invalid_argument("track receptance: probe of another rail basis");
+  Eigen::MatrixXd modal_forces = Eigen::MatrixXd::Zero(nm, 3);
+  std::vector<double> fm(static_cast<std::size_t>(nm));
+  for (int d = 0; d < 3; ++d) {
+    std::fill(fm.begin(), fm.end(), 0.0);
+    probe.add_modal_forces(x, Eigen::Vector3d::Unit(d), fm);
+    modal_forces.col(d) = Eigen::Map<const Eigen::VectorXd>(fm.data(), nm);
+  }
+  // Φ(x)ᵀ is the modal-force map, so the response map is its transpose (reciprocity of the probe)
+  const Eigen::MatrixXcd phi = modal_forces.transpose().cast<std::complex<double>>();
+  std::vector<Eigen::Matrix3cd> out;
+  out.reserve(frequencies.size());
+  for (double f : frequencies) out.emplace_back(phi * modal_response(f, modal_forces));
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "model/rail/cyclic_rail_basis.hpp"
+#include "model/rail/rail_point_probe.hpp"
 #include "model/support/support_parameters.hpp"
 
 namespace wtsim::system {
@@ -52,11 +53,19 @@ class TrackReceptance {
   [[nodiscard]] ReceptanceResult compute(const std::vector<double>& frequencies, double force_x, const ReceptancePoint& force,
                                          const std::vector<double>& response_x, const ReceptancePoint& response) const;
 
+  /// 3 × 3 point receptance matrices u/F (m/N), one per frequency (Hz, > 0), of a harmonic force at
+  /// the probe's point at x and the response there, in the probe's axes (track axes for a probe
+  /// built with the rail's cant, as the contact's). The probe must be of this basis.
+  [[nodiscard]] std::vector<Eigen::Matrix3cd> point_matrices(const std::vector<double>& frequencies, double x,
+                                                             const rail::RailPointProbe& probe) const;
+
   [[nodiscard]] int class_count() const { return static_cast<int>(classes_.size()); }
   [[nodiscard]] int largest_class() const;  ///< unknowns of the largest class
   [[nodiscard]] const rail::CyclicRailBasis& basis() const { return *basis_; }
 
  private:
+  /// Modal responses (modes × columns) to modal force columns at one frequency, Hz, class by class.
+  [[nodiscard]] Eigen::MatrixXcd modal_response(double frequency, const Eigen::MatrixXd& modal_forces) const;
   struct Class {
     std::vector<int> modes;       // rail modes in the class
     Eigen::MatrixXd sleeper_patterns;  // sleepers × patterns (orthonormal columns, one component each)

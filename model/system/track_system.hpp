@@ -68,6 +68,8 @@ class TrackSystem final : public FirstOrderSystem {
   [[nodiscard]] int rail_count() const { return static_cast<int>(rails_.size()); }
   [[nodiscard]] double speed() const { return speed_; }
   [[nodiscard]] const rail::CyclicRailBasis& basis(int rail) const { return *rails_[static_cast<std::size_t>(rail)].setup.basis; }
+  /// The setup of a rail (basis, supports, sleeper positions, cant) as given to the constructor.
+  [[nodiscard]] const TrackRailSetup& rail_setup(int rail) const { return rails_[static_cast<std::size_t>(rail)].setup; }
   /// discrete support: sleepers of the rail; continuous: 0
   [[nodiscard]] int sleeper_count(int rail) const;
   /// true if the pads of this rail are uniform (equal sleepers, equal spacing): then they couple

@@ -165,6 +165,13 @@ class WheelRailCoupling {
   [[nodiscard]] ContactForceLinearisation linearise_force();
   /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()).
   [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const { return rail_point_; }
+  /// The patch (normal and tangential problem) at approach δ (m) and creepages, with the
+  /// geometry and the FASTSIM spin pole of the last evaluate() held fixed, as linearise_force()
+  /// perturbs it (for the linear growth model's wear sensitivities, runner/linear_growth_setup).
+  /// Call evaluate() again afterwards if the evaluation's own patch is needed.
+  const contact::ContactPatchField& patch_at(double approach, const contact::Creepages& creepages) {
+    return solve_patch(approach, creepages);
+  }
   /// Static normal load solve of the rigid table contact: approach δ (m) giving normal force N (N).
   [[nodiscard]] double approach_for_normal_load(double normal_force);
 

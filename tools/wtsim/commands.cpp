@@ -29,6 +29,7 @@ void register_all(CLI::App& app) {
   r.push_back(add_compare_command(app));
   r.push_back(add_grow_command(app));
   r.push_back(add_grow_passage_command(app));
+  r.push_back(add_grow_linear_command(app));
   r.push_back(add_version_command(app));
 }
 

@@ -32,5 +32,6 @@ Command add_sweep_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_grow_command(CLI::App& app);
 Command add_grow_passage_command(CLI::App& app);
+Command add_grow_linear_command(CLI::App& app);
 
 }  // namespace wtsim::cli
