@@ -16,8 +16,20 @@ and writes the table (Markdown; into docs/growth.md with --docs), a JSON file an
 
 usage: bench/run_linear_growth.py [--wtsim build/wtsim] [--amplitude 0.5e-6] [--axles 0]
                                   [--positions 8] [--work DIR] [--docs docs/growth.md] [-o stem]
---axles 0: N = 0.05 / max|H_linear| over the tones (a few % change of the strongest tone:
-measurable above the FASTSIM noise and still linear), rounded to one significant digit."""
+--axles 0: N = 0.02 / max|H_linear| over the tones, rounded to one significant digit. N only scales
+the update of the one passage (r1 = r0 − N Δw), so it does not change the linearity of the
+passage (the noise of the estimate H_td relative to H does not depend on N); it is kept small
+so that the finite-N form 20 log10|1 − N H| × 1e5/N, used for both, is close to the infinitesimal
+rate −(20/ln 10) 1e5 Re H (|NH| = 0.02: within 0.001 dB per 1e5 axles of it here).
+Tolerance per tone (what the linear model neglects, docs/growth.md): |H_td − H_lin| ≤
+  δH_moving + 3 σ_H, with
+  * δH_moving: the moving-load (Doppler) effect that the V = 0 rail receptance leaves out — the
+    rail near the contact responds at ω(1 ± V/c_b), c_b = 2 d f_pp sqrt(f/f_pp) the bending phase
+    speed (pinned-pinned: half a bending wave per bay), so δH_moving = max± |H_lin(ω(1 ± V/c_b)) −
+    H_lin(ω)| (evaluated by the linear model at the shifted wavelengths);
+  * σ_H: the noise of the time-domain estimate — the rms change of r on the contact line at odd
+    bins ≥ 5 bins away from every tone (FASTSIM cells switching between adhesion and slip), / |r0| / N.
+--check: exit 1 if a tone is outside its tolerance (ctest linear_growth_crosscheck)."""
 import argparse
 import json
 import math
@@ -104,6 +116,11 @@ def main():
     p.add_argument("--axles", type=float, default=0.0)
     p.add_argument("--positions", type=int, default=8)
     p.add_argument("--f-max", type=float, default=7000.0)
+    p.add_argument("--cycles", default=",".join(map(str, CYCLES)), help="odd cycle counts on the 1.2 m section")
+    p.add_argument("--no-dense", action="store_true", help="skip the dense wavelength grid and the plot")
+    p.add_argument("--check", action="store_true")
+    p.add_argument("--pinned-pinned-hz", type=float, default=1068.0,
+                   help="Timoshenko UIC60 value of docs/support.md (as tools/plot/plot_growth.py)")
     p.add_argument("--work", default="")
     p.add_argument("--docs", default="")
     p.add_argument("-o", "--output", default="linear_growth")
@@ -112,9 +129,12 @@ def main():
     os.makedirs(work, exist_ok=True)
     length = BAYS * BAY
     x0, x1 = SECTION_START, SECTION_START + length
-    tones = [length / n for n in CYCLES]
+    cycles = [int(v) for v in a.cycles.split(",")]
+    if any(n % 2 == 0 for n in cycles):
+        sys.exit("--cycles: odd counts only (even counts on 2 bays are sleeper-passing harmonics)")
+    tones = [length / n for n in cycles]
     rough = os.path.join(work, "multisine.txt")
-    xs = np.arange(-0.7, x1 + 0.2, 1e-4)
+    xs = np.arange(-1.5, x1 + 0.3, 1e-4)  # covers run-in + a bay of phase, run-out
     phases = [0.7 * i for i in range(len(tones))]
     r = sum(a.amplitude * np.sin(2 * np.pi * (xs - x0) / lam + ph) for lam, ph in zip(tones, phases))
     np.savetxt(rough, np.column_stack([xs, r]), fmt="%.10g")
@@ -127,12 +147,19 @@ def main():
 
     # 1. linear model: tones and a dense grid
     lin_tones = grow_linear(a.wtsim, case_file(1.0), tones, a.positions)
-    dense = list(np.geomspace(0.018, 0.22, 60))
-    lin_dense = grow_linear(a.wtsim, case_file(1.0), dense, a.positions)
+    lin_dense = None
+    if not a.no_dense:
+        lin_dense = grow_linear(a.wtsim, case_file(1.0), list(np.geomspace(0.018, 0.22, 60)), a.positions)
     h_lin = [cplx(q["transfer"]) for q in lin_tones["bay_mean"]]
+    speed = lin_tones["speed"]
+    eps = [speed / (2 * BAY * a.pinned_pinned_hz * math.sqrt(speed / lam / a.pinned_pinned_hz)) for lam in tones]
+    shifted = [[cplx(q["transfer"]) for q in grow_linear(a.wtsim, case_file(1.0), [lam / (1 + sgn * e)
+                                                                                   for lam, e in zip(tones, eps)],
+                                                         a.positions)["bay_mean"]] for sgn in (1, -1)]
+    dh_moving = [max(abs(shifted[0][i] - h_lin[i]), abs(shifted[1][i] - h_lin[i])) for i in range(len(tones))]
     axles = a.axles
     if axles <= 0:
-        raw = 0.05 / max(abs(h) for h in h_lin)
+        raw = 0.02 / max(abs(h) for h in h_lin)
         e = math.floor(math.log10(raw))
         axles = round(raw / 10 ** e) * 10 ** e
     # 2. time-domain loop, one generation
@@ -146,8 +173,12 @@ def main():
         r1 = np.asarray(ds.variables["roughness"][1, :])
         n_axles = float(ds.variables["cumulative_axles"][1])
         force_rms = float(ds.variables["passage_normal_force_rms"][1, 0])
-    rows, record = [], []
-    for lam, h, q in zip(tones, h_lin, lin_tones["bay_mean"]):
+    def bin_amp(r, n):
+        return np.mean(r * np.exp(-2j * np.pi * n * (X - x0) / length))
+    quiet = [n for n in range(5, 121, 2) if all(abs(n - m) >= 5 for m in cycles)]
+    noise = math.sqrt(np.mean([abs(bin_amp(r1 - r0, n)) ** 2 for n in quiet]))
+    rows, record, failed = [], [], []
+    for i, (lam, h, q) in enumerate(zip(tones, h_lin, lin_tones["bay_mean"])):
         k = 2 * np.pi / lam
         basis = np.exp(-1j * k * (X - x0))
         c0, c1 = np.mean(r0 * basis), np.mean(r1 * basis)
@@ -155,17 +186,25 @@ def main():
         h_td = (1 - rho) / n_axles
         g_td = 20 * math.log10(abs(rho)) * 1e5 / n_axles
         g_lin = db_rate(h, n_axles)
-        local = [db_rate(cplx(row[tones.index(lam)]["transfer"]), n_axles) for row in lin_tones["local"]]
+        local = [db_rate(cplx(row[i]["transfer"]), n_axles) for row in lin_tones["local"]]
+        sigma_h = noise / abs(c0) / n_axles
+        tol_h = dh_moving[i] + 3 * sigma_h
+        ok = abs(h_td - h) <= tol_h
+        if not ok:
+            failed.append(lam)
+        db = 20 / math.log(10) * 1e5  # dB per 1e5 axles per unit of H
         rec = dict(wavelength=lam, frequency=q["frequency"], growth_time_domain=g_td, growth_linear=g_lin,
                    growth_linear_infinitesimal=q["growth_rate"], growth_linear_local_min=min(local),
                    growth_linear_local_max=max(local), transfer_time_domain=[h_td.real, h_td.imag],
                    transfer_linear=[h.real, h.imag], normal_force_per_m=abs(cplx(q["normal_force"])),
                    wear_from_approach=q["wear_from_approach"], wear_from_lateral=q["wear_from_lateral"],
-                   wear_from_longitudinal=q["wear_from_longitudinal"])
+                   wear_from_longitudinal=q["wear_from_longitudinal"], moving_load_bound=dh_moving[i],
+                   noise_sigma=sigma_h, tolerance=tol_h, error=abs(h_td - h), within=bool(ok))
         record.append(rec)
         rows.append(f"| {1e3 * lam:.1f} | {q['frequency']:.0f} | {1e-6 * rec['normal_force_per_m']:.3g} | "
-                    f"{g_lin:+.1f} ({min(local):+.1f} … {max(local):+.1f}) | {g_td:+.1f} | {g_td - g_lin:+.1f} | "
-                    f"{abs(h_td) / abs(h):.2f} | {math.degrees(np.angle(h_td / h)):+.0f} |")
+                    f"{g_lin:+.3f} ({min(local):+.3f} … {max(local):+.3f}) | {g_td:+.3f} | {g_td - g_lin:+.3f} | "
+                    f"{abs(h_td) / abs(h):.2f} | {math.degrees(np.angle(h_td / h)):+.0f} | "
+                    f"{db * abs(h_td - h):.3f} | {db * dh_moving[i]:.3f} + {db * 3 * sigma_h:.3f} | {'yes' if ok else 'NO'} |")
     lines = [
         f"Operating point (static equilibrium, recorded wheel): N = {lin_tones['normal_force'] / 1e3:.2f} kN, "
         f"dN/dδ = {lin_tones['contact_stiffness']:.3g} N/m, Hertz a = {1e3 * lin_tones['semi_axis_x']:.2f} mm, "
@@ -177,14 +216,18 @@ def main():
         f"Time domain: one generation of N = {n_axles:g} axles (fixed), section {x0:g}–{x1:g} m (2 bays), "
         f"multi-sine of {1e6 * a.amplitude:g} µm per tone, passage force rms {force_rms:.0f} N. "
         f"Linear: bay mean over {a.positions} positions (range over the positions in brackets), "
-        f"evaluated for the same N.",
+        f"evaluated for the same N. |H_td − H_lin| and the tolerance are in dB per 1e5 axles "
+        f"(20/ln 10 × 1e5 × |ΔH|); the moving-load bound uses V/c_b with c_b from f_pp = {a.pinned_pinned_hz:g} Hz; "
+        f"noise from {len(quiet)} odd bins away from the tones.",
         "",
-        "| λ [mm] | f [Hz] | \\|ΔN/r\\| [N/µm] | linear [dB/1e5 axles] | time domain [dB/1e5 axles] | difference [dB/1e5] "
-        "| \\|H_td/H_lin\\| | phase(H_td/H_lin) [°] |",
-        "|---|---|---|---|---|---|---|---|",
+        "| λ [mm] | f [Hz] | \\|ΔN/r\\| [N/µm] | linear [dB/1e5 axles] | time domain [dB/1e5 axles] | difference "
+        "| \\|H_td/H_lin\\| | phase(H_td/H_lin) [°] | \\|H_td − H_lin\\| | tolerance: moving load + 3σ noise | within |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ] + rows + [
         "",
         f"Command: `bench/run_linear_growth.py --amplitude {a.amplitude:g} --positions {a.positions}"
+        f"{' --cycles ' + a.cycles if a.cycles != ','.join(map(str, CYCLES)) else ''}"
+        f"{' --f-max %g' % a.f_max if a.f_max != 7000.0 else ''}"
         f"{' --axles %g' % a.axles if a.axles > 0 else ''}` (figure `{os.path.basename(a.output)}.png`).",
     ]
     with open(a.output + ".json", "w") as f:
@@ -194,6 +237,10 @@ def main():
     report(lines, a.output + ".md")
     if a.docs:
         update_section(a.docs, "run_linear_growth", "\n".join(lines) + "\n")
+    if a.check and failed:
+        sys.exit(f"linear growth check failed at wavelengths {[round(1e3 * l, 1) for l in failed]} mm (table above)")
+    if lin_dense is None:
+        return
     # plot: linear (bay mean and the range over the bay) vs the loop's tones
     import matplotlib
     matplotlib.use("Agg")

@@ -86,3 +86,13 @@ endif()
 add_test(NAME bad_input_corpus
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/bad_input/run_corpus.py $<TARGET_FILE:wtsim>
                  --jobs 2 --cache ${CMAKE_BINARY_DIR}/modal_cache)
+
+# Linear growth model vs the time-domain loop (docs/growth.md "Linear growth model"): two tones
+# (109 and 48 mm, either side of the pinned-pinned band where the neglected sleeper coupling is
+# not bounded, see there) on case (a)'s track with the rails to 3 kHz, one generation; per tone
+# tolerance = the moving-load (Doppler) bound + 3 sigma of the measured noise.
+add_test(NAME linear_growth_crosscheck
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/run_linear_growth.py --wtsim $<TARGET_FILE:wtsim>
+                 --cycles 11,25 --f-max 3000 --positions 4 --no-dense --check
+                 --work ${CMAKE_BINARY_DIR}/linear_growth_check -o ${CMAKE_BINARY_DIR}/linear_growth_check/result)
+set_tests_properties(linear_growth_crosscheck PROPERTIES TIMEOUT 120)
