@@ -262,6 +262,19 @@ def main():
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output + ".png", dpi=120)
+    # map over wavelength and position in the sleeper bay (linear model, local receptance)
+    xb = np.array(lin_dense["bay_position"])
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    lim = np.abs(g_local).max()
+    m = ax.pcolormesh(1e3 * lam_d, np.append(xb, lin_dense["sleeper_spacing"]) / lin_dense["sleeper_spacing"],
+                      np.vstack([g_local, g_local[:1]]), cmap="RdBu_r", vmin=-lim, vmax=lim, shading="gouraud")
+    fig.colorbar(m, ax=ax, label="growth rate [dB per 1e5 axles]")
+    ax.set_xscale("log")
+    ax.set_xlabel("wavelength [mm]")
+    ax.set_ylabel("position in the bay [x / d]  (0, 1: sleeper)")
+    ax.set_title("Linear growth model: local growth rate over the sleeper bay")
+    fig.tight_layout()
+    fig.savefig(a.output + "_bay_map.png", dpi=120)
 
 
 if __name__ == "__main__":
