@@ -56,10 +56,10 @@ speed = 83.333333333333329
 [track]
 model = "flexible"
 rail.section = "timoshenko"
-support = "discrete"
+support = "{support}"
 rail.f_max = {f_max}
 [contact]
-normal = "hertz"
+normal = "{normal}"
 [excitation]
 type = "measured"
 measured.file = "{rough}"
@@ -119,6 +119,8 @@ def main():
     p.add_argument("--cycles", default=",".join(map(str, CYCLES)), help="odd cycle counts on the 1.2 m section")
     p.add_argument("--no-dense", action="store_true", help="skip the dense wavelength grid and the plot")
     p.add_argument("--check", action="store_true")
+    p.add_argument("--support", choices=["discrete", "continuous"], default="discrete",
+                   help="continuous: case (b)'s support and EKP contact (the Hertz static start stalls there)")
     p.add_argument("--pinned-pinned-hz", type=float, default=1068.0,
                    help="Timoshenko UIC60 value of docs/support.md (as tools/plot/plot_growth.py)")
     p.add_argument("--work", default="")
@@ -142,7 +144,8 @@ def main():
     def case_file(axles):
         path = os.path.join(work, f"case_{axles:g}.toml")
         with open(path, "w") as f:
-            f.write(CASE.format(f_max=a.f_max, rough=rough, x0=x0, x1=x1, axles=axles))
+            f.write(CASE.format(f_max=a.f_max, rough=rough, x0=x0, x1=x1, axles=axles, support=a.support,
+                                normal="hertz" if a.support == "discrete" else "ekp"))
         return path
 
     # 1. linear model: tones and a dense grid
@@ -228,6 +231,7 @@ def main():
         f"Command: `bench/run_linear_growth.py --amplitude {a.amplitude:g} --positions {a.positions}"
         f"{' --cycles ' + a.cycles if a.cycles != ','.join(map(str, CYCLES)) else ''}"
         f"{' --f-max %g' % a.f_max if a.f_max != 7000.0 else ''}"
+        f"{' --support continuous' if a.support == 'continuous' else ''}"
         f"{' --axles %g' % a.axles if a.axles > 0 else ''}` (figure `{os.path.basename(a.output)}.png`).",
     ]
     with open(a.output + ".json", "w") as f:
@@ -236,7 +240,15 @@ def main():
                   f, indent=1)
     report(lines, a.output + ".md")
     if a.docs:
-        update_section(a.docs, "run_linear_growth", "\n".join(lines) + "\n")
+        if a.support == "discrete":
+            update_section(a.docs, "run_linear_growth", "\n".join(lines) + "\n")
+        else:  # its own block: <!-- run_linear_growth continuous: begin/end -->
+            with open(a.docs) as f:
+                doc = f.read()
+            begin, end = "<!-- run_linear_growth continuous: begin -->", "<!-- run_linear_growth continuous: end -->"
+            head, rest = doc.split(begin, 1)
+            with open(a.docs, "w") as f:
+                f.write(head + begin + "\n" + "\n".join(lines) + "\n" + end + rest.split(end, 1)[1])
     if a.check and failed:
         sys.exit(f"linear growth check failed at wavelengths {[round(1e3 * l, 1) for l in failed]} mm (table above)")
     if lin_dense is None:
@@ -258,7 +270,7 @@ def main():
     ax.set_xscale("log")
     ax.set_xlabel("wavelength [mm]")
     ax.set_ylabel("growth rate [dB per 1e5 axles]")
-    ax.set_title("Linear growth model vs wtsim grow (case (a) track, 300 km/h)")
+    ax.set_title(f"Linear growth model vs wtsim grow ({a.support} support, 300 km/h)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output + ".png", dpi=120)

@@ -12,6 +12,7 @@
 #include "io/model_factory.hpp"
 #include "model/contact/creepage.hpp"
 #include "model/system/coupled_model.hpp"
+#include "model/system/moving_frame_receptance.hpp"
 #include "model/system/receptance.hpp"
 #include "model/wear/wear_grid.hpp"
 #include "model/wheelset/rigid_wheelset.hpp"
@@ -50,9 +51,6 @@ LinearGrowthResult linear_growth(const io::CaseParameters& c, const LinearGrowth
   if (g.passages.empty()) throw io::InputError(c.source_file + ": the linear growth model needs a [[growth.traffic]] entry");
   if (c.text("wheelset.model") != "rigid")
     c.reject("wheelset.model", "the linear growth model takes the wheel receptance of the rigid wheelset; set \"rigid\"");
-  if (c.text("track.support") != "discrete")
-    c.reject("track.support", "the linear growth model takes the rail receptance of the discretely supported track "
-                              "(model/system/receptance.hpp); set \"discrete\"");
   if (options.wavelengths.empty()) throw io::InputError("linear growth model: no wavelengths given");
   for (double l : options.wavelengths)
     if (!(l > 0.0) || !std::isfinite(l))
@@ -164,14 +162,20 @@ LinearGrowthResult linear_growth(const io::CaseParameters& c, const LinearGrowth
     wheel_receptance.emplace_back(P.cast<cd>() * dyn.partialPivLu().solve(load_map.cast<cd>()));
   }
 
-  // 4. rail receptance at the contact probe, per position in the bay (sleeper at x_c − x_b)
-  const auto& setup = cm->track().rail_setup(coupling.settings().rail);
+  // 4. rail receptance at the contact probe: discrete supports at V = 0 per position in the bay
+  // (sleeper at x_c − x_b); continuous support in the moving frame at V (one position)
+  const int rail = coupling.settings().rail;
+  const auto& setup = cm->track().rail_setup(rail);
   const double xc = coupling.settings().contact_x;
-  for (int b = 0; b < options.bay_positions; ++b) {
-    const double xb = out.sleeper_spacing * double(b) / double(options.bay_positions);
+  const bool discrete = setup.kind == system::SupportKind::discrete;
+  const int positions = discrete ? options.bay_positions : 1;
+  for (int b = 0; b < positions; ++b) {
+    const double xb = out.sleeper_spacing * double(b) / double(positions);
     out.bay_position.push_back(xb);
-    const system::TrackReceptance track(setup.basis, setup.supports, xc - xb);
-    const auto rail_receptance = track.point_matrices(freqs, xc, coupling.rail_contact_probe());
+    const auto rail_receptance =
+        discrete ? system::TrackReceptance(setup.basis, setup.supports, xc - xb)
+                       .point_matrices(freqs, xc, coupling.rail_contact_probe())
+                 : system::moving_frame_point_receptance(cm->track(), rail, coupling.rail_contact_probe(), xc, freqs);
     std::vector<wear::LinearGrowthPoint> row;
     for (std::size_t k = 0; k < freqs.size(); ++k)
       row.push_back(wear::linear_growth_point(contact, w, weights, wheel_receptance[k], rail_receptance[k],

@@ -10,9 +10,10 @@
 ///     the FASTSIM cells, deposited with the loop's own WearGrid on a fine local grid);
 ///   * the wheel receptance of the rigid wheelset (mass, inertias, primary suspension, gyroscopic
 ///     terms, both wheels loaded alike as under equal roughness on the two rails);
-///   * the rail point receptance at the contact point (TrackReceptance: the case's rail basis and
-///     discrete supports at V = 0, in track axes through the contact probe), at `bay_positions`
-///     positions across the sleeper bay;
+///   * the rail point receptance at the contact point, in track axes through the contact probe:
+///     discrete supports — TrackReceptance (the case's rail basis and pads at V = 0) at
+///     `bay_positions` positions across the sleeper bay; continuous support — the moving-frame
+///     receptance of the track operator at V (model/system/moving_frame_receptance.hpp), one position;
 /// and the chain is evaluated per wavelength and position, plus the bay mean.
 #include <vector>
 
@@ -50,8 +51,7 @@ struct LinearGrowthResult {
   std::vector<wear::LinearGrowthPoint> bay_mean;           ///< [wavelength], mean over positions
 };
 
-/// Throws io::InputError for cases the model does not cover (flexible wheelset, continuous
-/// support, no traffic) and std::runtime_error if the contact is lost at the operating point.
+/// Throws io::InputError for cases the model does not cover (flexible wheelset, no traffic) and std::runtime_error if the contact is lost at the operating point.
 LinearGrowthResult linear_growth(const io::CaseParameters& c, const LinearGrowthOptions& options);
 
 }  // namespace wtsim::runner
