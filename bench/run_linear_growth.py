@@ -12,7 +12,8 @@ Timoshenko rails to 7 kHz on discrete supports, Hertz + FASTSIM, USFD wear, 300 
   3. per tone, the complex roughness amplitude on the contact line before and after the
      generation (the DFT bin of the tone over the section): r1/r0 = 1 − N H, so the measured
      growth rate is 20 log10|r1/r0| × 1e5/N dB per 1e5 axles and H = (1 − r1/r0)/N;
-and writes the table (Markdown; into docs/growth.md with --docs), a JSON file and a plot.
+and writes the table (Markdown, to stdout and WORK/STEM.md; into docs/growth.md with --docs), the
+numbers as WORK/STEM.json and the figures STEM.png, STEM_bay_map.png (-o STEM).
 
 usage: bench/run_linear_growth.py [--wtsim build/wtsim] [--amplitude 0.5e-6] [--axles 0]
                                   [--positions 8] [--work DIR] [--docs docs/growth.md] [-o stem]
@@ -218,7 +219,9 @@ def main():
         "",
         f"Time domain: one generation of N = {n_axles:g} axles (fixed), section {x0:g}–{x1:g} m (2 bays), "
         f"multi-sine of {1e6 * a.amplitude:g} µm per tone, passage force rms {force_rms:.0f} N. "
-        f"Linear: bay mean over {a.positions} positions (range over the positions in brackets), "
+        + (f"Linear: bay mean over {len(lin_tones['bay_position'])} positions (range over the positions in brackets), "
+           if a.support == "discrete" else
+           "Linear: moving-frame receptance of the continuously supported track (one position), ") +
         f"evaluated for the same N. |H_td − H_lin| and the tolerance are in dB per 1e5 axles "
         f"(20/ln 10 × 1e5 × |ΔH|); the moving-load bound uses V/c_b with c_b from f_pp = {a.pinned_pinned_hz:g} Hz; "
         f"noise from {len(quiet)} odd bins away from the tones.",
@@ -231,14 +234,15 @@ def main():
         f"Command: `bench/run_linear_growth.py --amplitude {a.amplitude:g} --positions {a.positions}"
         f"{' --cycles ' + a.cycles if a.cycles != ','.join(map(str, CYCLES)) else ''}"
         f"{' --f-max %g' % a.f_max if a.f_max != 7000.0 else ''}"
-        f"{' --support continuous' if a.support == 'continuous' else ''}"
-        f"{' --axles %g' % a.axles if a.axles > 0 else ''}` (figure `{os.path.basename(a.output)}.png`).",
+        f"{' --support continuous' if a.support == 'continuous' else ''}{' --no-dense' if a.no_dense else ''}"
+        f"{' --axles %g' % a.axles if a.axles > 0 else ''}`" + ("" if a.no_dense else f" (figure `{os.path.basename(a.output)}.png`)") + ".",
     ]
-    with open(a.output + ".json", "w") as f:
+    stem = os.path.join(work, os.path.basename(a.output))  # data next to the runs, figures at -o
+    with open(stem + ".json", "w") as f:
         json.dump(dict(axles=n_axles, amplitude=a.amplitude, tones=record, linear_dense=lin_dense,
                        operating_point={k: lin_tones[k] for k in lin_tones if k not in ("bay_mean", "local")}),
                   f, indent=1)
-    report(lines, a.output + ".md")
+    report(lines, stem + ".md")
     if a.docs:
         if a.support == "discrete":
             update_section(a.docs, "run_linear_growth", "\n".join(lines) + "\n")
