@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -161,6 +162,7 @@ class CaseBuilder {
   }
 
   CaseParameters finish() {
+    resolve_sinusoid_height();
     if (!errors_.empty()) {
       std::string msg;
       for (const auto& e : errors_) msg += e + "\n";
@@ -177,6 +179,26 @@ class CaseBuilder {
   CaseParameters& result() { return result_; }
 
  private:
+  /// excitation.sinusoid.amplitude a and .peak_to_peak 2a are one quantity, given either way
+  /// (sources quote either): the one not set follows the one set, so the resolved case (canonical
+  /// TOML, sha256, output attributes) holds both, consistently. Both set must agree.
+  void resolve_sinusoid_height() {
+    const std::string a = "excitation.sinusoid.amplitude", d = "excitation.sinusoid.peak_to_peak";
+    auto& v = result_.values_;
+    const bool a_set = result_.locations_.count(a) != 0, d_set = result_.locations_.count(d) != 0;
+    const double amplitude = std::get<double>(v[a]), depth = std::get<double>(v[d]);
+    if (a_set && d_set) {
+      if (std::abs(2.0 * amplitude - depth) > 1e-12 * depth)
+        errors_.push_back(result_.locations_[d].str() + ": error: " + d + " = " + format_value(v[d]) + " and " + a +
+                          " = " + format_value(v[a]) + " disagree (peak_to_peak = 2 x amplitude); give one of them");
+      return;
+    }
+    if (d_set)
+      v[a] = 0.5 * depth;
+    else
+      v[d] = 2.0 * amplitude;
+  }
+
   static bool is_table_array(const std::string& key) {
     const auto& secs = table_array_sections();
     return std::find(secs.begin(), secs.end(), key) != secs.end();

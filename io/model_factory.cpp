@@ -11,6 +11,14 @@
 #include "model/system/lumped_vertical_model.hpp"
 
 namespace wtsim::io {
+namespace {
+excitation::Iso3095Extrapolation iso3095_extrapolation(const std::string& name) {
+  if (name == "none") return excitation::Iso3095Extrapolation::none;
+  if (name == "slope") return excitation::Iso3095Extrapolation::slope;
+  return excitation::Iso3095Extrapolation::flat;  // the schema admits only these three
+}
+}  // namespace
+
 std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameters& c, bool right_rail) {
   const auto& type = c.text("excitation.type");
   // the track coordinates the run visits: X = V t for t in [−run_in/V, end_time]
@@ -30,7 +38,9 @@ std::shared_ptr<const excitation::Roughness> build_roughness(const CaseParameter
     o.x_max = x_max + 0.01;
     std::shared_ptr<excitation::BandSpectrumRoughness> random;
     try {
-      random = std::make_shared<excitation::BandSpectrumRoughness>(excitation::iso3095_limit_spectrum(), o);
+      random = std::make_shared<excitation::BandSpectrumRoughness>(
+          excitation::iso3095_limit_spectrum(iso3095_extrapolation(c.text("excitation.random.iso3095_extrapolation"))),
+          o);
     } catch (const std::invalid_argument& e) {
       c.reject("excitation.random.wavelength_min", e.what());
     }

@@ -202,13 +202,21 @@ std::vector<ParameterSpec> build_schema() {
              "spectrum realisation); measured (file of X, r)"),
       real("excitation.sinusoid.wavelength", "m", 0.06, above(0.0), at_most(10.0), "Corrugation wavelength lambda"),
       real("excitation.sinusoid.amplitude", "m", 10e-6, at_least(0.0), at_most(0.01),
-           "Corrugation amplitude a (half the peak-to-peak height)"),
+           "Corrugation amplitude a (half the peak-to-peak height); or give sinusoid.peak_to_peak"),
+      real("excitation.sinusoid.peak_to_peak", "m", 20e-6, at_least(0.0), at_most(0.02),
+           "Corrugation depth 2a, trough to crest: the same quantity as sinusoid.amplitude given the other way "
+           "(the one not set follows the other; both set must agree)"),
       real("excitation.sinusoid.phase", "rad", 0.0, at_least(-6.2831853071795862), at_most(6.2831853071795862),
            "Corrugation phase phi at X = 0"),
       real("excitation.random.wavelength_min", "m", 0.01, at_least(0.001), at_most(2.0),
            "Shortest one-third-octave band (centre wavelength) realised (paper: 0.01 m)"),
       real("excitation.random.wavelength_max", "m", 0.63, at_least(0.001), at_most(2.0),
-           "Longest band realised (paper: 0.63 m; ISO 3095 stops at 0.4 m, longer bands are flat at 17.1 dB)"),
+           "Longest band realised (paper: 0.63 m; ISO 3095 tabulates up to 0.4 m, see random.iso3095_extrapolation)"),
+      choice("excitation.random.iso3095_extrapolation", "flat", {"flat", "none", "slope"},
+             "Bands beyond ISO 3095:2013 Fig. 2's longest (0.4 m, 17.1 dB) up to 2 m: flat = 17.1 dB (the CNOSSOS-EU "
+             "rail roughness table, EU 2021/1226 Annex Table G-1b column E); none = not realised (ISO's own range); "
+             "slope = the curve's last slope continued, +2.1 dB per band (19.2 dB at 0.5 m, 21.3 dB at 0.63 m; "
+             "no standard behind it, an upper estimate)"),
       integer("excitation.random.components_per_band", 20, at_least(1), at_most(1000),
               "Sinusoidal components per band (random wavenumbers inside the band: no line spectrum)"),
       integer("excitation.random.seed", 1, at_least(0), {}, "Random seed: the same seed gives the same rail"),

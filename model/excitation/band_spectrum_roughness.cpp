@@ -8,13 +8,23 @@
 
 namespace wtsim::excitation {
 
-std::vector<RoughnessBand> iso3095_limit_spectrum() {
-  // facts_profiles_standards.md §3: wavelength in cm, level dB re 1 µm.
-  static const double cm[] = {200, 160, 125, 100, 80, 63, 50, 40, 31.5, 25, 20, 16, 12.5, 10, 8, 6.3, 5, 4,
-                              3.15, 2.5, 2.0, 1.6, 1.25, 1.0, 0.8, 0.63, 0.5, 0.4, 0.315};
-  static const double dB[] = {17.1, 17.1, 17.1, 17.1, 17.1, 17.1, 17.1, 17.1, 15.0, 13.0, 11.0, 9.0, 7.0, 4.9, 2.9,
-                              0.9,  -1.1, -3.2, -5.0, -5.6, -6.2, -6.8, -7.4, -8.0, -8.6, -9.2, -9.8, -10.4, -11.0};
+std::vector<RoughnessBand> iso3095_limit_spectrum(Iso3095Extrapolation longer) {
+  // facts_profiles_standards.md §3: wavelength in cm, level dB re 1 µm, 40 cm … 3.15 mm tabulated.
+  static const double cm[] = {40, 31.5, 25, 20, 16, 12.5, 10, 8, 6.3, 5, 4, 3.15, 2.5, 2.0,
+                              1.6, 1.25, 1.0, 0.8, 0.63, 0.5, 0.4, 0.315};
+  static const double dB[] = {17.1, 15.0, 13.0, 11.0, 9.0,  7.0,  4.9,  2.9,  0.9,   -1.1,  -3.2,
+                              -5.0, -5.6, -6.2, -6.8, -7.4, -8.0, -8.6, -9.2, -9.8, -10.4, -11.0};
+  // bands beyond the table, longest first: 2 m … 50 cm, n bands above 40 cm
+  static const double longer_cm[] = {200, 160, 125, 100, 80, 63, 50};
   std::vector<RoughnessBand> out;
+  if (longer != Iso3095Extrapolation::none) {
+    const double slope_per_band = dB[0] - dB[1];  // 2.1 dB from 31.5 to 40 cm
+    for (std::size_t i = 0; i < std::size(longer_cm); ++i) {
+      const double bands_above = double(std::size(longer_cm) - i);
+      const double level = longer == Iso3095Extrapolation::flat ? dB[0] : dB[0] + slope_per_band * bands_above;
+      out.push_back({longer_cm[i] * 1e-2, level});
+    }
+  }
   for (std::size_t i = 0; i < std::size(cm); ++i) out.push_back({cm[i] * 1e-2, dB[i]});
   return out;
 }

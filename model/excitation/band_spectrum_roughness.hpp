@@ -22,9 +22,17 @@ struct RoughnessBand {
   double level;       ///< dB re 1 µm
 };
 
-/// ISO 3095:2013 Fig. 2 limit curve (= EN 15610 Annex B TSI limit), 40 cm … 3.15 mm; longer
-/// wavelengths up to 2 m continue flat at 17.1 dB (the CNOSSOS extension — not ISO).
-std::vector<RoughnessBand> iso3095_limit_spectrum();
+/// How the ISO 3095 limit curve continues beyond its longest tabulated band (40 cm) to 2 m; the
+/// paper's range ends at 63 cm, so its 50 and 63 cm bands are always an extrapolation.
+enum class Iso3095Extrapolation {
+  flat,   ///< 17.1 dB, the level at 40 cm (the CNOSSOS-EU rail table, EU 2021/1226 Table G-1b "E")
+  none,   ///< no bands beyond 40 cm: only what ISO 3095:2013 Fig. 2 tabulates
+  slope,  ///< the curve's last slope continued, 2.1 dB per band (31.5 -> 40 cm); no standard behind it
+};
+
+/// ISO 3095:2013 Fig. 2 limit curve (= EN 15610 Annex B TSI limit), 40 cm … 3.15 mm, continued
+/// to 2 m as `longer` says.
+std::vector<RoughnessBand> iso3095_limit_spectrum(Iso3095Extrapolation longer = Iso3095Extrapolation::flat);
 
 struct RandomRoughnessOptions {
   double wavelength_min = 0.01;    ///< m, shortest band centre included

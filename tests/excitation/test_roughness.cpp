@@ -61,3 +61,28 @@ TEST_CASE("re-analysis of a long realisation recovers the one-third-octave level
     CHECK(std::abs(spectrum::level_db(p[b], 1e-6) - r.bands()[b].level) < 1.0);
   }
 }
+
+TEST_CASE("ISO 3095 beyond its 0.4 m band: flat, none or the last slope continued") {
+  using excitation::Iso3095Extrapolation;
+  auto level = [](Iso3095Extrapolation e, double wavelength) {
+    for (const auto& b : excitation::iso3095_limit_spectrum(e))
+      if (std::abs(b.wavelength / wavelength - 1.0) < 1e-3) return b.level;
+    return -999.0;  // band absent
+  };
+  CHECK(level(Iso3095Extrapolation::flat, 0.4) == 17.1);  // the tabulated end, the same for all three
+  CHECK(level(Iso3095Extrapolation::none, 0.4) == 17.1);
+  CHECK(level(Iso3095Extrapolation::slope, 0.4) == 17.1);
+  CHECK(level(Iso3095Extrapolation::flat, 0.63) == 17.1);
+  CHECK(level(Iso3095Extrapolation::flat, 2.0) == 17.1);
+  CHECK(level(Iso3095Extrapolation::none, 0.5) == -999.0);
+  CHECK(excitation::iso3095_limit_spectrum(Iso3095Extrapolation::none).front().wavelength == doctest::Approx(0.4));
+  // 2.1 dB per band (15.0 dB at 31.5 cm -> 17.1 dB at 40 cm), one band = a factor 2^(1/3) in wavelength
+  CHECK(level(Iso3095Extrapolation::slope, 0.5) == doctest::Approx(19.2));
+  CHECK(level(Iso3095Extrapolation::slope, 0.63) == doctest::Approx(21.3));
+  CHECK(level(Iso3095Extrapolation::slope, 2.0) == doctest::Approx(17.1 + 7 * 2.1));
+  // the paper's range with `none` realises the 17 tabulated bands 0.4 ... 0.01 m only
+  excitation::RandomRoughnessOptions o;
+  o.x_max = 5.0;
+  const excitation::BandSpectrumRoughness r(excitation::iso3095_limit_spectrum(Iso3095Extrapolation::none), o);
+  CHECK(r.bands().size() == 17);
+}

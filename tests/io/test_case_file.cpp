@@ -110,3 +110,17 @@ TEST_CASE("docs/case-files.md is the current schema reference") {
   // Regenerate with: build/wtsim config --reference > docs/case-files.md
   CHECK(read_file(fs::path(WTSIM_SOURCE_DIR) / "docs" / "case-files.md") == case_reference_markdown());
 }
+
+TEST_CASE("the corrugation as amplitude or as peak to peak: the one not given follows, both must agree") {
+  const auto depth = parse_case_text("[excitation]\nsinusoid.peak_to_peak = 48.6e-6\n", "depth.toml");
+  CHECK(depth.real("excitation.sinusoid.amplitude") == doctest::Approx(24.3e-6).epsilon(1e-14));
+  const auto amplitude = parse_case_text("[excitation]\nsinusoid.amplitude = 48.6e-6\n", "amplitude.toml");
+  CHECK(amplitude.real("excitation.sinusoid.peak_to_peak") == doctest::Approx(97.2e-6).epsilon(1e-14));
+  // the resolved case holds both, so its canonical text parses back to the same case
+  const auto again = parse_case_text(depth.canonical_toml(), "canonical.toml");
+  CHECK(again.real("excitation.sinusoid.amplitude") == depth.real("excitation.sinusoid.amplitude"));
+  CHECK(again.sha256() == depth.sha256());
+  CHECK_THROWS_AS(parse_case_text("[excitation]\nsinusoid.amplitude = 20e-6\n", "x.toml",
+                                  {"excitation.sinusoid.peak_to_peak=50e-6"}),
+                  InputError);
+}

@@ -6,16 +6,29 @@ under sinusoidal corrugation: contact and track options, rigid vs flexible wheel
 (contact forces under ISO 3095 random roughness), Fig. 14 (their 1/3-octave spectra) and
 Figs. 16-18 (1/3-octave spectra of the rail normal velocity at railhead, web, foot).
 
-usage: paper_figures.py --wtsim build/wtsim [-o figures/] [--quick] [--reuse] [--skip-runs]
+Besides the cases as they are, it runs their variants for docs/results.md: the 48.6 um corrugation
+read as the amplitude (the cases read it as peak to peak) and Fig. 11 at wtsim's own counterpart of
+the paper's 1570 Hz wheelset mode; then paper_numbers.py writes the numbers (paper_numbers.md) and,
+with --page, the results page.
+
+usage: paper_figures.py --wtsim build/wtsim [-o figures/] [--quick] [--reuse] [--jobs 2] [--table2]
+                        [--page docs/results.md]
 
 --quick: coarse models and a few ms of simulated time (for tests), not the paper's resolution.
 --reuse: keep run files already in the folder (e.g. after an interrupted driver run).
-The full runs (0.05 s sinusoid cases, 0.2 s random cases) take some minutes on 2 cores.
+The full runs (14 sinusoid runs of 0.05 s, 3 random runs of 0.2 s; 3 more with --table2) take
+about 25 minutes on 2 idle cores.
 """
 import argparse
+import concurrent.futures
+import json
 import os
 import subprocess
 import sys
+import threading
+import time
+
+import paper_numbers
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.join(os.path.dirname(os.path.dirname(HERE)), "cases", "paper")
@@ -24,9 +37,14 @@ QUICK_RUN = ["track.rail.f_max=2500", "track.window_length=12", "track.rail.mesh
              "solver.run_in_distance=0", "output.rate=20000"]
 
 
-def run(cmd):
+def run(cmd, stdout=None):
+    """Runs cmd (output discarded, or written to the file `stdout`); a failure stops the driver."""
     print("+", " ".join(cmd), flush=True)
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    if stdout is None:
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    else:
+        with open(stdout, "w") as f:
+            subprocess.run(cmd, check=True, stdout=f)
 
 
 def plot(script, *args):
@@ -39,6 +57,12 @@ def main():
     p.add_argument("-o", "--output", default="figures")
     p.add_argument("--quick", action="store_true", help="coarse models (for tests), not the paper's resolution")
     p.add_argument("--reuse", action="store_true", help="keep run files already in the output folder")
+    p.add_argument("--jobs", type=int, default=1, choices=[1, 2],
+                   help="runs at a time (2: one solver thread each; on 2 cores the same throughput with less spinning)")
+    p.add_argument("--threads", default="", help="solver.threads of every run (default: 1 with --jobs 2, else 0)")
+    p.add_argument("--table2", action="store_true",
+                   help="also run the three rigid-wheelset random cases of Table 2 (their wall times)")
+    p.add_argument("--page", default="", help="write the results page here (docs/results.md) from the numbers")
     a = p.parse_args()
     os.makedirs(a.output, exist_ok=True)
     out = lambda name: os.path.join(a.output, name)  # noqa: E731
@@ -57,17 +81,91 @@ def main():
          "--patch", out("fig8_patch.nc")])
     plot("plot_contact_patch.py", out("fig8_patch.nc"), "-o", out("fig8_contact_patch.png"))
     coupled_figures(a, out)
+    numbers = [sys.executable, os.path.join(HERE, "paper_numbers.py"), a.output]
+    run(numbers + (["--page", a.page] if a.page else []), stdout=out("paper_numbers.md"))
+
+
+SIN_CASES = ["fig09_timoshenko_discrete_ekp", "fig09_timoshenko_discrete_hertz", "fig09_solid_continuous_ekp",
+             "fig09_solid_discrete_ekp", "fig11_rigid_wheelset", "fig11_flexible_wheelset"]
+RANDOM_CASES = ["fig12_random_timoshenko_discrete", "fig12_random_solid_continuous", "fig12_random_solid_discrete"]
+RIGID_TABLE2_CASES = ["table2_rigid_timoshenko_discrete", "table2_rigid_solid_continuous", "table2_rigid_solid_discrete"]
+
+
+def case_value(name, key):
+    """A value the case file sets (cases/paper keep one key per line: `key = value  # comment`)."""
+    with open(os.path.join(CASES, name + ".toml")) as f:
+        for line in f:
+            left = line.split("#", 1)[0]
+            if "=" in left and left.split("=", 1)[0].strip() == key:
+                return float(left.split("=", 1)[1])
+    raise KeyError(f"{name}.toml does not set {key}")
+
+
+def run_plan(a, out):
+    """(output name, case, overrides) of every coupled run, in two stages: the cases as they are,
+    then the variants: the other reading of the 48.6 um corrugation (as the amplitude a: depth 2a
+    = 97.2 um) and Fig. 11 at wtsim's own counterpart of the paper's 1570 Hz wheelset mode."""
+    base = [(n, n, []) for n in SIN_CASES + RANDOM_CASES]
+    if a.table2:
+        base += [(n, n, []) for n in RIGID_TABLE2_CASES]
+
+    def variants():
+        v = [(n + "__as_amplitude", n,
+              [f"excitation.sinusoid.peak_to_peak={2 * case_value(n, 'sinusoid.peak_to_peak'):.6g}"])
+             for n in SIN_CASES]
+        mode = paper_numbers.wheelset_counterpart(out(paper_numbers.MODES_JSON))
+        speed = paper_numbers.run_speed(out("fig11_flexible_wheelset.nc"))
+        v += [(n + "__wtsim_mode", n, [f"excitation.sinusoid.wavelength={speed / mode['backward']:.6g}"])
+              for n in ("fig11_rigid_wheelset", "fig11_flexible_wheelset")]
+        return v
+    return base, variants
+
+
+def run_all(a, out, plan):
+    """Runs the plan's missing files (all with --reuse unset), `a.jobs` at a time; each run's wall
+    time, CPU time and the load average at its start and end go to runs.json (Table 2 reads it)."""
+    log_path = out(paper_numbers.RUN_LOG)
+    log = json.load(open(log_path)) if os.path.exists(log_path) else {}
+    lock = threading.Lock()
+    threads = a.threads or ("1" if a.jobs > 1 else "0")  # two jobs on two cores: one thread each
+
+    def one(item):
+        name, case, sets = item
+        path = out(name + ".nc")
+        if a.reuse and os.path.exists(path):
+            return
+        sets = [*sets, *(QUICK_RUN if a.quick else []), "solver.threads=" + threads]
+        cmd = [a.wtsim, "run", os.path.join(CASES, case + ".toml"), *[x for s in sets for x in ("--set", s)],
+               "--progress", "none", "--overwrite", "-o", path]
+        print("+", " ".join(cmd), flush=True)
+        entry = {"started_utc": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime()), "load_start": os.getloadavg()[0],
+                 "overrides": sets}
+        t0, c0 = time.monotonic(), os.times()
+        subprocess.run(["nice", "-n", "10", *cmd], check=True, stdout=subprocess.DEVNULL)
+        c1 = os.times()
+        entry.update(wall_s=time.monotonic() - t0, cpu_s=(c1.children_user - c0.children_user)
+                     + (c1.children_system - c0.children_system), load_end=os.getloadavg()[0])
+        with lock:
+            log[name] = entry
+            with open(log_path, "w") as f:
+                json.dump(log, f, indent=1)
+
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        list(pool.map(one, plan))  # re-raises a failed run
 
 
 def coupled_figures(a, out):
-    """Figs. 9-18 from runs of cases/paper/."""
-    def case_run(name):
-        path = out(name + ".nc")
-        if not (a.reuse and os.path.exists(path)):
-            sets = [x for s in (QUICK_RUN if a.quick else []) for x in ("--set", s)]
-            run([a.wtsim, "run", os.path.join(CASES, name + ".toml"), *sets, "--progress", "none", "--overwrite",
-                 "-o", path])
-        return path
+    """Figs. 9-18 from runs of cases/paper/, and the numbers docs/results.md quotes."""
+    run([a.wtsim, "modes", os.path.join(CASES, "fig11_flexible_wheelset.toml"), "--component", "wheelset",
+         *[x for s in (QUICK_RUN if a.quick else []) for x in ("--set", s)], "--json"],
+        stdout=out(paper_numbers.MODES_JSON))
+    for choice in paper_numbers.ROUGHNESS_CHOICES:  # ISO 3095 beyond 0.4 m: the realised roughness per choice
+        run([a.wtsim, "roughness", os.path.join(CASES, "fig12_random_solid_discrete.toml"), "--set",
+             f"excitation.random.iso3095_extrapolation={choice}", "--overwrite", "-o", out(f"fig12_roughness_{choice}.nc")])
+    base, variants = run_plan(a, out)
+    run_all(a, out, base)
+    run_all(a, out, variants())
+    runs = {n: out(n + ".nc") for n in SIN_CASES + RANDOM_CASES}
 
     def spectrum(run_file, var, name):
         path = out(name)
@@ -75,9 +173,6 @@ def coupled_figures(a, out):
              "--fmin", "50", "--fmax", "8000", "--overwrite", "-o", path])
         return path
 
-    sin_cases = ["fig09_timoshenko_discrete_ekp", "fig09_timoshenko_discrete_hertz", "fig09_solid_continuous_ekp",
-                 "fig09_solid_discrete_ekp"]
-    runs = {n: case_run(n) for n in sin_cases}
     zoom = "0.002:0.004" if a.quick else "0.02:0.04"
     for var, fig in (("vertical_force", "fig9"), ("lateral_force", "fig10")):
         plot("plot_time_history.py", runs["fig09_timoshenko_discrete_ekp"], runs["fig09_timoshenko_discrete_hertz"],
@@ -85,12 +180,14 @@ def coupled_figures(a, out):
         plot("plot_time_history.py", runs["fig09_timoshenko_discrete_ekp"], runs["fig09_solid_continuous_ekp"],
              runs["fig09_solid_discrete_ekp"], "--var", var, "--select", "wheel=left", "--zoom", zoom,
              "-o", out(f"{fig}b_track_models.png"))
-    f11 = [case_run("fig11_rigid_wheelset"), case_run("fig11_flexible_wheelset")]
+    f11 = [runs["fig11_rigid_wheelset"], runs["fig11_flexible_wheelset"]]
+    f11_mode = [out("fig11_rigid_wheelset__wtsim_mode.nc"), out("fig11_flexible_wheelset__wtsim_mode.nc")]
     for var, panel in (("vertical_force", "a"), ("lateral_force", "b")):
         plot("plot_time_history.py", *f11, "--var", var, "--select", "wheel=left", "--zoom", zoom,
              "-o", out(f"fig11{panel}_wheelset_models.png"))
-    rnd = [case_run(n) for n in ("fig12_random_timoshenko_discrete", "fig12_random_solid_continuous",
-                                 "fig12_random_solid_discrete")]
+        plot("plot_time_history.py", *f11_mode, "--var", var, "--select", "wheel=left", "--zoom", zoom,
+             "-o", out(f"fig11{panel}_wheelset_models_wtsim_mode.png"))
+    rnd = [runs[n] for n in RANDOM_CASES]
     zoom = "0.002:0.004" if a.quick else "0.1:0.12"
     plot("plot_time_history.py", *rnd, "--var", "vertical_force", "--select", "wheel=left", "--zoom", zoom,
          "-o", out("fig12_vertical_force_random.png"))
@@ -101,8 +198,6 @@ def coupled_figures(a, out):
                      ("rail_normal_velocity_foot", "fig18_foot")):
         specs = [spectrum(r, var, f"{fig}_{os.path.basename(r)[:-3]}_spectrum.nc") for r in rnd]
         plot("plot_spectrum.py", *specs, "--title", var, "-o", out(f"{fig}_spectrum.png"))
-    with open(out("numbers.md"), "w") as f:  # the numbers docs/results.md quotes
-        subprocess.run([sys.executable, os.path.join(HERE, "paper_numbers.py"), a.output], check=True, stdout=f)
 
 
 if __name__ == "__main__":

@@ -49,12 +49,9 @@ def classify(r):
     return "symmetric in-plane"
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("modes", help="NetCDF from wtsim modes --component rail -o")
-    ap.add_argument("-o", "--output", help="write the markdown table here as well")
-    a = ap.parse_args(argv)
-    with netCDF4.Dataset(a.modes) as ds:
+def branches(modes_path):
+    """One dict per section shape of the modes file: the measures above, f0 = f(k -> 0) and a label."""
+    with netCDF4.Dataset(modes_path) as ds:
         y = np.asarray(ds["node_y"][:])
         z = np.asarray(ds["node_z"][:])
         el = np.asarray(ds["element_nodes"][:]).astype(int)
@@ -83,7 +80,8 @@ def main(argv=None):
         return 1.0 - np.sum(w * r * r) / max(np.sum(w * u * u), 1e-300)
 
     one = np.ones_like(y)
-    f0 = np.asarray(netCDF4.Dataset(a.modes)["dispersion_frequency"][0, :])
+    with netCDF4.Dataset(modes_path) as ds:
+        f0 = np.asarray(ds["dispersion_frequency"][0, :])
 
     def inplane_rigid(j, mask):
         # u_y = a - phi (z - z0), u_z = b + phi (y - y0): least squares over the zone
@@ -124,6 +122,15 @@ def main(argv=None):
         vals["roll_foot"] = inplane_rigid(j, zone_foot)[0] * h / umax
         vals["label"] = classify(vals)
         rows.append(vals)
+    return rows, k1
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("modes", help="NetCDF from wtsim modes --component rail -o")
+    ap.add_argument("-o", "--output", help="write the markdown table here as well")
+    a = ap.parse_args(argv)
+    rows, k1 = branches(a.modes)
     lines = [f"Section branches at n = 1 (k = {k1:.4f} 1/m), {a.modes}:", "",
              "| j | f(k→0) (Hz) | f(n=1) (Hz) | axial | θ_y | θ_z | twist | foot | web | head | sym | roll head / foot | branch |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
