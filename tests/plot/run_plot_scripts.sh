@@ -21,6 +21,8 @@ mkdir -p "$work" && cd "$work"
 "$wtsim" receptance --no-cache --set track.rail.f_max=2000 --set track.window_length=12 --set track.rail.mesh_size_head=0.012 \
   --set track.rail.mesh_size=0.016 --f 50:2000:40 --overwrite -o rec.nc >/dev/null
 "$py" "$src/tools/plot/plot_receptance.py" rec.nc -o rec.png
-"$py" "$src/tools/plot/paper_figures.py" --wtsim "$wtsim" --quick -o paper >/dev/null
-for f in paper/fig4_receptance.png paper/fig5_rail_modes.png paper/fig7_strip_study.png paper/fig8_contact_patch.png run.png spec.png geometry.png patch.png study.png modes.png rec.png; do [ -s "$f" ] || { echo "missing $f"; exit 1; }; done
+"$py" "$src/tools/plot/paper_figures.py" --wtsim "$wtsim" --quick -o paper --page paper/results.md >/dev/null
+# the page template filled from the quick runs: no placeholder left (paper_numbers.py fails on one)
+grep -q "^## Table 2" paper/results.md || { echo "paper/results.md incomplete"; exit 1; }
+for f in paper/results.md paper/fig11b_wheelset_models_wtsim_mode.png paper/fig4_receptance.png paper/fig5_rail_modes.png paper/fig7_strip_study.png paper/fig8_contact_patch.png run.png spec.png geometry.png patch.png study.png modes.png rec.png; do [ -s "$f" ] || { echo "missing $f"; exit 1; }; done
 echo "plot scripts OK"

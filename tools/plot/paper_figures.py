@@ -58,7 +58,7 @@ def main():
     p.add_argument("--quick", action="store_true", help="coarse models (for tests), not the paper's resolution")
     p.add_argument("--reuse", action="store_true", help="keep run files already in the output folder")
     p.add_argument("--jobs", type=int, default=1, choices=[1, 2],
-                   help="runs at a time (2: one solver thread each; on 2 cores the same throughput with less spinning)")
+                   help="runs at a time (2: one solver thread each)")
     p.add_argument("--threads", default="", help="solver.threads of every run (default: 1 with --jobs 2, else 0)")
     p.add_argument("--table2", action="store_true",
                    help="also run the three rigid-wheelset random cases of Table 2 (their wall times)")

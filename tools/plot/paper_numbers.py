@@ -12,6 +12,7 @@ import os
 import string
 import sys
 import time
+import tomllib
 
 import netCDF4
 import numpy as np
@@ -281,8 +282,7 @@ def fig11(F, n):
         amp = {}
         for wheelset in ("rigid", "flexible"):
             name = f"fig11_{wheelset}_wheelset{suffix}"
-            wavelength = float(F.attr(name, "case_toml").split("[excitation.sinusoid]")[1].split("wavelength = ")[1]
-                               .split("\n")[0])
+            wavelength = tomllib.loads(F.attr(name, "case_toml"))["excitation"]["sinusoid"]["wavelength"]
             for var in ("vertical_force", "lateral_force"):
                 t, x, V, _ = F.series(name, var)
                 amp[wheelset, var] = dict(max=np.max(np.abs(x - np.mean(x))), half_pp=(x.max() - x.min()) / 2,
@@ -395,8 +395,18 @@ def table2(F, n):
 def common(F, n):
     with netCDF4.Dataset(F.file("fig12_random_solid_discrete.nc")) as ds:
         n["model_full"] = ds.getncattr("model")
-        toml = ds.getncattr("case_toml")
-    value = lambda section, key: toml.split(f"[{section}]\n")[1].split(f"\n{key} = ")[1].split("\n")[0]  # noqa: E731
+        case = tomllib.loads(ds.getncattr("case_toml"))  # the resolved case the run used
+
+    def value(section, key):
+        table = case
+        for part in section.split("."):
+            table = table[part]
+        v = table[key]
+        return str(v).lower() if isinstance(v, bool) else str(v)
+    for section, key in (("contact", "reference"), ("contact", "lateral_potential_force"), ("track.rail", "cant"),
+                         ("solver", "start"), ("excitation.random", "iso3095_extrapolation")):
+        n[f"case_{key}"] = value(section, key)
+    n["settle_ms"] = f"{1e3 * SETTLE_S:.0f}"
     n["fixed_step_us"] = f"{1e6 * float(value('solver', 'fixed_step')):.0f}"
     n["run_in_m"] = value("solver", "run_in_distance")
     n["speed_kmh"] = f"{3.6 * float(value('wheelset', 'speed')):.0f}"
