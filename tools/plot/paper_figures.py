@@ -88,6 +88,7 @@ def main():
 SIN_CASES = ["fig09_timoshenko_discrete_ekp", "fig09_timoshenko_discrete_hertz", "fig09_solid_continuous_ekp",
              "fig09_solid_discrete_ekp", "fig11_rigid_wheelset", "fig11_flexible_wheelset"]
 RANDOM_CASES = ["fig12_random_timoshenko_discrete", "fig12_random_solid_continuous", "fig12_random_solid_discrete"]
+ISO_NONE_RUN = "fig12_random_solid_discrete__iso_none"
 RIGID_TABLE2_CASES = ["table2_rigid_timoshenko_discrete", "table2_rigid_solid_continuous", "table2_rigid_solid_discrete"]
 
 
@@ -117,6 +118,8 @@ def run_plan(a, out):
         speed = paper_numbers.run_speed(out("fig11_flexible_wheelset.nc"))
         v += [(n + "__wtsim_mode", n, [f"excitation.sinusoid.wavelength={speed / mode['backward']:.6g}"])
               for n in ("fig11_rigid_wheelset", "fig11_flexible_wheelset")]
+        # the full model without the ISO 3095 bands beyond 0.4 m (the 0.5 / 0.63 m bands sit near sleeper passing)
+        v.append((ISO_NONE_RUN, "fig12_random_solid_discrete", ["excitation.random.iso3095_extrapolation=none"]))
         return v
     return base, variants
 
@@ -198,6 +201,8 @@ def coupled_figures(a, out):
                      ("rail_normal_velocity_foot", "fig18_foot")):
         specs = [spectrum(r, var, f"{fig}_{os.path.basename(r)[:-3]}_spectrum.nc") for r in rnd]
         plot("plot_spectrum.py", *specs, "--title", var, "-o", out(f"{fig}_spectrum.png"))
+        if var in ("vertical_force", "lateral_force"):
+            spectrum(out(ISO_NONE_RUN + ".nc"), var, f"{fig}_{ISO_NONE_RUN}_spectrum.nc")
 
 
 if __name__ == "__main__":

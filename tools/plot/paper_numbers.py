@@ -208,6 +208,18 @@ def excitation_numbers(F, n):
         longest = lam[np.isfinite(target)].max()
         out.append(f"| `{choice}` | {level(0.5)} | {level(0.63)} | {longest:.2f} | {1e6 * np.std(r):.1f} |")
     n["iso_table"] = "\n".join(out)
+    # the full model with and without the bands beyond 0.4 m: force band levels near sleeper passing
+    flat, none = "fig12_random_solid_discrete", "fig12_random_solid_discrete__iso_none"
+    parts = []
+    for fig, var, label in (("fig14_vertical", "vertical_force", "vertical"), ("fig14_lateral", "lateral_force", "lateral")):
+        f, a = F.bands(f"{fig}_{flat}_spectrum.nc")
+        _, b = F.bands(f"{fig}_{none}_spectrum.nc")
+        sel = (f >= 100) & (f <= 200)
+        rms = np.std(F.series(flat, var)[1]) / np.std(F.series(none, var)[1])
+        parts.append(f"{label} force: 125 / 160 Hz bands {a[f == 125][0] - b[f == 125][0]:+.1f} / "
+                     f"{a[f == 160][0] - b[f == 160][0]:+.1f} dB (largest difference 100–200 Hz "
+                     f"{np.max(np.abs(a[sel] - b[sel])):.1f} dB), dynamic rms × {rms:.2f}")
+    n["iso_effect"] = "; ".join(parts)
 
 
 def figs_9_10(F, n):
