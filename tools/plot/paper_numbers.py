@@ -136,6 +136,8 @@ def figs_4_to_8(F, n):
     n["fig5_shear_hz"] = f"{first('vertical shear'):.0f}"
     n["fig5_flap_hz"] = f"{first('foot flapping'):.0f}"
     web_dev = first("web bending: head and foot roll in opposition") / PAPER["web_bending_hz"] - 1
+    mid = [f"{r['f0']:.0f} Hz ({r['label']})" for r in cut if 2000 <= r["f0"] <= 3500]
+    n["fig5_cut_2k_35k"] = "; ".join(mid) if mid else "none"
     n["fig5_web_dev"] = f"{100 * web_dev:+.0f} %"
     n["fig5_web_verdict"] = verdict(abs(web_dev) <= 0.15)
     # Fig. 7: strip study
@@ -188,13 +190,24 @@ def excitation_numbers(F, n):
             rows.append(f"| {label} | {reading} | {x.min() / 1e3:.1f} … {x.max() / 1e3:.1f} | {losses} | "
                         f"{np.std(x) / 1e3:.1f} | {np.std(xr) / 1e3:.1f} | {r_v:.2f} | {r_l:.2f} |")
     n["exc_table"] = "\n".join(rows)
+    reproduced = {}
     for suffix, key in (("", "depth"), ("__as_amplitude", "amp")):
         no_loss, larger = all(ok[suffix]), all(r > 1 for r in ratio[suffix])
         n[f"exc_{key}_noloss"] = verdict(no_loss)
         n[f"exc_{key}_random_larger"] = verdict(larger)
+        reproduced[key] = int(no_loss) + int(larger)
+    better = ("read as the depth reproduces more of the two statements" if reproduced["depth"] > reproduced["amp"] else
+              "read as the amplitude would reproduce more of them: the cases' reading should change"
+              if reproduced["amp"] > reproduced["depth"] else "reproduces as many statements read either way")
+    random_smaller = not any(r > 1 for r in ratio[""] + ratio["__as_amplitude"])
+    n["exc_summary"] = (f"The 48.6 µm {better} (depth {reproduced['depth']}, amplitude {reproduced['amp']} of 2). " + (
+        "Neither reading makes the random fluctuation larger than the harmonic one: the ISO 3095 limit "
+        "roughness drives a smaller force than the corrugation. " if random_smaller else ""))
     # the depth that would make the random and harmonic fluctuations equal, if the force scales
     # linearly with the corrugation (true without contact loss): 2a x ratio
-    n["exc_equal_depth"] = f"{PAPER['sinusoid_um'] * np.mean(ratio['']):.0f}"
+    n["exc_summary"] += (f"With the force linear in the corrugation (no contact loss), the random and the harmonic "
+                         f"vertical fluctuations would be equal at a depth of about "
+                         f"{PAPER['sinusoid_um'] * np.mean(ratio['']):.0f} µm (mean over the three tracks).")
     # ISO 3095 beyond 0.4 m: the realised roughness rms and the 0.5 / 0.63 m band levels per choice
     out = []
     for choice in ROUGHNESS_CHOICES:
@@ -272,6 +285,7 @@ def figs_9_10(F, n):
     n["f10b_solid_verdict"] = verdict(ds_ > 0)
     n["f9_losses"] = ", ".join(f"{contact_losses(F, x)}" for x in (T, H, C, S))
     n["f9_lateral_mean"] = f"{np.mean(F.series(T, lat)[1]):.0f}"
+    n["f9_lateral_rms"] = f"{st[T, lat]['rms']:.0f}"
 
 
 def fig11(F, n):
