@@ -62,6 +62,7 @@ def main():
     p.add_argument("--threads", default="", help="solver.threads of every run (default: 1 with --jobs 2, else 0)")
     p.add_argument("--table2", action="store_true",
                    help="also run the three rigid-wheelset random cases of Table 2 (their wall times)")
+    p.add_argument("--skip", default=[], action="append", help="a run not to make (its name), repeatable")
     p.add_argument("--page", default="", help="write the results page here (docs/results.md) from the numbers")
     a = p.parse_args()
     os.makedirs(a.output, exist_ok=True)
@@ -128,14 +129,13 @@ def run_all(a, out, plan):
     """Runs the plan's missing files (all with --reuse unset), `a.jobs` at a time; each run's wall
     time, CPU time and the load average at its start and end go to runs.json (Table 2 reads it)."""
     log_path = out(paper_numbers.RUN_LOG)
-    log = json.load(open(log_path)) if os.path.exists(log_path) else {}
     lock = threading.Lock()
     threads = a.threads or ("1" if a.jobs > 1 else "0")  # two jobs on two cores: one thread each
 
     def one(item):
         name, case, sets = item
         path = out(name + ".nc")
-        if a.reuse and os.path.exists(path):
+        if (a.reuse and os.path.exists(path)) or name in a.skip:
             return
         sets = [*sets, *(QUICK_RUN if a.quick else []), "solver.threads=" + threads]
         cmd = [a.wtsim, "run", os.path.join(CASES, case + ".toml"), *[x for s in sets for x in ("--set", s)],
@@ -148,7 +148,8 @@ def run_all(a, out, plan):
         c1 = os.times()
         entry.update(wall_s=time.monotonic() - t0, cpu_s=(c1.children_user - c0.children_user)
                      + (c1.children_system - c0.children_system), load_end=os.getloadavg()[0])
-        with lock:
+        with lock:  # re-read: another driver on the same folder may have added runs
+            log = json.load(open(log_path)) if os.path.exists(log_path) else {}
             log[name] = entry
             with open(log_path, "w") as f:
                 json.dump(log, f, indent=1)
