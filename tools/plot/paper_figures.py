@@ -143,11 +143,14 @@ def run_all(a, out, plan):
         print("+", " ".join(cmd), flush=True)
         entry = {"started_utc": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime()), "load_start": os.getloadavg()[0],
                  "overrides": sets}
-        t0, c0 = time.monotonic(), os.times()
-        subprocess.run(["nice", "-n", "10", *cmd], check=True, stdout=subprocess.DEVNULL)
-        c1 = os.times()
-        entry.update(wall_s=time.monotonic() - t0, cpu_s=(c1.children_user - c0.children_user)
-                     + (c1.children_system - c0.children_system), load_end=os.getloadavg()[0])
+        t0 = time.monotonic()
+        proc = subprocess.Popen(["nice", "-n", "10", *cmd], stdout=subprocess.DEVNULL)
+        _, status, usage = os.wait4(proc.pid, 0)  # this process's CPU time, not that of other jobs
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if proc.returncode != 0:
+            raise subprocess.CalledProcessError(proc.returncode, cmd)
+        entry.update(wall_s=time.monotonic() - t0, process_cpu_s=usage.ru_utime + usage.ru_stime,
+                     load_end=os.getloadavg()[0])
         with lock:  # re-read: another driver on the same folder may have added runs
             log = json.load(open(log_path)) if os.path.exists(log_path) else {}
             log[name] = entry

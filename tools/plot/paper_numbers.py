@@ -260,8 +260,8 @@ def figs_9_10(F, n):
                       f"{st[H, lat]['max']:.0f} N")
     n["f10a_verdict"] = verdict(dl >= 0.05, partly=dl > 0)
     # 9b: sleeper-passing component on discrete support: criterion >= 5 x the continuous one
-    n["f9b_sleeper_here"] = (f"component at V/d: {k(st[T, v]['sleeper'])} kN (Timoshenko), {k(st[S, v]['sleeper'])} kN "
-                             f"(solid, discrete), {k(st[C, v]['sleeper'])} kN (continuous)")
+    n["f9b_sleeper_here"] = (f"component at V/d: {st[T, v]['sleeper']:.0f} N (Timoshenko), {st[S, v]['sleeper']:.0f} N "
+                             f"(solid, discrete), {st[C, v]['sleeper']:.0f} N (continuous)")
     n["f9b_sleeper_verdict"] = verdict(min(st[T, v]["sleeper"], st[S, v]["sleeper"]) >= 5 * st[C, v]["sleeper"])
     # 9b: continuous significantly smaller: criterion rms <= 0.9 x the smaller discrete rms
     dc = st[C, v]["rms"] / min(st[T, v]["rms"], st[S, v]["rms"]) - 1
@@ -409,10 +409,11 @@ def table2(F, n):
         wall = float(F.attr(name, "wall_time_s"))
         started = F.attr(name, "start_time_utc")
         e = log.get(name, {})
-        threads = next((s.split("=")[1] for s in e.get("overrides", []) if s.startswith("solver.threads=")), "?")
-        threads = "up to 2" if threads == "0" else threads  # solver.threads = 0: all cores, at most 2
-        load = (f"{e['load_start']:.1f} → {e['load_end']:.1f}, CPU {e['cpu_s']:.0f} s" if "cpu_s" in e else
-                "not recorded")
+        threads = tomllib.loads(F.attr(name, "case_toml"))["solver"]["threads"]
+        threads = "up to 2" if threads == 0 else str(threads)  # solver.threads = 0: all cores, at most 2
+        # process_cpu_s: the run's own CPU time (os.wait4); older logs summed every job's children
+        load = (f"{e['load_start']:.1f} → {e['load_end']:.1f}" if "load_end" in e else "not recorded") + (
+            f", CPU {e['process_cpu_s']:.0f} s" if "process_cpu_s" in e else ", CPU time not recorded")
         rows.append(f"| {label} | {minutes} | {wall:.0f} | {minutes * 60 / wall:.0f} × | {started}, {threads} thread(s) | "
                     f"{load} |")
     n["table2"] = "\n".join(rows)
