@@ -179,10 +179,15 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   wheel_dS_ds_ = 1.0 / std::sqrt(1.0 + fw * fw);
   rail_dR_ds_ = 1.0 / std::sqrt(1.0 + fr * fr);
   if (ref.s != 0.0) {
+    // The rolling radius moves by the tread height change along s_ref, added to the table's
+    // value: replacing it by r0 + height(S) would jump by the table's interpolation error as
+    // s_ref → 0 (a Hertz patch gives s_ref = ±1e-19 m of rounding), a discontinuous residual
+    // that stalled the static start.
+    const double geometric_wheel_y = s.wheel_y;
     s.wheel_y += ref.s * wheel_dS_ds_;
     s.rail_y += ref.s * rail_dR_ds_;
     s.track_y += sigma_ * ref.s * std::cos(s.geometric_contact_angle);
-    s.rolling_radius = r0_ + wheel_tread_->height(s.wheel_y);
+    s.rolling_radius += wheel_tread_->height(s.wheel_y) - wheel_tread_->height(geometric_wheel_y);
   }
   reference_wheel_ = interpolate_wheel_point(s.wheel_y);
   reference_rail_ = rail_grid_.bracket(s.rail_y);
