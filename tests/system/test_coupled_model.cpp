@@ -268,6 +268,12 @@ class EnergyForm {
     }
     return T + V + L + U;
   }
+  /// Σ_i M_i q̇_i a_i: the power of accelerations `a` (rows of a right-hand side) at velocities y.
+  [[nodiscard]] double power(const std::vector<double>& y, const std::vector<double>& a) const {
+    double P = 0;
+    for (std::size_t i = 0; i < pos_.size(); ++i) P += mass_[i] * y[vel_[i]] * a[vel_[i]];
+    return P;
+  }
   [[nodiscard]] double kinetic(const std::vector<double>& y) const {
     double T = 0;
     for (std::size_t i = 0; i < pos_.size(); ++i) T += 0.5 * mass_[i] * y[vel_[i]] * y[vel_[i]];
@@ -451,6 +457,69 @@ TEST_CASE("coupled model: without the lateral potential force (the paper's coupl
   }
   MESSAGE("paper coupling: max |H - H0|/E over 2 ms = " << worst);
   CHECK(worst > 1e-3);
+}
+
+// The default coupling (contact.reference = "patch", no lateral potential force) is not
+// conservative, and this is why, exactly: H (the energy of the conservative point + potential-force
+// coupling, whose force is −∇H: tests above) changes along the default model's trajectory at the
+// rate dH/dt = Σ M q̇ (a_default − a_conservative), the power of the difference of the two contact
+// forces at the same state (the implicit parts are identical). That difference is the lateral
+// force the patch resultant adds beyond N n, N sin(γ_ref − γ), minus the potential force −dU/dΔy
+// that the energy U(δ, Δy) of the normal model requires: the patch direction is not the Δy-gradient
+// of the Hertz (or EKP) energy. Checked: H − H0 equals the integral of that power (trapezoid on
+// 10 µs samples: relative error (2π f_max dt)²/12 = 2e-3 of ∫|P| dt, plus the integrator's 1e-5 E).
+TEST_CASE("coupled model: the default patch coupling's energy drift is the work of its non-potential lateral force") {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ov = undamped();  // point + potential force: conservative
+  auto conservative = build(ov);
+  ov.push_back("contact.reference=patch");
+  ov.push_back("contact.lateral_potential_force=false");
+  auto b = build(ov);  // the defaults of contact.reference / contact.lateral_potential_force
+  EnergyForm H(*b.m, b.c);
+  auto y = b.m->static_equilibrium(0.0);
+  for (int w = 0; w < 2; ++w) {
+    const auto s = b.m->contact_state(w, 0.0, y.data());
+    const auto c = conservative.m->contact_state(w, 0.0, y.data());
+    // track Y: the patch resultant's lateral force beyond that of N n (the same N, δ at this state)
+    const double patch_lateral = s.force_track.y() - (c.force_track.y() - c.potential_lateral_force);
+    MESSAGE("wheel " << w << " at the static state: gamma_ref - gamma = " << (s.contact_angle - s.geometric_contact_angle) * 1e3
+                     << " mrad, lateral force beyond N n: patch " << patch_lateral
+                     << " N, energy-consistent (potential force -dU/d(dy)) " << c.potential_lateral_force << " N");
+  }
+  y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
+  const double E = H.kinetic(y), H0 = H(0.0, y);
+  solver::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-13;
+  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+  std::vector<double> fa(y.size()), fc(y.size());
+  auto difference_power = [&](double t) {
+    std::fill(fa.begin(), fa.end(), 0.0);
+    std::fill(fc.begin(), fc.end(), 0.0);
+    b.m->explicit_rhs(t, y.data(), fa.data());
+    conservative.m->explicit_rhs(t, y.data(), fc.data());
+    for (std::size_t i = 0; i < fa.size(); ++i) fa[i] -= fc[i];
+    return H.power(y, fa);
+  };
+  const double dt = 1e-5;
+  const int n = 200;  // 2 ms, as the energy tests
+  double P_prev = difference_power(0.0), W = 0.0, W_abs = 0.0, worst = 0.0, drift = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    integ->advance_to(k * dt, y);
+    const double P = difference_power(k * dt);
+    W += 0.5 * (P + P_prev) * dt;
+    W_abs += 0.5 * (std::abs(P) + std::abs(P_prev)) * dt;
+    P_prev = P;
+    const double dH = H(k * dt, y) - H0;
+    drift = std::max(drift, std::abs(dH) / E);
+    worst = std::max(worst, std::abs(dH - W));
+  }
+  const double bound = 1e-5 * E + 2e-3 * W_abs;
+  MESSAGE("default coupling: max |H - H0|/E over 2 ms = " << drift << "; H(2 ms) - H0 = " << H(n * dt, y) - H0
+          << " J, work of the non-potential force " << W << " J, largest |H - H0 - W| = " << worst << " J (bound "
+          << bound << " J, E = " << E << " J) (" << seconds_since(t0) << " s)");
+  CHECK(drift > 1e-4);  // not conservative ...
+  CHECK(worst < bound);  // ... by exactly the work of the non-potential force
 }
 
 TEST_CASE("coupled model: energy stays constant over a wheel revolution with the contact sweeping across table rows") {
