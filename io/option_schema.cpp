@@ -47,6 +47,8 @@ std::vector<CommandOptionSpec> build() {
   out.push_back(real("contact", "--shift", "m", at_least(table.dy_min), at_most(table.dy_max),
                      "Wheelset lateral shift: the range of the coupled model's contact geometry table"));
   out.push_back(real("contact", "--yaw", "rad", at_least(-0.05), at_most(0.05), "Wheelset yaw angle"));
+  out.push_back(real("contact", "--halfspace-cell", "m", at_least(2e-5), at_most(2e-3),
+                     "Cell size of the exact half-space reference (--normal halfspace); its cost grows as d^-4"));
   out.push_back(real("contact", "--load", "N", above(0.0), at_most(500e3),
                      "Normal load on the wheel (up to the largest axle load of the case schema)"));
   out.push_back(real("contact", "--approach", "m", at_least(-0.01), at_most(0.5e-3),

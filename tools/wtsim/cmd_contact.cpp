@@ -16,6 +16,7 @@
 #include "model/contact/contact_reference.hpp"
 #include "model/contact/contact_solver.hpp"
 #include "model/contact/creepage.hpp"
+#include "model/contact/halfspace_normal.hpp"
 #include "model/contact/strip_study.hpp"
 #include "model/system/contact_potential_gradient.hpp"
 #include "tools/wtsim/commands.hpp"
@@ -34,6 +35,7 @@ struct Args {
   std::string side = "left", creepage = "0,0,0", normal = "ekp", patch, output;
   std::string reference = schema_text("contact.reference");
   double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, vertical_load = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
+  double halfspace_cell = 2e-4;  // m, --normal halfspace
   int strips = 19, cells = 20;
   bool json = false, strip_study = false, overwrite = false, zero_roll = false;
   bool potential_force = schema_boolean("contact.lateral_potential_force");
@@ -66,7 +68,8 @@ void require(bool ok, const std::string& message) {
 
 int run_contact(const Args& a) {
   require(a.side == "left" || a.side == "right", "--side '" + a.side + "': error: expected left or right");
-  require(a.normal == "ekp" || a.normal == "hertz", "--normal '" + a.normal + "': error: expected ekp or hertz");
+  require(a.normal == "ekp" || a.normal == "hertz" || a.normal == "halfspace",
+          "--normal '" + a.normal + "': error: expected ekp, hertz or halfspace");
   require(a.reference == "point" || a.reference == "patch",
           "--reference '" + a.reference + "': error: expected point or patch");
   // numeric ranges: checked while parsing (io/option_schema.cpp)
@@ -90,6 +93,14 @@ int run_contact(const Args& a) {
             "--vertical-load " + num(a.vertical_load) + ": error: the vertical load must be > 0 N");
   const auto creep = a.creepage_opt->count() > 0 || !a.strip_study ? parse_creepages(a.creepage)
                                                                    : contact::Creepages{0.001, 0.001, 0.0};
+  const bool halfspace = a.normal == "halfspace";
+  if (halfspace) {
+    // the exact half-space reference is frictionless, at a load, without yaw (model/contact/halfspace_normal.hpp)
+    require(a.approach_opt->count() == 0, "--approach: error: --normal halfspace solves at a load (--load or --vertical-load)");
+    require(creep.longitudinal == 0.0 && creep.lateral == 0.0 && creep.spin == 0.0,
+            "--creepage " + a.creepage + ": error: --normal halfspace is the frictionless reference (creepages 0,0,0)");
+    require(a.yaw == 0.0, "--yaw " + num(a.yaw) + ": error: --normal halfspace has no yaw (0 rad)");
+  }
   // The coupled model's table (default options, which also bound --shift) and its lookup: the
   // static contact is the one the coupled model sees at this shift (--zero-roll: roll held at 0).
   const auto side = a.side == "left" ? contact::WheelSide::left : contact::WheelSide::right;
@@ -169,8 +180,22 @@ int run_contact(const Args& a) {
   const auto kind = contact::parse_contact_reference(a.reference);
   contact::ContactReferencePoint ref;
   double normal_load = by_vertical ? a.vertical_load : a.load;
+  contact::HalfspaceNormalSettings hs;
+  hs.youngs_modulus = a.E;
+  hs.poisson_ratio = a.nu;
+  hs.cell_size = a.halfspace_cell;
+  contact::ContactPatchField halfspace_field(1, 1, 1);
   const auto solve_once = [&]() -> const contact::ContactPatchField& {
     const bool load_given = by_load || by_vertical;
+    if (halfspace) {
+      try {
+        contact::solve_halfspace_normal(sample.gap, normal_load, hs, side, halfspace_field);
+      } catch (const std::runtime_error& e) {
+        throw io::InputError("--normal halfspace at --shift " + num(a.shift) + ": error: " + e.what());
+      }
+      ref = contact::contact_reference(kind, sample.gap, halfspace_field);
+      return halfspace_field;
+    }
     if (hertz) {
       const auto h = load_given ? hertz->from_load(normal_load) : hertz->from_approach(a.approach);
       solver.solve_normal_hertz(h, side);
@@ -185,21 +210,24 @@ int run_contact(const Args& a) {
   };
   const auto solve = [&]() -> const contact::ContactPatchField& {
     if (!by_vertical) return solve_once();
+    const contact::ContactPatchField* last = nullptr;
     for (int it = 0; it < 50; ++it) {
-      const auto& f = solve_once();
-      const double fz = contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, f.normal_force).z();
+      last = &solve_once();
+      const double fz = contact::contact_frame(ref.contact_angle, side).to_track(last->fx, last->fy, last->normal_force).z();
       if (std::abs(fz - a.vertical_load) <= 1e-10 * a.vertical_load) break;
       normal_load *= a.vertical_load / fz;
     }
-    return solver.field();
+    return *last;
   };
-  // time the evaluation over repeated calls (one call is a few microseconds)
-  const int repeats = 200;
+  // time the evaluation over repeated calls (one call is a few microseconds; the half-space
+  // reference takes about a second: once)
+  const int repeats = halfspace ? 1 : 200;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < repeats; ++i) solve();
+  const contact::ContactPatchField* solved = nullptr;
+  for (int i = 0; i < repeats; ++i) solved = &solve();
   const double solve_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / repeats;
-  const auto& f = solver.field();
+  const auto& f = *solved;
 
   // the principal patch carries the largest normal force
   int principal = 0;
@@ -230,7 +258,7 @@ int run_contact(const Args& a) {
   };
   const Eigen::Vector3d point_force = normal_resultant(ref_point), patch_force = normal_resultant(ref_patch);
   double potential = 0.0;
-  if (touching) {
+  if (touching && !halfspace) {  // the half-space reference has no table energy U(δ, Δy): 0
     system::ContactPotentialGradient gradient(*table, side, cs);
     potential = hertz ? -gradient.hertz(sample, f.approach) : -gradient.ekp(dy, sample, f.approach, f.normal_force);
   }
@@ -329,7 +357,11 @@ Command add_contact_command(CLI::App& app) {
       ->capture_default_str();
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
-  sub->add_option("--normal", a->normal, "Normal contact model: ekp or hertz")->capture_default_str();
+  sub->add_option("--normal", a->normal,
+                  "Normal contact model: ekp or hertz; or halfspace, the exact frictionless half-space reference "
+                  "(static only: at --load or --vertical-load, no creepage, no yaw; model/contact/halfspace_normal.hpp)")
+      ->capture_default_str();
+  add_ranged_option(sub, "--halfspace-cell", a->halfspace_cell, "Cell size of --normal halfspace, m")->capture_default_str();
   a->strips_opt = add_ranged_option(sub, "--strips", a->strips, "Strips across the patch")->capture_default_str();
   a->cells_opt = add_ranged_option(sub, "--cells", a->cells, "Cells per strip")->capture_default_str();
   add_ranged_option(sub, "--E", a->E, "Young's modulus, Pa")->capture_default_str();

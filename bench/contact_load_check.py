@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""Load dependence of the lateral contact resultant (issue #15, finding 4): Fy/Fz of the
+frictionless normal contact, right wheel, S1002/UIC60 1:40, at several vertical loads and shifts,
+for the coupled model's references ("point", "patch", EKP normal problem) against the repo's exact
+half-space normal solver (`wtsim contact --normal halfspace`, model/contact/halfspace_normal.hpp)
+with the patch-resultant direction. At 60 kN the half-space solver is itself checked against the
+CONTACT reference (`../shared/reference/contact_lateral_normal_60kN.csv`) where it has the shift.
+
+Conventions as bench/contact_reference_check.py (force on the wheel, Y left, Z up; --side right
+--shift y_ws; roll held at zero).
+
+usage: contact_load_check.py --wtsim build/wtsim [--update docs/verification.md]
+"""
+import argparse
+import csv
+import json
+import math
+import subprocess
+
+from contact_reference_check import DEFAULT_CSV
+from wtsim_runs import update_section
+
+
+def fy_over_fz(wtsim, shift_mm, load, normal, reference, cell):
+    cmd = [wtsim, "contact", "--side", "right", "--shift", repr(shift_mm * 1e-3), "--vertical-load", repr(load),
+           "--normal", normal, "--reference", reference, "--potential-force", "false", "--zero-roll", "--json"]
+    if normal == "halfspace":
+        cmd += ["--halfspace-cell", repr(cell)]
+    j = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return j["lateral_force_track"] / j["vertical_force_track"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--wtsim", default="build/wtsim")
+    ap.add_argument("--reference", default=DEFAULT_CSV)
+    ap.add_argument("--loads", default="30e3,60e3,90e3", help="N, vertical loads")
+    ap.add_argument("--shifts", default="-2,-1,0,0.3,0.5,1,2,4", help="mm (one-region contacts)")
+    ap.add_argument("--cell", type=float, default=4e-4,
+                    help="m, half-space cell (0.4 mm: Fy/Fz within 1e-5 of 0.2 mm at 0 mm, 60 kN)")
+    ap.add_argument("--update", help="replace the generated section of this markdown file")
+    a = ap.parse_args()
+    loads = [float(x) for x in a.loads.split(",")]
+    shifts = [float(x) for x in a.shifts.split(",")]
+    with open(a.reference) as f:
+        contact_ref = {float(r["y_ws_mm"]): float(r["Fy_over_Fz"]) for r in csv.DictReader(f)}
+
+    res = {}  # (shift, load) -> dict
+    for y in shifts:
+        for load in loads:
+            res[(y, load)] = {
+                "halfspace": fy_over_fz(a.wtsim, y, load, "halfspace", "patch", a.cell),
+                "patch": fy_over_fz(a.wtsim, y, load, "ekp", "patch", a.cell),
+                "point": fy_over_fz(a.wtsim, y, load, "ekp", "point", a.cell),
+            }
+
+    kn = lambda load: f"{load / 1e3:g} kN"
+    lines = [f"Fy/Fz (right wheel, S1002/UIC60 1:40, frictionless, roll 0) against the exact half-space solver "
+             f"(`wtsim contact --normal halfspace`, {a.cell * 1e3:g} mm cells, patch-resultant direction); "
+             "error of each variant in % of the half-space value:", ""]
+    lines.append("| shift, mm | " + " | ".join(f"{kn(l)}: half-space | {kn(l)}: patch | {kn(l)}: point" for l in loads) +
+                 " | 60 kN: CONTACT reference (half-space error) |")
+    lines.append("|---|" + "---|---|---|" * len(loads) + "---|")
+    for y in shifts:
+        cells = []
+        for l in loads:
+            r = res[(y, l)]
+            h = r["halfspace"]
+            cells.append(f"{h:.4f} | {r['patch']:.4f} ({100 * (r['patch'] / h - 1):+.1f} %) | "
+                         f"{r['point']:.4f} ({100 * (r['point'] / h - 1):+.1f} %)")
+        ref60 = contact_ref.get(y)
+        h60 = res.get((y, 60e3), {}).get("halfspace")
+        last = f"{ref60:.4f} ({100 * (h60 / ref60 - 1):+.1f} %)" if ref60 is not None and h60 is not None else "–"
+        lines.append(f"| {y:g} | " + " | ".join(cells) + f" | {last} |")
+    lines += ["", "Per load over these shifts: rms of Fy − Fy_halfspace in % of the rms of Fy_halfspace, and the "
+              "largest |error| / Fy_halfspace:", "",
+              "| load | patch: rms | patch: max | point: rms | point: max |", "|---|---|---|---|---|"]
+    for l in loads:
+        row = [kn(l)]
+        for v in ("patch", "point"):
+            err = [(res[(y, l)][v] - res[(y, l)]["halfspace"]) * l for y in shifts]
+            ref_rms = math.sqrt(sum((res[(y, l)]["halfspace"] * l) ** 2 for y in shifts) / len(shifts))
+            rms = math.sqrt(sum(e * e for e in err) / len(err))
+            worst = max(abs(e) / (res[(y, l)]["halfspace"] * l) for e, y in zip(err, shifts))
+            row += [f"{100 * rms / ref_rms:.1f} %", f"{100 * worst:.1f} %"]
+        lines.append("| " + " | ".join(row) + " |")
+    lo, hi = loads[0], loads[-1]
+    lines += ["", f"Load dependence: change of Fy/Fz from {kn(lo)} to {kn(hi)}:", "",
+              "| shift, mm | half-space | patch | point |", "|---|---|---|---|"]
+    for y in shifts:
+        d = {v: res[(y, hi)][v] - res[(y, lo)][v] for v in ("halfspace", "patch", "point")}
+        lines.append(f"| {y:g} | {d['halfspace']:+.4f} | {d['patch']:+.4f} | {d['point']:+.4f} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if a.update:
+        update_section(a.update, "contact_load_check", text)
+
+
+if __name__ == "__main__":
+    main()
