@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <functional>
 #include <numbers>
+#include <string>
+
+#include <unistd.h>
 
 #include "io/input_error.hpp"
 #include "io/netcdf_writer.hpp"
@@ -16,8 +19,9 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
+// ctest runs each test case as its own process, two at a time: the pid keeps their files apart.
 std::string temp_file(const std::string& name) {
-  return (std::filesystem::path(WTSIM_BINARY_DIR) / ("compare_" + name + ".nc")).string();
+  return (std::filesystem::path(WTSIM_BINARY_DIR) / ("compare_" + std::to_string(::getpid()) + "_" + name + ".nc")).string();
 }
 
 /// A file with a per-wheel force and a scalar channel; x(t, wheel) given by `force`.
