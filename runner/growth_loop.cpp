@@ -238,7 +238,9 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
     }
     if (options.progress != io::ProgressMode::none)
       std::fprintf(stderr, "generation %zu: %zu passages, %d at a time\n", next, np, jobs);
-    const auto outcomes = run_process_pool(tasks, jobs, {}, [] { return io::interrupt_signal() != 0; });
+    const auto stop = [] { return io::interrupt_signal() != 0; };
+    const auto outcomes = options.launch_passages ? options.launch_passages(tasks, (work / stem).string(), stop)
+                                                  : run_process_pool(tasks, jobs, {}, stop);
     if (io::interrupt_signal() != 0) {
       result.status = "interrupted";
       result.stop_reason = "interrupted during generation " + std::to_string(next);

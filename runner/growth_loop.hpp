@@ -4,10 +4,13 @@
 /// through the process pool), reads their wear grids, updates r(X, s) (model/wear/
 /// roughness_update.hpp) and appends the generation to the output file, synced. Everything a
 /// generation needs is in the file, so `--resume` continues bitwise identically.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "io/case_file.hpp"
 #include "io/progress.hpp"
+#include "runner/process_pool.hpp"
 
 namespace wtsim::runner {
 
@@ -19,6 +22,12 @@ struct GrowthOptions {
   bool overwrite = false;
   io::ProgressMode progress = io::ProgressMode::automatic;
   std::string command_line;
+  /// Runs one generation's passages (tasks, scripts/logs under `stem`, `stop` polls the
+  /// interrupt) and returns one outcome each; empty → the local process pool, `jobs` at a time.
+  /// `wtsim grow --passages-on-slurm` passes runner::run_tasks_on_slurm (Slurm job arrays).
+  std::function<std::vector<ProcessOutcome>(const std::vector<ProcessTask>& tasks, const std::string& stem,
+                                            const std::function<bool()>& stop)>
+      launch_passages;
 };
 
 struct GrowthResult {

@@ -19,21 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The last `max_lines` lines of a log file (the failure message shown to the user).
-std::string tail_of_file(const std::string& path, std::size_t max_lines = 5) {
-  if (path.empty()) return {};
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
-    lines.push_back(line);
-    if (lines.size() > max_lines) lines.erase(lines.begin());
-  }
-  std::string out;
-  for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
-  return out;
-}
-
 /// fork + execv with stdout/stderr redirected; returns the child pid or -1 (errno set).
 pid_t spawn(const ProcessTask& task) {
   std::vector<char*> args;
@@ -61,6 +46,20 @@ pid_t spawn(const ProcessTask& task) {
 }
 
 }  // namespace
+
+std::string log_tail(const std::string& path, std::size_t max_lines) {
+  if (path.empty()) return {};
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    lines.push_back(line);
+    if (lines.size() > max_lines) lines.erase(lines.begin());
+  }
+  std::string out;
+  for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
 
 std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessTask>& tasks, int jobs,
                                              const TaskFinished& on_finished,
@@ -113,7 +112,7 @@ std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessTask>& tas
     o.wall_time = std::chrono::duration<double>(Clock::now() - it->start).count();
     if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-    if (!o.succeeded()) o.message = tail_of_file(tasks[it->index].log_path);
+    if (!o.succeeded()) o.message = log_tail(tasks[it->index].log_path);
     const std::size_t index = it->index;
     running.erase(it);
     finish(index);

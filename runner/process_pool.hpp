@@ -38,6 +38,9 @@ std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessTask>& tas
                                              const TaskFinished& on_finished = {},
                                              const std::function<bool()>& stop_requested = {});
 
+/// The last `max_lines` non-empty lines of a task's log file (the failure message shown).
+std::string log_tail(const std::string& path, std::size_t max_lines = 5);
+
 /// Absolute path of the running executable (/proc/self/exe), for tasks that rerun wtsim.
 std::string self_executable_path();
 

@@ -15,17 +15,6 @@ namespace wtsim::runner {
 namespace fs = std::filesystem;
 namespace {
 
-/// Output of a shell command (stdout and stderr) and its exit status.
-std::pair<int, std::string> capture(const std::string& command) {
-  std::string out;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (!p) return {-1, "cannot run: " + command};
-  std::array<char, 4096> buf{};
-  while (const std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 std::string header(const SlurmOptions& o, const std::string& job_name) {
   std::string s = "#!/bin/bash\n";
   s += "#SBATCH --job-name=" + job_name + "\n";
@@ -62,6 +51,16 @@ void append_word(std::string& line, const std::string& word) {
 
 }  // namespace
 
+std::pair<int, std::string> capture_command(const std::string& command) {
+  std::string out;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return {-1, "cannot run: " + command};
+  std::array<char, 4096> buf{};
+  while (const std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
 std::string shell_quote(const std::string& word) {
   if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") ==
                            std::string::npos)
@@ -73,7 +72,7 @@ std::string shell_quote(const std::string& word) {
 }
 
 std::size_t cluster_max_array_size() {
-  const auto [rc, out] = capture("scontrol show config");
+  const auto [rc, out] = capture_command("scontrol show config");
   if (rc == 0) {
     const auto p = out.find("MaxArraySize");
     if (p != std::string::npos) {
@@ -125,11 +124,13 @@ std::vector<SlurmArrayScript> write_array_scripts(const SlurmOptions& options, s
 
 std::vector<SlurmArrayScript> write_task_list_scripts(const SlurmOptions& options,
                                                       const std::vector<std::vector<std::string>>& tasks,
-                                                      const std::string& script_stem) {
+                                                      const std::string& script_stem,
+                                                      const std::vector<std::string>& log_paths) {
   std::string list;
-  for (const auto& argv : tasks) {
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
     std::string line;
-    for (const auto& w : argv) append_word(line, shell_quote(w));
+    for (const auto& w : tasks[i]) append_word(line, shell_quote(w));
+    if (i < log_paths.size() && !log_paths[i].empty()) line += " > " + shell_quote(log_paths[i]) + " 2>&1";
     list += line + "\n";
   }
   const std::string list_path = fs::absolute(script_stem + ".tasks").string();
@@ -155,7 +156,7 @@ std::string submit_sbatch(const std::string& script, const std::vector<std::stri
   std::string cmd = "sbatch --parsable";
   for (const auto& a : extra_arguments) append_word(cmd, shell_quote(a));
   append_word(cmd, shell_quote(script));
-  const auto [rc, out] = capture(cmd);
+  const auto [rc, out] = capture_command(cmd);
   if (rc != 0) throw std::runtime_error("sbatch failed (" + cmd + "): " + out);
   std::string id = out.substr(0, out.find_first_of(";\n"));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)

@@ -7,6 +7,7 @@
 /// "interrupted"), and submits them with sbatch.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wtsim::runner {
@@ -38,10 +39,12 @@ std::vector<SlurmArrayScript> write_array_scripts(const SlurmOptions& options, s
 
 /// For a list of task command lines (argv each; e.g. the passages of a `wtsim grow`
 /// generation): writes them to <script_stem>.tasks (one shell-quoted line per task) and array
-/// scripts whose task i runs line i + 1.
+/// scripts whose task i runs line i + 1, with its stdout and stderr into log_paths[i] where
+/// given (as the local process pool does).
 std::vector<SlurmArrayScript> write_task_list_scripts(const SlurmOptions& options,
                                                       const std::vector<std::vector<std::string>>& tasks,
-                                                      const std::string& script_stem);
+                                                      const std::string& script_stem,
+                                                      const std::vector<std::string>& log_paths = {});
 
 /// A one-task job (e.g. `wtsim sweep collect`) written as <script_path>.
 void write_single_job_script(const SlurmOptions& options, const std::vector<std::string>& argv,
@@ -53,6 +56,9 @@ std::string submit_sbatch(const std::string& script, const std::vector<std::stri
 
 /// MaxArraySize from `scontrol show config`, or 1001 (Slurm's default) if it cannot be asked.
 std::size_t cluster_max_array_size();
+
+/// Runs `command` with /bin/sh; its exit status and stdout + stderr.
+std::pair<int, std::string> capture_command(const std::string& command);
 
 /// POSIX shell quoting ('…', with embedded quotes escaped).
 std::string shell_quote(const std::string& word);

@@ -327,14 +327,13 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
       add(c.name, c.per_wheel ? with({"time", "wheel"}) : with({"time"}), c.series, c.units, c.long_name);
   }
 
-  // the flat member list
+  // the flat member list: one row per run; the swept values (case_<axis>, case_seed,
+  // case_realization) are coordinates on `case`, named in the `coordinates` attribute of the
+  // case variables (CF), so xarray lists them under Coordinates and
+  // ds.sel(<axis>=ds.case_<axis>, …, realization=ds.case_realization) maps every study variable
+  // onto `case` (docs/sweeps.md)
   out.add_coordinate("case", member_index, "1", "sweep member index (manifest order)");
-  std::vector<std::string> files, hashes;
-  for (const auto& mem : m.members) files.push_back(mem.output_path), hashes.push_back(mem.case_sha256);
-  out.add_string_variable("case_file", {"case"}, files, "member output file");
-  out.add_string_variable("case_sha256", {"case"}, hashes, "sha256 of the member's resolved case");
-  out.add_string_variable("case_status", {"case"}, status, "member status");
-  out.add_variable("case_run_time", {"case"}, run_time, "s", "wall-clock time of the member's run");
+  std::string case_coordinates;
   for (std::size_t k = 0; k < m.axes.size(); ++k) {
     const auto& a = m.axes[k];
     const auto* spec = io::find_parameter(a.key);
@@ -347,12 +346,24 @@ CollectReport collect_sweep(const SweepManifest& m, const std::string& output_pa
       for (const auto& mem : m.members) v.push_back(text_of(mem.values[k]));
       out.add_string_variable("case_" + a.name, {"case"}, v, a.key + " of the member");
     }
+    case_coordinates += (case_coordinates.empty() ? "case_" : " case_") + a.name;
   }
   if (m.seeds > 0) {
-    std::vector<double> v;
-    for (const auto& mem : m.members) v.push_back(double(mem.seed));
-    out.add_variable("case_seed", {"case"}, v, "1", "excitation.random.seed of the member");
+    std::vector<double> seed, realization;
+    for (const auto& mem : m.members) seed.push_back(double(mem.seed)), realization.push_back(double(mem.realization));
+    out.add_variable("case_seed", {"case"}, seed, "1", "excitation.random.seed of the member");
+    out.add_variable("case_realization", {"case"}, realization, "1", "realization (index) of the member");
+    case_coordinates += case_coordinates.empty() ? "case_seed case_realization" : " case_seed case_realization";
   }
+  std::vector<std::string> files, hashes;
+  for (const auto& mem : m.members) files.push_back(mem.output_path), hashes.push_back(mem.case_sha256);
+  out.add_string_variable("case_file", {"case"}, files, "member output file");
+  out.add_string_variable("case_sha256", {"case"}, hashes, "sha256 of the member's resolved case");
+  out.add_string_variable("case_status", {"case"}, status, "member status");
+  out.add_variable("case_run_time", {"case"}, run_time, "s", "wall-clock time of the member's run");
+  if (!case_coordinates.empty())
+    for (const char* v : {"case_file", "case_sha256", "case_status", "case_run_time"})
+      out.set_variable_attribute(v, "coordinates", case_coordinates);
   out.close();
   return report;
 }

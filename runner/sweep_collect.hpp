@@ -7,7 +7,9 @@
 /// `realization` where seeds are swept; each has its swept values as coordinate variable, so
 /// `ds.sel(speed=…)` selects by parameter value (xarray indexes only dimension coordinates).
 /// The `case` dimension lists the members in manifest order (file, case hash, status, run
-/// time, and each swept value as `case_<axis>`), for tools that want one row per run.
+/// time), for tools that want one row per run; each swept value is a coordinate on it
+/// (`case_<axis>`, and `case_seed`, `case_realization` with seeds), so
+/// ds.sel(<axis>=ds.case_<axis>, …) maps the study variables onto `case`.
 /// Per member, on the study dimensions (× wheel where the channel has one): min/max/rms of
 /// every time-series channel, 1/3-octave band levels of the main channels (contact forces,
 /// rail velocities), contact-loss counts, run time and status; optionally the full time series

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/case_validation.hpp"
 #include "io/input_error.hpp"
 #include "io/model_factory.hpp"
 #include "io/sha256.hpp"
@@ -23,7 +24,7 @@ namespace {
 /// Names used by sweep.nc for its own dimensions and variables; an axis may not take them.
 const std::set<std::string> reserved_names = {"case",   "realization", "seed",    "wheel",      "band",      "time",
                                               "member", "status",      "records", "run_time",   "band_centre", "band_lower",
-                                              "band_upper", "contact_loss_count"};
+                                              "band_upper", "contact_loss_count", "file", "sha256"};  // case_file, case_sha256
 
 class SweepParser {
  public:
@@ -374,6 +375,41 @@ std::string describe_member(const SweepDefinition& sweep, const SweepMember& mem
   return out;
 }
 
+namespace {
+
+/// An input error of one member, prefixed with the member index and its swept values.
+io::InputError member_error(const SweepDefinition& sweep, const SweepMember& member, const io::InputError& e) {
+  std::string axes;
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k)
+    axes += (axes.empty() ? "" : ", ") + std::string("axis '") + sweep.axes[k].key + "' = " + value_text(member.values[k]);
+  return io::InputError(sweep.path + ": error: member " + std::to_string(member.index) +
+                        (axes.empty() ? "" : " (" + axes + ")") +
+                        (sweep.seeds > 0 ? " seed " + std::to_string(member.seed) : "") + ":\n" + e.what());
+}
+
+/// Runs `check` on every member; all problems (the first 10 in full) in one InputError.
+template <class Members, class Check>
+void check_members(const SweepDefinition& sweep, Members& members, const Check& check) {
+  std::vector<std::string> problems;
+  std::size_t failed = 0;
+  for (auto& m : members) {
+    try {
+      check(m);
+    } catch (const io::InputError& e) {
+      if (++failed <= 10) problems.push_back(e.what());
+    }
+  }
+  if (failed == 0) return;
+  std::string msg;
+  for (const auto& p : problems) msg += p + "\n";
+  if (failed > problems.size()) msg += "... and " + std::to_string(failed - problems.size()) + " more members\n";
+  msg += std::to_string(failed) + " of " + std::to_string(members.size()) + " members invalid in " + sweep.path +
+         "; nothing run";
+  throw io::InputError(msg);
+}
+
+}  // namespace
+
 io::CaseParameters resolve_member_case(const SweepDefinition& sweep, const SweepMember& member) {
   try {
     auto c = io::load_case(sweep.base_path, member.overrides);
@@ -383,12 +419,7 @@ io::CaseParameters resolve_member_case(const SweepDefinition& sweep, const Sweep
     (void)io::integrator_options(c);  // constraints between solver keys
     return c;
   } catch (const io::InputError& e) {
-    std::string axes;
-    for (std::size_t k = 0; k < sweep.axes.size(); ++k)
-      axes += (axes.empty() ? "" : ", ") + std::string("axis '") + sweep.axes[k].key + "' = " + value_text(member.values[k]);
-    throw io::InputError(sweep.path + ": error: member " + std::to_string(member.index) +
-                         (axes.empty() ? "" : " (" + axes + ")") +
-                         (sweep.seeds > 0 ? " seed " + std::to_string(member.seed) : "") + ":\n" + e.what());
+    throw member_error(sweep, member, e);
   }
 }
 
@@ -410,31 +441,30 @@ std::vector<SweepMember> expand_sweep(const SweepDefinition& sweep, const std::s
   }
   std::vector<SweepMember> members;
   members.reserve(n);
-  std::vector<std::string> problems;
-  std::size_t failed = 0;
   char name[32];
   for (std::size_t i = 0; i < n; ++i) {
-    SweepMember m = member_layout(sweep, i);
-    try {
-      const auto c = resolve_member_case(sweep, m);
-      m.case_sha256 = c.sha256();
-      m.simulated_time = c.real("solver.end_time") + c.real("solver.run_in_distance") / c.real("wheelset.speed");
-      m.records = std::floor(c.real("solver.end_time") * c.real("output.rate") + 1e-9) + 1;
-    } catch (const io::InputError& e) {
-      if (++failed <= 10) problems.push_back(e.what());
-    }
+    members.push_back(member_layout(sweep, i));
     std::snprintf(name, sizeof name, "member_%06zu.nc", i);
-    m.output_path = (fs::path(directory) / "members" / name).string();
-    members.push_back(std::move(m));
+    members.back().output_path = (fs::path(directory) / "members" / name).string();
   }
-  if (failed > 0) {
-    std::string msg;
-    for (const auto& p : problems) msg += p + "\n";
-    if (failed > problems.size()) msg += "... and " + std::to_string(failed - problems.size()) + " more members\n";
-    msg += std::to_string(failed) + " of " + std::to_string(n) + " members invalid in " + sweep.path + "; nothing run";
-    throw io::InputError(msg);
-  }
+  check_members(sweep, members, [&](SweepMember& m) {
+    const auto c = resolve_member_case(sweep, m);
+    m.case_sha256 = c.sha256();
+    m.simulated_time = c.real("solver.end_time") + c.real("solver.run_in_distance") / c.real("wheelset.speed");
+    m.records = std::floor(c.real("solver.end_time") * c.real("output.rate") + 1e-9) + 1;
+  });
   return members;
+}
+
+void validate_member_models(const SweepDefinition& sweep, const std::vector<SweepMember>& members) {
+  check_members(sweep, members, [&](const SweepMember& m) {
+    const auto c = resolve_member_case(sweep, m);
+    try {
+      (void)io::validate_case(c, m.output_path);
+    } catch (const io::InputError& e) {
+      throw member_error(sweep, m, e);
+    }
+  });
 }
 
 }  // namespace wtsim::runner

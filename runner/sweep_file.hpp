@@ -78,10 +78,15 @@ io::CaseParameters resolve_member_case(const SweepDefinition& sweep, const Sweep
 /// <name> in the current directory; always absolute.
 std::string sweep_directory(const SweepDefinition& sweep, const std::string& dir_option);
 
-/// Every member, each resolved and validated (schema, ranges, integrator options). All
-/// problems are collected into one io::InputError naming member and axis. Refuses more than
-/// max_members_without_force members unless `force`.
+/// Every member, each resolved and validated as a case (schema, ranges, integrator options).
+/// All problems are collected into one io::InputError naming member and axis. Refuses more
+/// than max_members_without_force members unless `force`.
 std::vector<SweepMember> expand_sweep(const SweepDefinition& sweep, const std::string& directory, bool force);
+
+/// The model-level checks of `wtsim check` (io::validate_case: model build, cross-key and
+/// plausibility constraints, static solve, output size) on every member of an expanded sweep;
+/// all problems in one io::InputError naming member and axis values.
+void validate_member_models(const SweepDefinition& sweep, const std::vector<SweepMember>& members);
 
 /// "speed = 27.78, pad = 1e8, seed = 3": the swept values of a member, for messages.
 std::string describe_member(const SweepDefinition& sweep, const SweepMember& member);

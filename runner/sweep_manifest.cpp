@@ -18,20 +18,15 @@ json to_json(const io::ParameterValue& v) {
   return std::visit([](const auto& x) { return json(x); }, v);
 }
 
-io::ParameterValue from_json(const json& j) {
+/// A swept value read back with the type of its key: integers written for real keys (e.g.
+/// 100000.0 → 100000) come back as reals.
+io::ParameterValue value_from_json(const std::string& key, const json& j) {
+  const auto* spec = io::find_parameter(key);
+  const bool real = spec && spec->type == io::ParameterType::real;
   if (j.is_boolean()) return j.get<bool>();
-  if (j.is_number_integer()) return static_cast<long long>(j.get<int64_t>());
+  if (j.is_number_integer() && !real) return static_cast<long long>(j.get<int64_t>());
   if (j.is_number()) return j.get<double>();
   return j.get<std::string>();
-}
-
-/// Integers written for real keys (e.g. 100000.0 → 100000) come back as reals.
-io::ParameterValue typed(const std::string& key, const json& j) {
-  io::ParameterValue v = from_json(j);
-  const auto* spec = io::find_parameter(key);
-  if (spec && spec->type == io::ParameterType::real && std::holds_alternative<long long>(v))
-    v = double(std::get<long long>(v));
-  return v;
 }
 
 }  // namespace
@@ -129,13 +124,13 @@ SweepManifest read_manifest(const std::string& path) {
       SweepAxis axis;
       axis.key = a.at("key").get<std::string>();
       axis.name = a.at("name").get<std::string>();
-      for (const auto& v : a.at("values")) axis.values.push_back(typed(axis.key, v));
+      for (const auto& v : a.at("values")) axis.values.push_back(value_from_json(axis.key, v));
       m.axes.push_back(std::move(axis));
     }
     for (const auto& e : j.at("members")) {
       SweepMember mem;
       mem.index = e.at("index").get<std::size_t>();
-      for (const auto& a : m.axes) mem.values.push_back(typed(a.key, e.at("values").at(a.name)));
+      for (const auto& a : m.axes) mem.values.push_back(value_from_json(a.key, e.at("values").at(a.name)));
       if (m.seeds > 0) {
         mem.realization = e.at("realization").get<std::size_t>();
         mem.seed = e.at("seed").get<long long>();

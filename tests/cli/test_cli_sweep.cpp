@@ -119,6 +119,29 @@ TEST_CASE("wtsim sweep: a failing member is listed with its message, exit 1, and
 
 TEST_CASE("wtsim sweep: bad input exits 2 and runs nothing") {
   const auto dir = fresh_dir("bad");
+  SUBCASE("only member 7 breaks a model-level constraint (checked like wtsim check, every member)") {
+    // in range key by key, but the lumped track carries Hertz contact only (io::build_model),
+    // and member 7 alone asks for EKP: the plan must name member 7, its values and the key
+    const fs::path bad = dir / "member7.sweep.toml";
+    std::ofstream(bad) << "[sweep]\nbase = \"" << WTSIM_SOURCE_DIR << "/cases/lumped_quickstart.toml\"\nmode = \"zip\"\n"
+                       << "[sweep.set]\nsolver.end_time = 0.002\n"
+                       << "[[sweep.axis]]\nkey = \"wheelset.speed\"\nstart = 20.0\nstop = 65.0\nnum = 10\n"
+                       << "[[sweep.axis]]\nkey = \"contact.normal\"\nvalues = [\"hertz\", \"hertz\", \"hertz\", "
+                       << "\"hertz\", \"hertz\", \"hertz\", \"hertz\", \"ekp\", \"hertz\", \"hertz\"]\n";
+    const fs::path out = dir / "member7";
+    for (const std::string cmd : {"plan", "run", "slurm"}) {
+      CAPTURE(cmd);
+      const auto r = run_wtsim("sweep " + cmd + " " + bad.string() + " --dir " + out.string() +
+                                (cmd == "plan" ? " --no-calibrate" : ""));
+      CHECK(r.exit_code == 2);
+      CHECK(r.output.find("member 7 (axis 'wheelset.speed' = 55.0, axis 'contact.normal' = \"ekp\")") !=
+            std::string::npos);
+      CHECK(r.output.find("contact.normal") != std::string::npos);
+      CHECK(r.output.find("1 of 10 members invalid") != std::string::npos);
+      CHECK(r.output.find("member 6") == std::string::npos);
+      CHECK(!fs::exists(out));  // no manifest, no member file, no script
+    }
+  }
   SUBCASE("manifest no longer matches the sweep file") {
     const fs::path copy = dir / "s.sweep.toml";
     std::string text;

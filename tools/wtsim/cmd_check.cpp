@@ -4,8 +4,7 @@
 #include <iostream>
 #include <memory>
 
-#include "io/case_plausibility.hpp"
-#include "io/growth_settings.hpp"
+#include "io/case_validation.hpp"
 #include "io/input_error.hpp"
 #include "io/json.hpp"
 #include "io/model_factory.hpp"
@@ -46,16 +45,13 @@ Command add_check_command(CLI::App& app) {
   sub->add_flag("--json", a->json, "Print one JSON object");
   const auto check = [a] {
             const auto c = a->c.load();
-            // a growth case (wtsim grow) is also validated as one: traffic, grid, wear law
-            const bool growth = io::is_growth_case(c);
-            const io::GrowthSettings gs = growth ? io::growth_settings(c) : io::GrowthSettings{};
-            auto model = io::build_model(c);
-            const auto opt = io::integrator_options(c);
-            (void)model->static_equilibrium(0.0);  // exercises the static solve
+            const auto v = io::validate_case(c, runner::output_path_for(c, {}));
+            const auto& model = v.model;
+            const auto& opt = v.integrator;
+            const bool growth = v.growth;
+            const io::GrowthSettings& gs = v.growth_settings;
             const auto subs = model->subsystems();
-            const auto size = io::estimate_output_size(c, *model);
-            io::check_output_space(c, size, runner::output_path_for(c, {}));
-            const double records = double(size.records), bytes = size.bytes;
+            const double records = double(v.output_size.records), bytes = v.output_size.bytes;
             const auto& J = model->implicit_operator();
             if (a->json) {
               io::JsonWriter w(std::cout);

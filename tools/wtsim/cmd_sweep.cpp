@@ -23,6 +23,7 @@
 #include "runner/sweep_task.hpp"
 #include "tools/wtsim/commands.hpp"
 #include "tools/wtsim/run_summary.hpp"
+#include "tools/wtsim/slurm_options.hpp"
 
 namespace wtsim::cli {
 namespace fs = std::filesystem;
@@ -56,16 +57,28 @@ void require_writable_directory(const std::string& dir) {
                          (ec ? " (" + ec.message() + ")" : std::string()) + "; choose another with --dir");
 }
 
+/// When the members get the model-level checks of `wtsim check` (runner::validate_member_models).
+enum class ModelChecks {
+  always,          ///< sweep plan: that is what it is for
+  unless_planned,  ///< run/slurm: not again when <dir>/manifest.json matches (it was written after them)
+  never,           ///< collect: runs nothing, only reads the outputs
+};
+
 /// Loads, expands and validates the sweep; compares with (or writes) <dir>/manifest.json.
-Planned plan(const SweepArgs& a, bool write) {
+Planned plan(const SweepArgs& a, bool write, ModelChecks checks) {
   Planned p;
   p.sweep = runner::load_sweep(a.sweep_file);
   p.directory = runner::sweep_directory(p.sweep, a.dir);
   p.manifest_path = (fs::path(p.directory) / "manifest.json").string();
   const auto members = runner::expand_sweep(p.sweep, p.directory, a.force);
   p.manifest = runner::make_manifest(p.sweep, members, p.directory);
-  if (fs::exists(p.manifest_path) && !a.replan)
+  bool planned = false;
+  if (fs::exists(p.manifest_path) && !a.replan) {
     runner::check_manifest_matches(runner::read_manifest(p.manifest_path), p.manifest, p.manifest_path);
+    planned = true;
+  }
+  if (checks == ModelChecks::always || (checks == ModelChecks::unless_planned && !planned))
+    runner::validate_member_models(p.sweep, p.manifest.members);
   if (write) {
     require_writable_directory(p.directory);
     runner::write_manifest(p.manifest, p.manifest_path);
@@ -85,7 +98,7 @@ std::string human_time(double s) {
 }
 
 int run_plan(const SweepArgs& a, const std::string& output, bool calibrate, bool json) {
-  const Planned p = plan(a, false);
+  const Planned p = plan(a, false, ModelChecks::always);
   if (!output.empty()) runner::write_manifest(p.manifest, output);
   const auto e = runner::estimate_sweep(p.sweep, p.manifest.members, calibrate);
   const std::size_t n = p.manifest.members.size();
@@ -128,7 +141,7 @@ int run_plan(const SweepArgs& a, const std::string& output, bool calibrate, bool
 
 int run_local(const SweepArgs& a, int jobs) {
   if (jobs < 1) throw io::InputError("--jobs " + std::to_string(jobs) + ": error: expected an integer >= 1");
-  const Planned p = plan(a, true);
+  const Planned p = plan(a, true, ModelChecks::unless_planned);
   const auto r = runner::run_sweep_locally(p.manifest, p.manifest_path, jobs, std::cerr);
   std::cout << "sweep " << p.sweep.name << ": " << r.members << " members, " << r.skipped << " already complete, "
             << r.completed << " completed now, " << r.failures.size() << " failed or not run, in "
@@ -149,7 +162,7 @@ struct SlurmArgs {
 };
 
 int run_slurm(const SweepArgs& a, SlurmArgs s) {
-  const Planned p = plan(a, true);
+  const Planned p = plan(a, true, ModelChecks::unless_planned);
   s.o.job_name = p.sweep.name;
   s.o.work_dir = fs::current_path().string();
   s.o.log_dir = (fs::path(p.directory) / "logs").string();
@@ -207,7 +220,7 @@ int run_task(const std::string& manifest, long long index, const std::string& pr
 }
 
 int run_collect(const SweepArgs& a, const std::string& output, bool time_series, bool overwrite) {
-  const Planned p = plan(a, false);
+  const Planned p = plan(a, false, ModelChecks::never);
   runner::CollectOptions o;
   o.time_series = time_series;
   o.overwrite = overwrite;
@@ -247,19 +260,7 @@ Command add_sweep_command(CLI::App& app) {
   auto so = std::make_shared<SlurmArgs>();
   sa->add_to(slurm_cmd, true);
   slurm_cmd->add_flag("--submit", so->submit, "Submit with sbatch and print the job id");
-  slurm_cmd->add_option("--partition", so->o.partition, "Slurm partition");
-  slurm_cmd->add_option("--time", so->o.time_limit, "Time limit per member (sbatch --time, e.g. 01:00:00)");
-  slurm_cmd->add_option("--cpus-per-task", so->o.cpus_per_task, "CPUs per member")->check(CLI::Range(1, 4096));
-  slurm_cmd->add_option("--mem", so->o.memory, "Memory per member (sbatch --mem, e.g. 2G)");
-  slurm_cmd->add_option("--max-concurrent", so->o.max_concurrent, "At most K members at once (%K), 0 = no limit")
-      ->check(CLI::Range(0, 1000000));
-  slurm_cmd->add_option("--max-array-size", so->o.max_array_size,
-                        "Cluster MaxArraySize (default: from scontrol show config, else 1001)")
-      ->check(CLI::Range(2, 100000000));
-  slurm_cmd->add_option("--signal-seconds", so->o.signal_seconds,
-                        "SIGTERM this many seconds before the time limit (member stops, marked interrupted)")
-      ->check(CLI::Range(1, 86400))
-      ->capture_default_str();
+  add_slurm_options(slurm_cmd, so->o);
   slurm_cmd->add_option("--collect", so->collect, "Also write a collect job into this NetCDF, chained afterok");
 
   auto* task_cmd = sweep->add_subcommand("task", "Run one member of a manifest (what each array task runs)");
