@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -11,6 +12,7 @@
 
 #include "io/input_error.hpp"
 #include "runner/slurm_array.hpp"
+#include "runner/slurm_task_runner.hpp"
 #include "runner/sweep_collect.hpp"
 #include "runner/sweep_file.hpp"
 #include "runner/sweep_manifest.hpp"
@@ -234,6 +236,39 @@ TEST_CASE("slurm array scripts: chunks below MaxArraySize, throttle, requeue, si
   const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
   pclose(p);
   CHECK(std::string(buf, n) == "it's\n");
+
+  // with per-task logs (as the local pool): the task's stdout goes to its log, not to Slurm's
+  const std::string log = (dir / "task1.log").string();
+  const auto logged = write_task_list_scripts(o, {{"/bin/echo", "a"}, {"/bin/echo", "it's"}}, (dir / "logged").string(),
+                                              {"", log});
+  const std::string logged_text = read(logged[0].path);
+  const std::string logged_cmd = "SLURM_ARRAY_TASK_ID=1 bash -c " + shell_quote(logged_text.substr(logged_text.find("exec ")));
+  CHECK(std::system(logged_cmd.c_str()) == 0);
+  CHECK(read(log) == "it's\n");
+}
+
+TEST_CASE("slurm task runner: finished array tasks from scontrol show job -o") {
+  // one line per array task once it started; pending tasks as one range record; other jobs ignored
+  const std::string out =
+      "JobId=13 ArrayJobId=12 ArrayTaskId=1 JobName=g-passages UserId=root(0) JobState=COMPLETED Reason=None "
+      "Requeue=1 Restarts=0 BatchFlag=1 ExitCode=0:0 RunTime=00:01:05 TimeLimit=00:05:00\n"
+      "JobId=14 ArrayJobId=12 ArrayTaskId=0 JobName=g-passages JobState=FAILED Reason=NonZeroExitCode "
+      "ExitCode=2:0 RunTime=1-00:00:03\n"
+      "JobId=15 ArrayJobId=12 ArrayTaskId=4 JobName=g-passages JobState=CANCELLED ExitCode=0:15 RunTime=00:00:01\n"
+      "JobId=16 ArrayJobId=12 ArrayTaskId=5 JobName=g-passages JobState=RUNNING ExitCode=0:0 RunTime=00:00:09\n"
+      "JobId=12 ArrayJobId=12 ArrayTaskId=6-9%2 JobName=g-passages JobState=PENDING ExitCode=0:0 RunTime=00:00:00\n"
+      "JobId=21 ArrayJobId=20 ArrayTaskId=1 JobName=other JobState=COMPLETED ExitCode=0:0 RunTime=00:00:01\n";
+  const auto tasks = parse_finished_array_tasks(out, "12");
+  REQUIRE(tasks.size() == 3);
+  CHECK(tasks[0].first == 1);
+  CHECK(tasks[0].second.state == "COMPLETED");
+  CHECK(tasks[0].second.exit_code == 0);
+  CHECK(tasks[0].second.run_time == 65.0);
+  CHECK(tasks[1].first == 0);
+  CHECK(tasks[1].second.exit_code == 2);
+  CHECK(tasks[1].second.run_time == 86403.0);
+  CHECK(tasks[2].first == 4);
+  CHECK(tasks[2].second.signal == 15);
 }
 
 TEST_CASE("collect: contact-loss counts from the event_counts attribute") {
