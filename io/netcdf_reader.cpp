@@ -52,12 +52,17 @@ std::vector<std::size_t> NetcdfReader::shape(const std::string& name) const {
   std::vector<int> dims(ndims);
   check(nc_inq_vardimid(ncid_, id, dims.data()), path_, "dimensions of " + name);
   std::vector<std::size_t> out;
-  for (int d : dims) {
-    size_t len = 0;
-    check(nc_inq_dimlen(ncid_, d, &len), path_, "dimension length");
-    out.push_back(len);
-  }
+  for (int d : dims) out.push_back(length_of_dimension(d));
   return out;
+}
+
+std::size_t NetcdfReader::length_of_dimension(int dimension_id) const {
+  const auto known = dimension_lengths_.find(dimension_id);
+  if (known != dimension_lengths_.end()) return known->second;
+  size_t len = 0;
+  check(nc_inq_dimlen(ncid_, dimension_id, &len), path_, "dimension length");
+  dimension_lengths_.emplace(dimension_id, len);
+  return len;
 }
 
 std::vector<std::string> NetcdfReader::dimension_names(const std::string& name) const {
@@ -76,10 +81,14 @@ std::vector<std::string> NetcdfReader::dimension_names(const std::string& name) 
 }
 
 std::vector<double> NetcdfReader::read(const std::string& name) const {
+  const auto count = shape(name);
   std::size_t n = 1;
-  for (auto len : shape(name)) n *= len;
+  for (auto len : count) n *= len;
   std::vector<double> v(n);
-  if (n > 0) check(nc_get_var_double(ncid_, var_id(name), v.data()), path_, "read " + name);
+  // the whole variable with an explicit count (nc_get_var_double would query the unlimited
+  // dimension's length again: a scan over every variable of the file)
+  const std::vector<std::size_t> start(count.size(), 0);
+  if (n > 0) check(nc_get_vara_double(ncid_, var_id(name), start.data(), count.data(), v.data()), path_, "read " + name);
   return v;
 }
 
@@ -95,9 +104,7 @@ std::string NetcdfReader::attribute(const std::string& variable, const std::stri
 std::size_t NetcdfReader::dimension_length(const std::string& name) const {
   int d = -1;
   check(nc_inq_dimid(ncid_, name.c_str(), &d), path_, "no dimension '" + name + "'");
-  size_t len = 0;
-  check(nc_inq_dimlen(ncid_, d, &len), path_, "dimension length");
-  return len;
+  return length_of_dimension(d);
 }
 
 std::vector<std::string> NetcdfReader::read_strings(const std::string& name) const {

@@ -1,6 +1,7 @@
 #pragma once
 /// Read access to NetCDF files written by wtsim (and any netCDF-4 file): variables as doubles,
 /// text attributes, dimension lengths. Used by post-processing commands and the tests.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,13 @@ class NetcdfReader {
 
  private:
   int var_id(const std::string& name) const;
+  std::size_t length_of_dimension(int dimension_id) const;
   std::string path_;
   int ncid_ = -1;
+  /// Dimension lengths asked so far: for an unlimited dimension netCDF-4 scans the extent of
+  /// every variable on each query (a member file has ~120), which dominated `sweep collect`;
+  /// the file is open read-only, so a length does not change while the reader lives.
+  mutable std::map<int, std::size_t> dimension_lengths_;
 };
 
 }  // namespace wtsim::io

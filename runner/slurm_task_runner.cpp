@@ -38,13 +38,23 @@ bool finished_state(const std::string& s) {
          s == "OUT_OF_MEMORY" || s == "BOOT_FAIL" || s == "DEADLINE" || s == "PREEMPTED";
 }
 
-/// True once none of the jobs is queued or running (also once Slurm has forgotten them).
-bool all_gone(const std::string& id_list) {
+enum class QueueState { busy, gone, unreachable };
+
+/// gone once none of the jobs is queued or running (also once Slurm has forgotten them).
+QueueState queue_state(const std::string& id_list, std::string& message) {
   const auto [rc, out] = capture_command("squeue -h -o %i -j " + id_list);
-  if (out.find("Invalid job id") != std::string::npos) return true;
-  if (rc != 0) return false;  // controller briefly unreachable: ask again
-  return out.find_first_not_of(" \n") == std::string::npos;
+  if (out.find("Invalid job id") != std::string::npos) return QueueState::gone;
+  if (rc != 0) {
+    message = out;
+    return QueueState::unreachable;
+  }
+  return out.find_first_not_of(" \n") == std::string::npos ? QueueState::gone : QueueState::busy;
 }
+
+/// How long squeue may fail in a row (controller restarting) before the tasks are given up,
+/// and how long cancelled tasks get to end (Slurm's KillWait is 30 s by default).
+constexpr double unreachable_limit_s = 300.0;
+constexpr double cancel_wait_s = 120.0;
 
 }  // namespace
 
@@ -99,14 +109,29 @@ std::vector<ProcessOutcome> run_tasks_on_slurm(const SlurmOptions& options, cons
     }
   };
   bool cancelled = false;
+  std::string lost;  // why the wait was given up ("" = all tasks ended)
   const auto poll = std::chrono::duration<double>(poll_seconds);
+  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Clock::time_point cancel_time, reachable = Clock::now();
   while (true) {
     if (!cancelled && stop_requested && stop_requested()) {
       (void)capture_command("scancel " + id_list);
       cancelled = true;
+      cancel_time = Clock::now();
     }
     snapshot();
-    if (all_gone(id_list)) break;
+    std::string message;
+    const auto q = queue_state(id_list, message);
+    if (q == QueueState::gone) break;
+    if (q == QueueState::busy) reachable = Clock::now();
+    if (seconds_since(reachable) > unreachable_limit_s) {
+      lost = "Slurm unreachable for " + std::to_string(int(unreachable_limit_s)) + " s (squeue: " + message + ")";
+      break;
+    }
+    if (cancelled && seconds_since(cancel_time) > cancel_wait_s) {
+      lost = "still queued or running " + std::to_string(int(cancel_wait_s)) + " s after scancel " + id_list;
+      break;
+    }
     std::this_thread::sleep_for(poll);
   }
   snapshot();
@@ -114,7 +139,9 @@ std::vector<ProcessOutcome> run_tasks_on_slurm(const SlurmOptions& options, cons
     ProcessOutcome& o = outcomes[i];
     const auto it = records.find(i);
     if (it == records.end()) {
-      o.message = cancelled ? "not started (stopped)" : "no final state from Slurm (log " + tasks[i].log_path + ")";
+      o.message = !lost.empty() ? lost
+                  : cancelled     ? "not started (stopped)"
+                                  : "no final state from Slurm (log " + tasks[i].log_path + ")";
       continue;
     }
     const auto& r = it->second;

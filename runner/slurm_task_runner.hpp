@@ -16,8 +16,9 @@ namespace wtsim::runner {
 
 /// Writes the scripts as <script_stem>_<chunk>.sbatch (task list <script_stem>.tasks), submits
 /// them and polls every `poll_seconds`. If `stop_requested` returns true the arrays are
-/// cancelled (scancel) and waited for. A submission that fails leaves every task not started
-/// with sbatch's message.
+/// cancelled (scancel) and waited for (at most 2 min). A submission that fails leaves every task
+/// not started with sbatch's message; if squeue fails for 5 min in a row (controller gone) the
+/// unfinished tasks are given up with that message.
 std::vector<ProcessOutcome> run_tasks_on_slurm(const SlurmOptions& options, const std::vector<ProcessTask>& tasks,
                                                const std::string& script_stem,
                                                const std::function<bool()>& stop_requested = {},

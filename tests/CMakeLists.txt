@@ -65,7 +65,7 @@ set_tests_properties(sweep_xarray PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME sweep_slurm
          COMMAND ${CMAKE_SOURCE_DIR}/tests/runner/slurm_cluster.sh $<TARGET_FILE:wtsim> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/slurm_test)
-set_tests_properties(sweep_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Plot scripts run on small outputs (skipped, not failed, where matplotlib is missing).
 add_test(NAME plot_scripts

@@ -5,7 +5,9 @@
 #     collect job chained with --dependency=afterok (its file must equal a later collect),
 #     collected, must equal `sweep run --jobs 2` of the same sweep (timings and paths excluded);
 #  2. a member cancelled with scancel mid-run is reported (status interrupted, not completed)
-#     and a following `sweep run` completes it.
+#     and a following `sweep run` completes it;
+#  3. a growth generation on Slurm: `wtsim grow --slurm --submit` submits the driver job, which
+#     runs the passages as an array job; its roughness equals `wtsim grow --jobs 2` bitwise.
 # Exit 77 (ctest: skipped) when the Slurm/munge packages are missing and cannot be installed.
 set -uo pipefail
 wtsim=$1 src=$2 work=$3
@@ -161,4 +163,33 @@ grep -Eq "member 1 .*(interrupted|running|missing)" long1.txt || fail "no status
 grep -q "1 complete (skipped), 1 to run" long_run.txt || fail "sweep run did not resume the cancelled member"
 "$wtsim" sweep collect long.sweep.toml --dir "$work/long" -o long2.nc --overwrite | grep -q "collected 2 of 2" \
   || fail "second sweep run did not complete the member"
+# growth on Slurm: the driver job runs the loop, the generation's passages are an array job
+grow_case=$src/tests/data/growth/small_growth.toml
+out=$("$wtsim" grow "$grow_case" -o "$work/grow_slurm.nc" --generations 1 --slurm --submit --time 00:05:00) \
+  || fail "grow --slurm --submit: $out"
+echo "$out"
+driver=$(echo "$out" | sed -n 's/^submitted .*driver.sbatch as job \([0-9]*\)$/\1/p')
+[ -n "$driver" ] || fail "no driver job id printed"
+"$wtsim" grow "$grow_case" -o "$work/grow_local.nc" --generations 1 --jobs 2 --progress none >/dev/null \
+  || fail "grow --jobs 2"
+wait_jobs 400 "$driver" || fail "growth driver job did not finish"
+cat "$work"/grow_slurm.nc.work/slurm/*-grow_*.out
+[ -s "$work/grow_slurm.nc.work/g00001_0.sbatch" ] || fail "the passages were not written as an array job"
+grep -q "^#SBATCH --array=0-1$" "$work/grow_slurm.nc.work/g00001_0.sbatch" || fail "2 passages, not one array of 2"
+"$py" - <<'PY' || fail "growth on Slurm differs from grow --jobs 2"
+import netCDF4, numpy as np
+a, b = netCDF4.Dataset("grow_slurm.nc"), netCDF4.Dataset("grow_local.nc")
+assert a.getncattr("run_status") == "completed", a.getncattr("run_status")
+assert set(a.variables) == set(b.variables)
+n = 0
+for name in a.variables:
+    if name == "passage_wall_time":  # timings differ by design
+        continue
+    x, y = np.asarray(a.variables[name][:]), np.asarray(b.variables[name][:])
+    assert x.shape == y.shape and (x.tobytes() == y.tobytes() if x.dtype.kind not in "OUS" else (x == y).all()), name
+    n += 1
+assert np.asarray(a.variables["generation_complete"][:]).sum() == 2  # generation 0 and 1
+print(f"grow on Slurm == grow --jobs 2 bitwise on {n} variables")
+PY
+
 echo "slurm sweep test OK"
