@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "io/netcdf_reader.hpp"
@@ -157,4 +158,35 @@ TEST_CASE("wtsim grow: killed mid-generation, --resume gives bitwise the same fi
                                             " --resume " + cut);
   CHECK(wrong.exit_code == 2);
   CHECK(wrong.output.find("different case") != std::string::npos);
+}
+
+TEST_CASE("wtsim grow --slurm: writes the driver job (the loop with --passages-on-slurm), option misuse exits 2") {
+  // the driver path end to end on a real Slurm is tests/runner/slurm_cluster.sh (label slurm)
+  const auto c = write_case("slurm.toml", small_case);
+  const auto out = (work_dir() / "slurm_driver.nc").string();
+  std::error_code ec;
+  fs::remove_all(out + ".work", ec);
+  const auto r = wtsim::test::run_wtsim("grow " + c + " -o " + out + " --generations 3 --set contact.friction_coefficient=0.3" +
+                                        " --slurm --partition debug --time 00:20:00 --max-concurrent 4");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string script = out + ".work/slurm/driver.sbatch";
+  CHECK(r.output.find("submit with: sbatch " + script) != std::string::npos);
+  std::ifstream in(script);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("#SBATCH --partition=debug\n") != std::string::npos);
+  CHECK(text.find("#SBATCH --cpus-per-task=1\n") != std::string::npos);
+  CHECK(text.find("#SBATCH --time") == std::string::npos);  // --time is per passage, not the driver's
+  CHECK(text.find(" grow " + c + " --set contact.friction_coefficient=0.3 -o " + out + " --passages-on-slurm") !=
+        std::string::npos);
+  CHECK(text.find("--generations 3") != std::string::npos);
+  CHECK(text.find("--time 00:20:00") != std::string::npos);
+  CHECK(text.find("--max-concurrent 4") != std::string::npos);
+  CHECK(!fs::exists(out));  // nothing run
+
+  const auto submit_alone = wtsim::test::run_wtsim("grow " + c + " -o " + out + " --submit");
+  CHECK(submit_alone.exit_code == 2);
+  CHECK(submit_alone.output.find("--submit: error: needs --slurm") != std::string::npos);
+  const auto both = wtsim::test::run_wtsim("grow " + c + " -o " + out + " --slurm --passages-on-slurm");
+  CHECK(both.exit_code == 2);
 }
