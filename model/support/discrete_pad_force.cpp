@@ -133,49 +133,101 @@ long DiscretePadForce::block_entries() const {
   return rotated_blocks_ ? static_cast<long>(rotated_blocks_->stored_coefficients()) : 0;  // stored doubles
 }
 
-// Class r = min(n mod S, S − n mod S). Block columns: probe the congruent convolution at x_0 = 0,
-// V = 0 with one unit modal displacement (β part) or rate (η part) per class and parity at a
-// time — classes and parities do not interact, so each probe gives one column of every block.
+// Class r = min(n mod S, S − n mod S). Block columns: the congruent convolution at x_0 = 0,
+// V = 0 (synthesise → convolve_fast → project) for one unit modal displacement (β part) or rate
+// (η part) at a time, evaluated only where it is not zero: the unit input of a mode at harmonic n
+// fills the field at ±n only, and the convolution carries it only to the harmonics of its class.
+// The terms left out are exact zeros of the full evaluation, so the blocks are bitwise those of
+// probing the whole operator (which cost ~nclass times more: 4e9 instructions for two rails at
+// 7 kHz, a third of a cached run's set-up).
 void DiscretePadForce::build_blocks() {
   const int nclass = sleepers_ / 2 + 1;
+  const auto class_of = [&](int n) {
+    const int r0 = n % sleepers_;
+    return std::min(r0, sleepers_ - r0);
+  };
   std::vector<std::array<std::vector<int>, 2>> members(static_cast<std::size_t>(nclass));
+  std::vector<int> pair_of_mode(static_cast<std::size_t>(modes_), 0);
   for (int p = 0; p < pairs_; ++p) {
-    const int n = pair_n_[static_cast<std::size_t>(p)], r0 = n % sleepers_, r = std::min(r0, sleepers_ - r0);
+    const int n = pair_n_[static_cast<std::size_t>(p)], r = class_of(n);
     for (int f = 0; f < (n == 0 ? 1 : 2); ++f) {
       // class 0 holds n = 0, whose modes may mix an (odd) constant u_x with (even) transverse
       // parts (degenerate rigid-body modes): one unsplit block there
       members[static_cast<std::size_t>(r)][static_cast<std::size_t>(r == 0 ? 0 : f)].push_back(pair_mode_[static_cast<std::size_t>(p)] + f);
+      pair_of_mode[static_cast<std::size_t>(pair_mode_[static_cast<std::size_t>(p)] + f)] = p;
     }
   }
+  std::vector<std::vector<int>> class_harmonics(static_cast<std::size_t>(nclass));  // n = 0 … n_max of each class
+  for (int n = 0; n <= n_max_; ++n) class_harmonics[static_cast<std::size_t>(class_of(n))].push_back(n);
+
+  const std::size_t nc = static_cast<std::size_t>(channels_);
+  const double theta = 0.0;  // x_0 = 0
+  const int jmax = (2 * n_max_) / sleepers_;
+  std::vector<Complex> g_pos(nc), f_class;  // field at +n (−n is its conjugate), force at the class harmonics
+  std::vector<double> out(static_cast<std::size_t>(modes_), 0.0);
   std::vector<std::array<Eigen::MatrixXd, 2>> probed(static_cast<std::size_t>(nclass));  // [K | C] per class and parity
-  std::size_t largest = 0;
-  for (int r = 0; r < nclass; ++r)
-    for (int f = 0; f < 2; ++f) {
-      const auto sz = static_cast<Eigen::Index>(members[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)].size());
-      probed[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)] = Eigen::MatrixXd::Zero(sz, 2 * sz);
-      largest = std::max(largest, static_cast<std::size_t>(sz));
-    }
-  std::vector<double> q(static_cast<std::size_t>(modes_)), qd(q.size()), out(q.size());
   double leak = 0.0, scale = 0.0;
-  for (std::size_t t = 0; t < largest; ++t) {
+  for (int r = 0; r < nclass; ++r) {
+    const auto& mem = members[static_cast<std::size_t>(r)];
+    const auto& harmonics = class_harmonics[static_cast<std::size_t>(r)];
+    f_class.assign(harmonics.size() * nc, Complex(0.0));
     for (int f = 0; f < 2; ++f) {
-      for (int part = 0; part < 2; ++part) {
-        std::fill(q.begin(), q.end(), 0.0);
-        std::fill(qd.begin(), qd.end(), 0.0);
-        for (const auto& mem : members)
-          if (t < mem[static_cast<std::size_t>(f)].size()) (part == 0 ? q : qd)[static_cast<std::size_t>(mem[static_cast<std::size_t>(f)][t])] = 1.0;
-        synthesise(0.0, q, qd);
-        convolve_fast(0.0);
-        std::fill(hs_.begin(), hs_.end(), Complex(0.0));
-        std::fill(out.begin(), out.end(), 0.0);
-        project(out);
-        for (int r = 0; r < nclass; ++r) {
-          const auto& mem = members[static_cast<std::size_t>(r)];
-          if (t >= mem[static_cast<std::size_t>(f)].size()) continue;
-          const auto col = static_cast<Eigen::Index>(t + (part == 0 ? 0 : mem[static_cast<std::size_t>(f)].size()));
-          for (std::size_t i = 0; i < mem[static_cast<std::size_t>(f)].size(); ++i) {
-            const double v = out[static_cast<std::size_t>(mem[static_cast<std::size_t>(f)][i])];
-            probed[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)](static_cast<Eigen::Index>(i), col) = v;
+      const auto& list = mem[static_cast<std::size_t>(f)];
+      const auto sz = static_cast<Eigen::Index>(list.size());
+      Eigen::MatrixXd& blk = probed[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
+      blk = Eigen::MatrixXd::Zero(sz, 2 * sz);
+      for (Eigen::Index t = 0; t < sz; ++t) {
+        const int mode = list[static_cast<std::size_t>(t)], p = pair_of_mode[static_cast<std::size_t>(mode)];
+        const int n = pair_n_[static_cast<std::size_t>(p)], family = mode - pair_mode_[static_cast<std::size_t>(p)];
+        for (int part = 0; part < 2; ++part) {
+          // synthesise: Z = q_c − i q_s (or the rate), β Z + η Z_v per component, σ_x = −i
+          const Complex unit = n == 0 ? Complex(1.0) : (family == 0 ? Complex(1.0, 0.0) : Complex(0.0, -1.0));
+          const Complex z = part == 0 ? unit : Complex(0.0), zv = part == 0 ? Complex(0.0) : unit;
+          const double* sh = shape_.data() + static_cast<std::size_t>(p) * nc;
+          for (int c = 0; c < 3; ++c) {
+            Complex zk = beta_[c] * z, zc = eta_[c] * zv;
+            if (c == 0 && n > 0) {
+              zk = {zk.imag(), -zk.real()};
+              zc = {zc.imag(), -zc.real()};
+            }
+            const Complex zz = zk + zc;
+            for (int i = 0; i < nf_; ++i) {
+              Complex a = sh[c * nf_ + i] * zz;
+              if (n > 0) a *= 0.5;  // one-sided → two-sided series
+              g_pos[static_cast<std::size_t>(c * nf_ + i)] = a;
+            }
+          }
+          // convolve_fast onto the class harmonics: only m = ±n carries a field
+          for (std::size_t h = 0; h < harmonics.size(); ++h) {
+            Complex* fo = f_class.data() + h * nc;
+            for (std::size_t ch = 0; ch < nc; ++ch) fo[ch] = 0.0;
+            for (int j = -jmax; j <= jmax; ++j) {
+              const int m = harmonics[h] + j * sleepers_;
+              if (m != n && m != -n) continue;
+              const Complex kern = -(sleepers_ * footprint_ * sinc_[static_cast<std::size_t>(std::abs(j) * sleepers_)]) * expi(j * theta);
+              for (std::size_t ch = 0; ch < nc; ++ch) fo[ch] += mul(kern, m == n ? g_pos[ch] : std::conj(g_pos[ch]));
+            }
+          }
+          // project onto the modes of the class (both families: the other one must stay zero)
+          for (const auto& family_list : mem)
+            for (int o : family_list) {
+              const int po = pair_of_mode[static_cast<std::size_t>(o)], no = pair_n_[static_cast<std::size_t>(po)];
+              const auto h = static_cast<std::size_t>(std::lower_bound(harmonics.begin(), harmonics.end(), no) - harmonics.begin());
+              const double* sb = shape_b_.data() + static_cast<std::size_t>(po) * nc;
+              const Complex* fo = f_class.data() + h * nc;
+              Complex y = 0.0;
+              for (int c = 0; c < 3; ++c) {
+                Complex acc = 0.0;
+                for (int i = 0; i < nf_; ++i) acc += sb[c * nf_ + i] * fo[c * nf_ + i];
+                if (c == 0 && no > 0) acc = {-acc.imag(), acc.real()};  // conj(σ_x) = i
+                y += acc;
+              }
+              out[static_cast<std::size_t>(o)] = o == pair_mode_[static_cast<std::size_t>(po)] ? y.real() : -y.imag();
+            }
+          const auto col = t + (part == 0 ? 0 : sz);
+          for (Eigen::Index i = 0; i < sz; ++i) {
+            const double v = out[static_cast<std::size_t>(list[static_cast<std::size_t>(i)])];
+            blk(i, col) = v;
             scale = std::max(scale, std::abs(v));
           }
           if (r > 0)
