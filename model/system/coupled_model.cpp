@@ -82,11 +82,20 @@ void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) {
   };
   fork_join_->run([&] { rail_and_contact(0); }, [&] { rail_and_contact(1); });
   track_->add_point_loads(ydot);
+  wheelset_rows_from_contacts(ydot);
+}
+
+void CoupledModel::wheelset_rows_from_contacts(double* ydot) const {
   const auto& a0 = wheelset_->constant_acceleration();
   const std::size_t nw = std::size_t(wheelset_->dof_count());
   std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
   for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
   for (const auto& w : wheels_) w->apply_forces(ydot);
+}
+
+void CoupledModel::wheelset_explicit_rhs(double t, const double* y, double* ydot) {
+  for (auto& w : wheels_) w->evaluate(t, y, nullptr);
+  wheelset_rows_from_contacts(ydot);
 }
 
 bool CoupledModel::linearise_explicit_part(double t, const double* y, LowRankOperator& L) {
@@ -226,14 +235,16 @@ std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vecto
       diag[i] -= ydot[pairs[i].velocity] / h;
     }
   }
-  // wheelset coordinates: finite differences of the whole right-hand side (contact stiffness)
+  // wheelset coordinates: finite differences of the contact forces (contact stiffness); the
+  // wheelset rows of the explicit right-hand side hold nothing else, so the pad forces of the
+  // rails are not re-evaluated for each of the (hundreds of) wheelset coordinates
   std::vector<double> base(size_, 0.0), pert(size_, 0.0);
-  explicit_rhs(t0, y.data(), base.data());
+  wheelset_explicit_rhs(t0, y.data(), base.data());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     if (pairs[i].position < track_->size()) continue;
     const double dq = 1e-8;
     y[pairs[i].position] += dq;
-    explicit_rhs(t0, y.data(), pert.data());
+    wheelset_explicit_rhs(t0, y.data(), pert.data());
     y[pairs[i].position] -= dq;
     diag[i] -= (pert[pairs[i].velocity] - base[pairs[i].velocity]) / dq;
   }
