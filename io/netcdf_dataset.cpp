@@ -107,12 +107,13 @@ void NetcdfDataset::set_variable_attribute(const std::string& variable, const st
 
 void NetcdfDataset::add_variable(const std::string& name, const std::vector<std::string>& dimensions,
                                  const std::vector<double>& data, const std::string& units,
-                                 const std::string& long_name) {
+                                 const std::string& long_name, bool deflate) {
   const auto ids = dimension_ids(name, dimensions, data.size());
   const std::size_t total = data.size();
   int v = -1;
   check(nc_def_var(ncid_, name.c_str(), NC_DOUBLE, int(ids.size()), ids.data(), &v), "define " + name);
-  if (!dimensions.empty()) check(nc_def_var_deflate(ncid_, v, 1, 1, 1), "deflate " + name);
+  if (!dimensions.empty() && deflate) check(nc_def_var_deflate(ncid_, v, 1, 1, 1), "deflate " + name);
+  if (!dimensions.empty() && !deflate) check(nc_def_var_chunking(ncid_, v, NC_CONTIGUOUS, nullptr), "contiguous " + name);
   check(nc_put_att_text(ncid_, v, "units", units.size(), units.c_str()), "units of " + name);
   check(nc_put_att_text(ncid_, v, "long_name", long_name.size(), long_name.c_str()), "long_name of " + name);
   if (total > 0) check(nc_put_var_double(ncid_, v, data.data()), "write " + name);

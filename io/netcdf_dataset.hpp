@@ -26,8 +26,11 @@ class NetcdfDataset {
   /// A dimension without coordinate values (e.g. an index of cells).
   void add_dimension(const std::string& name, std::size_t length);
   /// A double variable over existing dimensions (row-major data, size = product of lengths).
+  /// `deflate` = false stores it plain (contiguous): for large arrays that are read back often
+  /// and hardly compress (modal shapes: inflating them was a fifth of a cached run's set-up).
   void add_variable(const std::string& name, const std::vector<std::string>& dimensions,
-                    const std::vector<double>& data, const std::string& units, const std::string& long_name);
+                    const std::vector<double>& data, const std::string& units, const std::string& long_name,
+                    bool deflate = true);
   /// A string variable over existing dimensions (row-major), e.g. a status per sweep member.
   void add_string_variable(const std::string& name, const std::vector<std::string>& dimensions,
                            const std::vector<std::string>& data, const std::string& long_name);

@@ -83,6 +83,21 @@ std::vector<double> NetcdfReader::read(const std::string& name) const {
   return v;
 }
 
+void NetcdfReader::read_into(const std::string& name, std::span<double> out) const {
+  std::size_t n = 1;
+  for (auto len : shape(name)) n *= len;
+  if (n != out.size())
+    throw OutputError(path_ + ": variable " + name + " has " + std::to_string(n) + " values, expected " +
+                             std::to_string(out.size()));
+  if (n > 0) check(nc_get_var_double(ncid_, var_id(name), out.data()), path_, "read " + name);
+}
+
+bool NetcdfReader::deflated(const std::string& name) const {
+  int shuffle = 0, deflate = 0, level = 0;
+  check(nc_inq_var_deflate(ncid_, var_id(name), &shuffle, &deflate, &level), path_, "filters of " + name);
+  return deflate != 0;
+}
+
 std::string NetcdfReader::attribute(const std::string& variable, const std::string& name) const {
   const int id = variable.empty() ? NC_GLOBAL : var_id(variable);
   size_t len = 0;

@@ -1,6 +1,7 @@
 #pragma once
 /// Read access to NetCDF files written by wtsim (and any netCDF-4 file): variables as doubles,
 /// text attributes, dimension lengths. Used by post-processing commands and the tests.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ class NetcdfReader {
   [[nodiscard]] std::vector<std::string> variable_names() const;
   /// All values of a numeric variable, row-major, as double.
   [[nodiscard]] std::vector<double> read(const std::string& name) const;
+  /// The same into `out`, which must hold exactly the variable's values (no copy: the modal
+  /// cache reads its bases straight into their matrices).
+  void read_into(const std::string& name, std::span<double> out) const;
+  /// true if the variable is stored through the deflate filter
+  [[nodiscard]] bool deflated(const std::string& name) const;
   /// Lengths of the variable's dimensions, in order.
   [[nodiscard]] std::vector<std::size_t> shape(const std::string& name) const;
   [[nodiscard]] std::vector<std::string> dimension_names(const std::string& name) const;

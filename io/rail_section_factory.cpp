@@ -148,6 +148,23 @@ RailSectionBuild rail_section(const CaseParameters& c) {
   return b;
 }
 
+namespace {
+// The shapes are stored plain: a deflated 30–50 MB entry took longer to inflate than the rest
+// of the model build; an entry written deflated by an older wtsim is rewritten once.
+void write_rail_cache_entry(const std::string& path, const std::string& key, const rail::CyclicRailBasis& basis) {
+  write_cache_entry(path, "wtsim modal cache: cyclic rail basis", key, [&](NetcdfDataset& nc) {
+    const auto n = basis.pair_harmonics();
+    const auto& m = basis.pair_shapes();  // (dof, pair) column-major = (pair, dof) row-major
+    nc.add_dimension("pair", n.size());
+    nc.add_dimension("dof", std::size_t(m.rows()));
+    nc.add_variable("pair_harmonic", {"pair"}, std::vector<double>(n.begin(), n.end()), "1", "axial harmonic n");
+    nc.add_variable("pair_omega", {"pair"}, basis.pair_omegas(), "rad s-1", "section mode angular frequency");
+    nc.add_variable("pair_shape", {"pair", "dof"}, std::vector<double>(m.data(), m.data() + m.size()), "1",
+                    "scaled section shape of each (n, j) pair", false);
+  });
+}
+}  // namespace
+
 RailBasisBuild rail_basis(const CaseParameters& c, const ModalCacheOptions& cache) {
   const auto t0 = std::chrono::steady_clock::now();
   RailBasisBuild r;
@@ -159,18 +176,19 @@ RailBasisBuild rail_basis(const CaseParameters& c, const ModalCacheOptions& cach
       try {
         const auto harmonics = nc->read("pair_harmonic");
         const auto omegas = nc->read("pair_omega");
-        const auto shapes = nc->read("pair_shape");  // (pair, dof) row-major
         const std::size_t pairs = harmonics.size(), dofs = std::size_t(s.section->dof_count());
-        if (shapes.size() == pairs * dofs) {
+        if (nc->shape("pair_shape") == std::vector<std::size_t>{pairs, dofs}) {
           std::vector<int> n(harmonics.begin(), harmonics.end());
-          Eigen::MatrixXd m(dofs, pairs);
-          for (std::size_t p = 0; p < pairs; ++p)
-            for (std::size_t d = 0; d < dofs; ++d) m(d, p) = shapes[p * dofs + d];
-          r.basis = std::make_shared<const rail::CyclicRailBasis>(s.section, s.options, n, omegas, m);
+          Eigen::MatrixXd m(static_cast<Eigen::Index>(dofs), static_cast<Eigen::Index>(pairs));  // (pair, dof) row-major on file
+          nc->read_into("pair_shape", {m.data(), std::size_t(m.size())});
+          r.basis = std::make_shared<const rail::CyclicRailBasis>(s.section, s.options, n, omegas, std::move(m));
           r.from_cache = true;
+          if (nc->deflated("pair_shape")) {
+            nc.reset();
+            write_rail_cache_entry(r.cache_file, s.cache_key, *r.basis);
+          }
         } else {
-          note_unusable_cache_entry(r.cache_file, "pair_shape has " + std::to_string(shapes.size()) + " values, expected " +
-                                                      std::to_string(pairs * dofs));
+          note_unusable_cache_entry(r.cache_file, "pair_shape is not (" + std::to_string(pairs) + ", " + std::to_string(dofs) + ")");
         }
       } catch (const std::exception& e) {
         r.basis.reset();  // unreadable or inconsistent entry: rebuild and replace it
@@ -184,19 +202,7 @@ RailBasisBuild rail_basis(const CaseParameters& c, const ModalCacheOptions& cach
     } catch (const std::invalid_argument& e) {
       c.reject("track.rail.f_max", e.what());
     }
-    if (cache.enabled)
-      write_cache_entry(r.cache_file, "wtsim modal cache: cyclic rail basis", s.cache_key, [&](NetcdfDataset& nc) {
-        const auto n = r.basis->pair_harmonics();
-        nc.add_dimension("pair", n.size());
-        nc.add_dimension("dof", std::size_t(s.section->dof_count()));
-        nc.add_variable("pair_harmonic", {"pair"}, std::vector<double>(n.begin(), n.end()), "1", "axial harmonic n");
-        nc.add_variable("pair_omega", {"pair"}, r.basis->pair_omegas(), "rad s-1", "section mode angular frequency");
-        const auto& m = r.basis->pair_shapes();
-        std::vector<double> flat(std::size_t(m.size()));
-        for (Eigen::Index p = 0; p < m.cols(); ++p)
-          for (Eigen::Index d = 0; d < m.rows(); ++d) flat[std::size_t(p * m.rows() + d)] = m(d, p);
-        nc.add_variable("pair_shape", {"pair", "dof"}, flat, "1", "scaled section shape of each (n, j) pair");
-      });
+    if (cache.enabled) write_rail_cache_entry(r.cache_file, s.cache_key, *r.basis);
   }
   r.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

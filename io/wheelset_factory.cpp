@@ -119,6 +119,27 @@ geometry::WheelsetSectionParameters wheelset_parameters(const CaseParameters& c)
   return p;
 }
 
+namespace {
+// Shapes stored plain (read back on every run; deflating them saved little and cost the
+// inflate); an entry written deflated by an older wtsim is rewritten once.
+void write_wheelset_cache_entry(const std::string& path, const std::string& key, const wheelset::WheelsetModalBasis& b) {
+  write_cache_entry(path, "wtsim modal cache: flexible wheelset basis", key, [&](NetcdfDataset& nc) {
+    const auto to_double = [](const std::vector<int>& v) { return std::vector<double>(v.begin(), v.end()); };
+    nc.add_dimension("mode", b.omega.size());
+    nc.add_variable("mode_omega", {"mode"}, b.omega, "rad s-1", "natural angular frequency (0: rigid)");
+    nc.add_variable("mode_harmonic", {"mode"}, to_double(b.harmonic), "1", "circumferential harmonic n");
+    nc.add_variable("mode_family", {"mode"}, to_double(b.family), "1", "0 = cos, 1 = sin");
+    nc.add_variable("mode_symmetry", {"mode"}, to_double(b.symmetry), "1", "+1 symmetric, -1 antisymmetric");
+    nc.add_variable("mode_shape", {"mode"}, to_double(b.shape), "1", "column of shapes");
+    nc.add_dimension("shape", std::size_t(b.shapes.cols()));
+    nc.add_dimension("shape_dof", std::size_t(b.shapes.rows()));
+    // (dof, shape) column-major = (shape, dof) row-major
+    nc.add_variable("shapes", {"shape", "shape_dof"}, std::vector<double>(b.shapes.data(), b.shapes.data() + b.shapes.size()),
+                    "1", "nodal amplitudes (U_r, U_theta, U_y)", false);
+  });
+}
+}  // namespace
+
 WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptions& cache) {
   const auto t0 = std::chrono::steady_clock::now();
   WheelsetBasisBuild r;
@@ -153,14 +174,16 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
         b->family = to_int(nc->read("mode_family"));
         b->symmetry = to_int(nc->read("mode_symmetry"));
         b->shape = to_int(nc->read("mode_shape"));
-        const auto flat = nc->read("shapes");  // (shape, dof)
         const auto shape_count = nc->dimension_length("shape"), dofs = nc->dimension_length("shape_dof");
-        b->shapes.resize(Eigen::Index(dofs), Eigen::Index(shape_count));
-        for (std::size_t sh = 0; sh < shape_count; ++sh)
-          for (std::size_t d = 0; d < dofs; ++d) b->shapes(Eigen::Index(d), Eigen::Index(sh)) = flat[sh * dofs + d];
+        b->shapes.resize(Eigen::Index(dofs), Eigen::Index(shape_count));  // (shape, dof) row-major on file
+        nc->read_into("shapes", {b->shapes.data(), std::size_t(b->shapes.size())});
         b->validate();
         basis = b;
         r.from_cache = true;
+        if (nc->deflated("shapes")) {
+          nc.reset();
+          write_wheelset_cache_entry(r.cache_file, key, *basis);
+        }
       } catch (const std::exception& e) {
         basis.reset();  // unreadable or inconsistent entry: rebuild and replace it
         note_unusable_cache_entry(r.cache_file, e.what());
@@ -173,23 +196,7 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
     } catch (const std::invalid_argument& e) {
       c.reject("wheelset.f_max", e.what());
     }
-    if (cache.enabled)
-      write_cache_entry(r.cache_file, "wtsim modal cache: flexible wheelset basis", key, [&](NetcdfDataset& nc) {
-        const auto& b = *basis;
-        const auto to_double = [](const std::vector<int>& v) { return std::vector<double>(v.begin(), v.end()); };
-        nc.add_dimension("mode", b.omega.size());
-        nc.add_variable("mode_omega", {"mode"}, b.omega, "rad s-1", "natural angular frequency (0: rigid)");
-        nc.add_variable("mode_harmonic", {"mode"}, to_double(b.harmonic), "1", "circumferential harmonic n");
-        nc.add_variable("mode_family", {"mode"}, to_double(b.family), "1", "0 = cos, 1 = sin");
-        nc.add_variable("mode_symmetry", {"mode"}, to_double(b.symmetry), "1", "+1 symmetric, -1 antisymmetric");
-        nc.add_variable("mode_shape", {"mode"}, to_double(b.shape), "1", "column of shapes");
-        nc.add_dimension("shape", std::size_t(b.shapes.cols()));
-        nc.add_dimension("shape_dof", std::size_t(b.shapes.rows()));
-        std::vector<double> flat(std::size_t(b.shapes.size()));
-        for (Eigen::Index sh = 0; sh < b.shapes.cols(); ++sh)
-          for (Eigen::Index d = 0; d < b.shapes.rows(); ++d) flat[std::size_t(sh * b.shapes.rows() + d)] = b.shapes(d, sh);
-        nc.add_variable("shapes", {"shape", "shape_dof"}, flat, "1", "nodal amplitudes (U_r, U_theta, U_y)");
-      });
+    if (cache.enabled) write_wheelset_cache_entry(r.cache_file, key, *basis);
   }
   if (c.boolean("wheelset.stress_stiffening")) attach_stress_stiffness(*basis, key, cache);
   r.basis = basis;
