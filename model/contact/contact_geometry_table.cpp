@@ -62,12 +62,16 @@ struct SideGeometry {
 };
 
 struct Pose {
+  // cos/sin of the roll once per pose: the scans evaluate thousands of wheel points per pose
+  Pose(double dy_, double phi_, double zw_, double r0_, double b_)
+      : dy(dy_), phi(phi_), zw(zw_), r0(r0_), b(b_), cos_phi(std::cos(phi_)), sin_phi(std::sin(phi_)) {}
   double dy, phi, zw, r0, b;
+  double cos_phi, sin_phi;
 };
 
 Pt wheel_to_track(const SideGeometry& g, const Pose& p, double s, double f) {
   const double yw = g.sigma * (p.b + s), zw = -(p.r0 + f);
-  const double c = std::cos(p.phi), sn = std::sin(p.phi);
+  const double c = p.cos_phi, sn = p.sin_phi;
   return {yw * c - zw * sn + p.dy, yw * sn + zw * c + p.r0 + p.zw};
 }
 
@@ -171,7 +175,7 @@ double gap_at(const SideGeometry& g, const Pose& p, double s) {
 double gap_slope(const SideGeometry& g, const Pose& p, double s) {
   const auto wl = g.wheel->evaluate(s);
   const Pt q = wheel_to_track(g, p, s, wl.z);
-  const double c = std::cos(p.phi), sn = std::sin(p.phi);
+  const double c = p.cos_phi, sn = p.sin_phi;
   const double dy = g.sigma * c + wl.dz * sn, dz = g.sigma * sn - wl.dz * c;
   return dz - g.rail_track->slope(q.y) * dy;
 }

@@ -11,6 +11,7 @@ namespace wtsim::support {
 struct SpringDamper {
   double stiffness = 0.0;  ///< N/m
   double damping = 0.0;    ///< N s/m
+  bool operator==(const SpringDamper&) const = default;
 };
 
 struct SupportParameters {
@@ -34,6 +35,7 @@ struct SupportParameters {
   /// Throws std::invalid_argument naming the quantity if a stiffness or the sleeper mass is not
   /// > 0, a damping is < 0, or the footprint is not in (0, bay] (m).
   void validate(double bay) const;
+  bool operator==(const SupportParameters&) const = default;
 };
 
 /// Canted rail seat (docs/support.md §6): the rail section, its foot and the pads are turned by
@@ -57,6 +59,7 @@ struct SleeperVariations {
   [[nodiscard]] bool uniform() const;
   /// Throws std::invalid_argument on wrong sizes, negative factors or overlapping footprints.
   void validate(int sleepers, double bay, double footprint_length) const;
+  bool operator==(const SleeperVariations&) const = default;
 };
 
 }  // namespace wtsim::support

@@ -32,8 +32,17 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
       rails_.push_back(std::move(r));
       continue;
     }
-    r.pads = std::make_unique<support::DiscretePadForce>(*setup.basis, setup.supports, setup.variations, setup.evaluation,
-                                                         setup.first_sleeper_x);
+    // the second rail of a symmetric track has the same pads: copy the first one's (its class
+    // blocks are shared) instead of building them again
+    const auto same_pads = std::find_if(rails_.begin(), rails_.end(), [&](const Rail& o) {
+      return o.pads && o.setup.basis == setup.basis && o.setup.supports == setup.supports &&
+             o.setup.variations == setup.variations && o.setup.evaluation == setup.evaluation &&
+             o.setup.first_sleeper_x == setup.first_sleeper_x;
+    });
+    r.pads = same_pads != rails_.end()
+                 ? std::make_unique<support::DiscretePadForce>(*same_pads->pads)
+                 : std::make_unique<support::DiscretePadForce>(*setup.basis, setup.supports, setup.variations,
+                                                               setup.evaluation, setup.first_sleeper_x);
     const int ns = r.pads->sleeper_count();
     r.sleeper_force.assign(static_cast<std::size_t>(3 * ns), 0.0);
     // sleeper rows: ḋ = v, v̇ = (−K_b d − C_b v)/m_s (+ pad reaction, explicit); d in the seat

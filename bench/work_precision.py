@@ -1,0 +1,180 @@
+#!/usr/bin/python3
+"""Work-precision diagram of the time integrators on a case: error of the contact forces against a
+fine fixed-step reference run (`wtsim compare`) versus the CPU time of each whole `wtsim run`.
+
+usage: bench/work_precision.py CASE [CASE ...] [--wtsim build/wtsim] [--end-time 0.01]
+                               [--reference-step 2.5e-6] [--set key=value ...] [--only FAMILIES]
+                               [--plot-dir docs/figures] [-o table.md] [--update-docs docs/performance.md]
+
+Integrators (the solver keys that exist; the case's own solver settings are overridden):
+  IMEX fixed     solver.method = imex-ark, ARK436L2SA, fixed steps 20 / 10 / 5 us
+  IMEX adaptive  imex-ark, ARK436L2SA, relative tolerance 1e-3 / 1e-4 / 1e-5 (absolute = 1e-4 x relative)
+  ERK            erk (Dormand-Prince 5(4)), relative tolerance 1e-3 / 1e-4 / 1e-5
+  CVODE          cvode-bdf (KLU on the linear part), relative tolerance 1e-3 / 1e-4 / 1e-5
+The reference is imex-ark ARK436L2SA with fixed steps of --reference-step. Every run starts at
+t = 0 from the static start (solver.run_in_distance = 0) and uses one thread (solver.threads = 1),
+so that its CPU time (user + system of the child process, model build and output included) is the
+cost measure; wall time is reported too. Errors: rms and max of the left wheel's vertical and
+lateral contact force (vertical_force, lateral_force) relative to the reference's dynamic rms, as
+`wtsim compare --json` reports them. A run that fails (step limit, too much work) is listed with
+its exit status instead of a point.
+
+Per case it writes a plot PLOT_DIR/work_precision_<case name>.png (vertical and lateral error vs
+CPU time, one line per integrator family) and prints a Markdown table; --update-docs replaces the
+marked section of the given page with the tables and plot links of all cases."""
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+from wtsim_runs import report, update_section
+
+TOLERANCES = ["1e-3", "1e-4", "1e-5"]
+FAMILIES = {
+    "IMEX fixed": [(f"fixed {h} s", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
+                                     "solver.step_control=\"fixed\"", f"solver.fixed_step={h}"])
+                   for h in ["2e-5", "1e-5", "5e-6"]],
+    "IMEX adaptive": [(f"rtol {r}", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
+                                     "solver.step_control=\"adaptive\"", f"solver.relative_tolerance={r}",
+                                     f"solver.absolute_tolerance={float(r) * 1e-4:g}"]) for r in TOLERANCES],
+    "ERK": [(f"rtol {r}", ["solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
+                           "solver.step_control=\"adaptive\"", f"solver.relative_tolerance={r}",
+                           f"solver.absolute_tolerance={float(r) * 1e-4:g}"]) for r in TOLERANCES],
+    "CVODE": [(f"rtol {r}", ["solver.method=\"cvode-bdf\"", "solver.step_control=\"adaptive\"",
+                             f"solver.relative_tolerance={r}", f"solver.absolute_tolerance={float(r) * 1e-4:g}"])
+              for r in TOLERANCES],
+}
+CHANNELS = [("vertical", "vertical_force[wheel=left]"), ("lateral", "lateral_force[wheel=left]")]
+
+
+def run_case(wtsim, case, out, sets):
+    """One whole `wtsim run`; returns (exit status, stderr, CPU seconds of the child, wall seconds)."""
+    cmd = [wtsim, "run", case, "--progress", "none", "--overwrite", "-o", out]
+    for s in sets:
+        cmd += ["--set", s]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return r.returncode, r.stderr, cpu, wall
+
+
+def compare(wtsim, run_file, reference):
+    r = subprocess.run([wtsim, "compare", run_file, reference, "--json", "--vars", "vertical_force,lateral_force"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"wtsim compare {run_file} {reference} failed ({r.returncode}): {r.stderr}")
+    by_name = {c["channel"]: c for c in json.loads(r.stdout)["channels"]}
+    return {label: (by_name[name]["rms_relative"], by_name[name]["max_relative"]) for label, name in CHANNELS}
+
+
+def solver_stats(nc_file):
+    import netCDF4  # Debian's python3-netcdf4
+    with netCDF4.Dataset(nc_file) as ds:
+        return ds.getncattr("solver_stats"), ds.getncattr("case_name")
+
+
+def plot(rows, title, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharex=True)
+    for ax, (label, _) in zip(axes, CHANNELS):
+        for family in FAMILIES:
+            pts = [(r["cpu"], r["errors"][label][0]) for r in rows if r["family"] == family and r["errors"]]
+            if pts:
+                pts.sort()
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=family)
+        ax.set_xlabel("CPU time of the whole run (s)")
+        ax.set_ylabel(f"{label} force rms error / dynamic rms")
+        ax.grid(True, which="both", alpha=0.3)
+    for target, ax in zip([1e-3, 1e-2], axes):  # issue #18 accuracy targets
+        ax.axhline(target, color="grey", ls="--", lw=0.8)
+    axes[0].legend()
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def study(a, case, tmp):
+    name = os.path.splitext(os.path.basename(case))[0]
+    base = ["solver.end_time=" + a.end_time, "solver.run_in_distance=0", "solver.threads=1", *a.set]
+    ref_file = os.path.join(tmp, name + "_reference.nc")
+    status, err, ref_cpu, ref_wall = run_case(a.wtsim, case, ref_file, base + [
+        "solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"", "solver.step_control=\"fixed\"",
+        "solver.fixed_step=" + a.reference_step])
+    if status != 0:
+        raise SystemExit(f"{case}: reference run failed ({status}): {err}")
+    ref_stats, _ = solver_stats(ref_file)
+    rows = []
+    for family, runs in FAMILIES.items():
+        if a.only and family not in a.only.split(","):
+            continue
+        for label, sets in runs:
+            out = os.path.join(tmp, name + "_run.nc")
+            status, err, cpu, wall = run_case(a.wtsim, case, out, base + sets)
+            row = {"family": family, "label": label, "cpu": cpu, "wall": wall, "status": status, "errors": None, "stats": ""}
+            if status == 0:
+                row["errors"] = compare(a.wtsim, out, ref_file)
+                row["stats"], _ = solver_stats(out)
+            else:
+                last = [line for line in err.strip().splitlines() if line.strip()]
+                row["stats"] = f"failed (exit {status}): " + (last[-1][:160] if last else "")
+            rows.append(row)
+            e = row["errors"]
+            print(f"{name} {family} {label}: {cpu:.1f} s CPU, {wall:.1f} s wall, "
+                  + (f"vertical {e['vertical'][0]:.2e}, lateral {e['lateral'][0]:.2e}" if e else row["stats"]),
+                  file=sys.stderr)
+    plot_path = os.path.join(a.plot_dir, f"work_precision_{name}.png")
+    os.makedirs(a.plot_dir, exist_ok=True)
+    title = f"{name}, {a.end_time} s, {' '.join(a.set) or 'case resolution'}; reference fixed {a.reference_step} s"
+    plot(rows, title, plot_path)
+    lines = [f"**{name}** ({' '.join(a.set) or 'case resolution'}, {a.end_time} s from the static start). "
+             f"Reference: imex-ark ARK436L2SA fixed {a.reference_step} s, {ref_cpu:.1f} s CPU / {ref_wall:.1f} s wall "
+             f"({ref_stats}).", "",
+             f"![work-precision {name}]({os.path.relpath(plot_path, a.docs_dir)})", "",
+             "| integrator | setting | CPU (s) | wall (s) | vertical rms / max err | lateral rms / max err | statistics |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        e = r["errors"]
+        err_v = f"{e['vertical'][0]:.2e} / {e['vertical'][1]:.2e}" if e else "-"
+        err_l = f"{e['lateral'][0]:.2e} / {e['lateral'][1]:.2e}" if e else "-"
+        lines.append(f"| {r['family']} | {r['label']} | {r['cpu']:.1f} | {r['wall']:.1f} | {err_v} | {err_l} | {r['stats']} |")
+    return lines
+
+
+def main():
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("cases", nargs="+", metavar="CASE")
+    p.add_argument("--wtsim", default=os.path.join(root, "build", "wtsim"))
+    p.add_argument("--end-time", default="0.01")
+    p.add_argument("--reference-step", default="2.5e-6")
+    p.add_argument("--set", action="append", default=[], help="extra case overrides for every run (e.g. track.rail.f_max=7000)")
+    p.add_argument("--only", default="", help="comma-separated integrator families: " + ", ".join(FAMILIES))
+    p.add_argument("--plot-dir", default=os.path.join(root, "docs", "figures"))
+    p.add_argument("-o", "--output", default="")
+    p.add_argument("--update-docs", default="", help="page whose work_precision section is replaced (docs/performance.md)")
+    a = p.parse_args()
+    a.docs_dir = os.path.dirname(os.path.abspath(a.update_docs)) if a.update_docs else os.path.join(root, "docs")
+    lines = [f"Command: `bench/work_precision.py {' '.join(os.path.relpath(c, root) for c in a.cases)}"
+             + "".join(f" --set {s}" for s in a.set) + f" --end-time {a.end_time}`; load average at the start "
+             f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores (CPU times are comparable between rows, "
+             "wall times only on an idle machine).", ""]
+    with tempfile.TemporaryDirectory() as tmp:
+        for case in a.cases:
+            lines += study(a, case, tmp) + [""]
+    report(lines, a.output)
+    if a.update_docs:
+        update_section(a.update_docs, "work_precision", "\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
