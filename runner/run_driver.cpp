@@ -146,6 +146,7 @@ std::string output_path_for(const CaseParameters& c, const RunOptions& options) 
 
 RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   // a wrong -o (directory, missing directory, an input file) is reported before the model build
   check_output_path(output_path_for(c, options), options.overwrite, case_input_files(c));
   auto model = build_model(c);
@@ -174,6 +175,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
 
   RunResult result;
   result.setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.setup_cpu_time = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   result.output_path = output_path_for(c, options);
   const auto channels = model->output_channels();
   NetcdfWriterOptions wopt;
@@ -289,6 +291,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   writer.set_attribute("end_time_utc", utc_now());
   writer.set_attribute("wall_time_s", std::to_string(result.wall_time));
   writer.set_attribute("setup_time_s", std::to_string(result.setup_time));
+  writer.set_attribute("setup_cpu_time_s", std::to_string(result.setup_cpu_time));
   writer.close(result.status);
   return result;
 }

@@ -71,7 +71,7 @@ void print_run_summary(std::ostream& os, const io::CaseParameters& c, const runn
   std::snprintf(line, sizeof line, "  %zu records, %.6g s simulated in %.3f s wall (%.3g simulated s per wall s)\n",
                 r.records, r.simulated_time, r.wall_time, r.wall_time > 0 ? r.simulated_time / r.wall_time : 0.0);
   os << line;
-  std::snprintf(line, sizeof line, "  set-up (model build, static start) %.3f s\n", r.setup_time);
+  std::snprintf(line, sizeof line, "  set-up (model build, static start) %.3f s (%.3f s CPU)\n", r.setup_time, r.setup_cpu_time);
   os << line;
   std::snprintf(line, sizeof line, "  %-34s %-6s %13s %13s %13s %13s\n", "channel", "units", "min", "mean", "max",
                 "rms");
