@@ -41,6 +41,10 @@ std::vector<ParameterSpec> build_schema() {
       real("wheelset.mass", "kg", 1375.0, above(0.0), at_most(10000.0), "Wheelset mass (paper Table 1)"),
       real("wheelset.axle_load", "N", 120e3, above(0.0), at_most(500e3),
            "Static axle load including the wheelset weight (paper Table 1); half of it acts on each wheel"),
+      real("wheelset.drive_torque", "N m", 0.0, at_least(-1e5), at_most(1e5),
+           "Flexible track, rigid wheelset: driving torque on the axle about +Y (> 0 traction, < 0 braking), "
+           "balanced in the steady rolling state by the longitudinal creep forces (sum F_x r = T); the net "
+           "tractive force T/r is taken by the imposed constant speed"),
       real("wheelset.nominal_rolling_radius", "m", 0.46, above(0.2), at_most(0.7),
            "Nominal rolling radius r0 of the wheels"),
       choice("wheelset.tread", "s1002", {"s1002", "conical"},
@@ -188,7 +192,9 @@ std::vector<ParameterSpec> build_schema() {
            "Flexible track: rail head profile for the contact geometry: uic60 or a .prr / two-column file (mm)"),
       real("contact.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
            "Flexible track: steady longitudinal creepage added to the kinematic one on both wheels (traction < 0, "
-           "braking > 0; the wheelset has no spin degree of freedom, so a torque is given as this creepage)"),
+           "braking > 0). With a free wheelset spin (rigid wheelset; flexible with its rigid spin mode) the "
+           "spin adjusts until the creep moment vanishes, so this creepage gives no steady creep force: give "
+           "traction/braking as wheelset.drive_torque)"),
       real("contact.youngs_modulus", "Pa", 2.1e11, above(0.0), at_most(1e12), "Young's modulus of wheel and rail steel"),
       real("contact.poisson_ratio", "1", 0.28, at_least(0.0), below(0.5), "Poisson's ratio of wheel and rail steel"),
       real("contact.lumped.wheel_transverse_curvature", "m-1", 0.0, at_least(0.0), at_most(1000.0),
@@ -202,13 +208,21 @@ std::vector<ParameterSpec> build_schema() {
              "spectrum realisation); measured (file of X, r)"),
       real("excitation.sinusoid.wavelength", "m", 0.06, above(0.0), at_most(10.0), "Corrugation wavelength lambda"),
       real("excitation.sinusoid.amplitude", "m", 10e-6, at_least(0.0), at_most(0.01),
-           "Corrugation amplitude a (half the peak-to-peak height)"),
+           "Corrugation amplitude a (half the peak-to-peak height); or give sinusoid.peak_to_peak"),
+      real("excitation.sinusoid.peak_to_peak", "m", 20e-6, at_least(0.0), at_most(0.02),
+           "Corrugation depth 2a, trough to crest: the same quantity as sinusoid.amplitude given the other way "
+           "(the one not set follows the other; both set must agree)"),
       real("excitation.sinusoid.phase", "rad", 0.0, at_least(-6.2831853071795862), at_most(6.2831853071795862),
            "Corrugation phase phi at X = 0"),
       real("excitation.random.wavelength_min", "m", 0.01, at_least(0.001), at_most(2.0),
            "Shortest one-third-octave band (centre wavelength) realised (paper: 0.01 m)"),
       real("excitation.random.wavelength_max", "m", 0.63, at_least(0.001), at_most(2.0),
-           "Longest band realised (paper: 0.63 m; ISO 3095 stops at 0.4 m, longer bands are flat at 17.1 dB)"),
+           "Longest band realised (paper: 0.63 m; ISO 3095 tabulates up to 0.4 m, see random.iso3095_extrapolation)"),
+      choice("excitation.random.iso3095_extrapolation", "flat", {"flat", "none", "slope"},
+             "Bands beyond ISO 3095:2013 Fig. 2's longest (0.4 m, 17.1 dB) up to 2 m: flat = 17.1 dB (the CNOSSOS-EU "
+             "rail roughness table, EU 2021/1226 Annex Table G-1b column E); none = not realised (ISO's own range); "
+             "slope = the curve's last slope continued, +2.1 dB per band (19.2 dB at 0.5 m, 21.3 dB at 0.63 m; "
+             "no standard behind it, an upper estimate)"),
       integer("excitation.random.components_per_band", 20, at_least(1), at_most(1000),
               "Sinusoidal components per band (random wavenumbers inside the band: no line spectrum)"),
       integer("excitation.random.seed", 1, at_least(0), {}, "Random seed: the same seed gives the same rail"),
@@ -279,7 +293,8 @@ std::vector<ParameterSpec> build_schema() {
            "Wear grid: lateral band from this rail-profile coordinate (crown = 0, + toward the field side)"),
       real("growth.lateral_max", "m", 0.03, at_least(-0.05), at_most(0.05), "Wear grid: lateral band to this coordinate"),
       choice("growth.rail", "left", {"left", "right"},
-             "Rail whose wear is recorded and fed back (the roughness is applied to both rails)"),
+             "Rail of the main output variables (each rail carries its own roughness fed by its own wear; the other "
+             "rail's variables carry the suffix _opposite)"),
       integer("growth.generations", 10, at_least(1), at_most(100000),
               "Stop after this many generations (the --generations option overrides it)"),
       choice("growth.update", "adaptive", {"adaptive", "fixed"},
@@ -306,6 +321,9 @@ std::vector<ParameterSpec> build_schema() {
            "Per [[growth.traffic]] entry: friction coefficient (0: contact.friction_coefficient)"),
       real("growth.traffic.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
            "Per [[growth.traffic]] entry: steady traction (< 0) or braking (> 0) creepage added to the kinematic one"),
+      real("growth.traffic.torque", "N m", 0.0, at_least(-1e5), at_most(1e5),
+           "Per [[growth.traffic]] entry: driving torque on the axle (> 0 traction, < 0 braking; "
+           "wheelset.drive_torque of the passages; rigid wheelset)"),
       real("growth.traffic.phase", "1", -1.0, at_least(-1.0), below(1.0),
            "Per [[growth.traffic]] entry: start position in the sleeper bay as a fraction of track.sleeper_spacing "
            "(-1: the entries' passages are spread uniformly over the bay)"),

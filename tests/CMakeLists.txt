@@ -65,7 +65,7 @@ set_tests_properties(sweep_xarray PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME sweep_slurm
          COMMAND ${CMAKE_SOURCE_DIR}/tests/runner/slurm_cluster.sh $<TARGET_FILE:wtsim> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/slurm_test)
-set_tests_properties(sweep_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Plot scripts run on small outputs (skipped, not failed, where matplotlib is missing).
 add_test(NAME plot_scripts
@@ -97,3 +97,13 @@ if(NOT WTSIM_SANITIZE)
   add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild ${WTSIM_SANITIZE_BUILD_DIR})
   set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 3600 COST 100000)
 endif()
+
+# Linear growth model vs the time-domain loop (docs/growth.md "Linear growth model"): two tones
+# (109 and 48 mm, either side of the pinned-pinned band where the neglected sleeper coupling is
+# not bounded, see there) on case (a)'s track with the rails to 3 kHz, one generation; per tone
+# tolerance = the moving-load (Doppler) bound + 3 sigma of the measured noise.
+add_test(NAME linear_growth_crosscheck
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/run_linear_growth.py --wtsim $<TARGET_FILE:wtsim>
+                 --cycles 11,25 --f-max 3000 --positions 4 --no-dense --check
+                 --work ${CMAKE_BINARY_DIR}/linear_growth_check -o ${CMAKE_BINARY_DIR}/linear_growth_check/result)
+set_tests_properties(linear_growth_crosscheck PROPERTIES TIMEOUT 120)

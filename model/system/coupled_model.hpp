@@ -90,6 +90,8 @@ class CoupledModel final : public SimulationModel {
   /// The coupling of wheel w: its state() and patch() are those of its last evaluation (wear
   /// accumulation reads the patch of the contact_state() call it just made).
   [[nodiscard]] const WheelRailCoupling& coupling(int w) const { return *wheels_[std::size_t(w)]; }
+  /// Mutable coupling of wheel w, for linearisations about a state (WheelRailCoupling::patch_at).
+  [[nodiscard]] WheelRailCoupling& coupling(int w) { return *wheels_[std::size_t(w)]; }
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
   /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
   /// for, negative-stiffness support coordinates solved); false: the plain static start that
@@ -102,6 +104,11 @@ class CoupledModel final : public SimulationModel {
 
  private:
   std::vector<PositionVelocityPair> position_pairs() const;
+  /// The wheelset rows of explicit_rhs (constant accelerations + contact forces), after the
+  /// contacts were evaluated; the other rows of ydot receive the contact reactions only.
+  void wheelset_rows_from_contacts(double* ydot) const;
+  /// The wheelset rows of explicit_rhs (t, y) alone: the two contacts, no pad forces.
+  void wheelset_explicit_rhs(double t, const double* y, double* ydot);
   std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
   void initial_wheelset_guess(double t0, std::vector<double>& y);
   /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_
