@@ -2,12 +2,12 @@
 # Set up wtsim on a Debian 12 machine: install the Debian packages that are missing
 # (apt-get update only when something must be installed), configure and build (Release).
 # Usage: scripts/setup.sh [--no-build | --sanitize]
-#   (no option): the Release build in BUILD_DIR (default build), then the sanitizer tree
-#               ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined at -O1 -g, only
-#               the two targets its job runs (wtsim, wtsim_tests). The ctest test `sanitize` of the
-#               Release build runs tests/sanitize/run.sh in it (label sanitize; `ctest -LE sanitize`
-#               leaves it out). WTSIM_SANITIZE_BUILD=0 skips the sanitizer tree (the test is then
-#               skipped).
+#   (no option): the Release build in BUILD_DIR (default build). With WTSIM_SANITIZE_BUILD=1 also
+#               the sanitizer tree ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined
+#               at -O1 -g, only the two targets its job runs (wtsim, wtsim_tests); the ctest test
+#               `sanitize` of the Release build then runs tests/sanitize/run.sh in it (label
+#               sanitize). Without the tree that test reports "skipped". Opt-in until the job has
+#               been timed end to end on an idle machine (a cold tree is ~15 min of compiling).
 #   --sanitize: only the sanitizer tree, then run tests/sanitize/run.sh in it (unit tests and a
 #               short run of every cases/paper case; fails on any report).
 # Environment: BUILD_DIR, ASAN_BUILD_DIR, JOBS (default: nproc), WTSIM_SANITIZE_BUILD.
@@ -52,4 +52,4 @@ fi
 build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$(realpath -m "$asan_dir")" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
-if [ "${WTSIM_SANITIZE_BUILD:-1}" != 0 ]; then build_sanitizer_tree; fi
+if [ "${WTSIM_SANITIZE_BUILD:-0}" = 1 ]; then build_sanitizer_tree; fi
