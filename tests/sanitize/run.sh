@@ -35,7 +35,8 @@ export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
 export WTSIM_CACHE_DIR="$build/modal_cache"
 
 # Unit tests, without the few listed in tests/sanitize/excluded_tests.txt (each with its reason).
-exclude=$(grep -v '^#' "$src/tests/sanitize/excluded_tests.txt" | sed 's/[[:space:]]*#.*//; /^[[:space:]]*$/d' | paste -sd, -)
+# (grep finds no line when the list is empty: `|| true`, or pipefail + set -e end the job silently)
+exclude=$({ grep -v '^#' "$src/tests/sanitize/excluded_tests.txt" || true; } | sed 's/[[:space:]]*#.*//; /^[[:space:]]*$/d' | paste -sd, -)
 status=0
 echo "sanitize: unit tests (excluded: ${exclude:-none})"
 start=$SECONDS
