@@ -17,11 +17,21 @@ option(WTSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 # Sanitizer build (scripts/setup.sh → build-asan, run by the ctest test `sanitize`):
 # AddressSanitizer + UBSan on every target, stopping at the first report so that a clean run
 # means zero reports. -O1 keeps the instrumented unit tests and case runs affordable in CI while
-# keeping the stack traces exact; asserts (Eigen's index checks) stay on.
+# keeping the stack traces exact; asserts (Eigen's index checks) stay on. -g1 (line tables only,
+# placed after the build type's -g so that it wins) is all a symbolized report needs and is much
+# cheaper to compile than full debug information of the Eigen templates. The tree is a unity build
+# (WTSIM_SANITIZE_UNITY, batches of WTSIM_SANITIZE_UNITY_BATCH sources): every Eigen/STL header is
+# parsed and every common template instantiated once per batch instead of once per source.
 option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(WTSIM_SANITIZE)
-  add_compile_options(-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  option(WTSIM_SANITIZE_UNITY "Unity build of the sanitizer tree (cold build time)" ON)
+  set(WTSIM_SANITIZE_UNITY_BATCH 16 CACHE STRING "Sources per unity batch in the sanitizer tree")
+  if(WTSIM_SANITIZE_UNITY)
+    set(CMAKE_UNITY_BUILD ON)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE ${WTSIM_SANITIZE_UNITY_BATCH})
+  endif()
 endif()
 
 add_library(wtsim_warnings INTERFACE)

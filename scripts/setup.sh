@@ -45,11 +45,14 @@ build_sanitizer_tree() {
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs" --target wtsim wtsim_tests
 }
+build_dir=${BUILD_DIR:-build}
 if [ "${1:-}" = "--sanitize" ]; then
   build_sanitizer_tree
-  exec tests/sanitize/run.sh "$asan_dir"
+  # the Release wtsim, where there is one, builds the paper cases' large modal bases quickly
+  warm=()
+  if [ -x "$build_dir/wtsim" ]; then warm=(--warm-cache "$build_dir/wtsim"); fi
+  exec tests/sanitize/run.sh "${warm[@]}" "$asan_dir"
 fi
-build_dir=${BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$(realpath -m "$asan_dir")" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 if [ "${WTSIM_SANITIZE_BUILD:-0}" = 1 ]; then build_sanitizer_tree; fi

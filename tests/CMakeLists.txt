@@ -89,12 +89,14 @@ add_test(NAME bad_input_corpus
 
 # Sanitizer job (issue #17): the unit tests and a short run of every cases/paper case in the
 # AddressSanitizer + UBSan tree that scripts/setup.sh builds next to this one (rebuilt first if
-# stale); any report fails it. Skipped (77) where there is no such tree. COST: it is the longest
-# test, so ctest -j2 starts it first and runs the rest in the other slot.
+# stale); any report fails it. Skipped (77) where there is no such tree. The paper cases' large
+# modal bases are built first by this (Release) wtsim, the same keys the instrumented runs then
+# read. COST: it is the longest test, so ctest -j2 starts it first and runs the rest in the other slot.
 if(NOT WTSIM_SANITIZE)
   set(WTSIM_SANITIZE_BUILD_DIR "${CMAKE_SOURCE_DIR}/build-asan" CACHE PATH
       "Sanitizer build tree (-DWTSIM_SANITIZE=ON) run by the ctest test 'sanitize'")
-  add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild ${WTSIM_SANITIZE_BUILD_DIR})
+  add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild --warm-cache $<TARGET_FILE:wtsim>
+                                ${WTSIM_SANITIZE_BUILD_DIR})
   set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 3600 COST 100000)
 endif()
 
