@@ -19,9 +19,10 @@ option(WTSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 # means zero reports. -O1 keeps the instrumented unit tests and case runs affordable in CI while
 # keeping the stack traces exact; asserts (Eigen's index checks) stay on. -g1 (line tables only,
 # placed after the build type's -g so that it wins) is all a symbolized report needs and is much
-# cheaper to compile than full debug information of the Eigen templates. The tree is a unity build
-# (WTSIM_SANITIZE_UNITY, batches of WTSIM_SANITIZE_UNITY_BATCH sources): every Eigen/STL header is
-# parsed and every common template instantiated once per batch instead of once per source.
+# cheaper to compile than full debug information of the Eigen templates. The libraries and wtsim
+# are a unity build (WTSIM_SANITIZE_UNITY, batches of WTSIM_SANITIZE_UNITY_BATCH sources; the
+# exceptions and why in cmake/sanitize_unity.cmake): every Eigen/STL header is parsed and every
+# common template instantiated once per batch instead of once per source.
 option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(WTSIM_SANITIZE)
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -69,6 +70,9 @@ add_subdirectory(tools/wtsim)
 if(WTSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(WTSIM_SANITIZE AND WTSIM_SANITIZE_UNITY)
+  include(cmake/sanitize_unity.cmake)  # the sources that cannot share a unity batch
 endif()
 if(WTSIM_BUILD_BENCH)
   find_package(benchmark QUIET)
