@@ -7,9 +7,10 @@
 #               at -O1 -g, only the two targets its job runs (wtsim, wtsim_tests); the ctest test
 #               `sanitize` of the Release build then runs tests/sanitize/run.sh in it (label
 #               sanitize). Without the tree that test reports "skipped". Opt-in until the job has
-#               been timed end to end on an idle machine (a cold tree is ~15 min of compiling).
+#               been timed to completion on an idle machine (bench/sanitizer_job.sh).
 #   --sanitize: only the sanitizer tree, then run tests/sanitize/run.sh in it (unit tests and a
-#               short run of every cases/paper case; fails on any report).
+#               short run of every cases/paper case; fails on any report), with the modal cache
+#               warmed by BUILD_DIR/wtsim where that exists.
 # Environment: BUILD_DIR, ASAN_BUILD_DIR, JOBS (default: nproc), WTSIM_SANITIZE_BUILD.
 set -euo pipefail
 cd "$(dirname "$0")/.."
