@@ -55,4 +55,16 @@ void ContactPatchField::clear() {
   std::fill(patches.begin(), patches.end(), PatchSummary{});
 }
 
+void ContactPatchField::scale_normal_pressure(double factor) {
+  if (!(factor >= 0.0)) throw std::invalid_argument("ContactPatchField: pressure factor must be >= 0");
+  for (int c = 0; c < n_cells(); ++c) pressure[std::size_t(c)] *= factor;
+  normal_force *= factor;
+  for (int p = 0; p < n_patches; ++p) {
+    auto& sum = patches[std::size_t(p)];
+    sum.normal_force *= factor;
+    sum.max_pressure *= factor;
+    sum.p0 *= factor;
+  }
+}
+
 }  // namespace wtsim::contact

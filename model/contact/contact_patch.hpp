@@ -67,6 +67,9 @@ struct ContactPatchField {
   void clear();
   /// Zero the tangential results only (tractions, slip map, forces).
   void clear_tangential();
+  /// Multiply the normal pressure (cells, totals, patch forces and peaks) by `factor` ≥ 0, keeping
+  /// the patch shape: a normal problem whose force comes from elsewhere (strip_law_energy.hpp).
+  void scale_normal_pressure(double factor);
 
   // ---- totals over all patches --------------------------------------------------------
   WheelSide side = WheelSide::left;

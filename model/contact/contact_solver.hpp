@@ -42,6 +42,11 @@ class WheelRailContactSolver {
   /// `spin_pole_s`, m.
   const ContactPatchField& solve_normal_ekp(const ContactGapView& gap, double approach, double yaw, WheelSide side);
   const ContactPatchField& solve_normal_hertz(const HertzSolution& hertz, WheelSide side);
+  /// Scale the normal pressure of the last normal solve (ContactPatchField::scale_normal_pressure).
+  const ContactPatchField& scale_normal_pressure(double factor) {
+    field_.scale_normal_pressure(factor);
+    return field_;
+  }
   const ContactPatchField& solve_tangential(const Creepages& creepages, double friction_coefficient,
                                             double spin_pole_s);
 

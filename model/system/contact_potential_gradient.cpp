@@ -20,6 +20,7 @@ ContactPotentialGradient::ContactPotentialGradient(const contact::ContactGeometr
       side_(side),
       youngs_modulus_(s.youngs_modulus),
       poisson_ratio_(s.poisson_ratio),
+      virtual_penetration_factor_(s.virtual_penetration_factor),
       ekp_(contact::EkpSettings{s.youngs_modulus, s.poisson_ratio, s.virtual_penetration_factor}),
       field_(s.max_patches, s.strips, s.cells_per_strip),
       workspace_(table.make_workspace()) {}
@@ -45,12 +46,25 @@ double ContactPotentialGradient::ekp(double dy, const contact::ContactSample& sa
   // backward difference at each row, as for linear rows, made the gradient jump by its O(h)
   // truncation (~1e-4 relative) there, which the static solver's J·v differences (~1e-11 m)
   // amplify into spurious stiffnesses. Backward only at the table's upper end.
-  double h = step_fraction * (sample.piece_upper - sample.piece_lower);
-  if (dy + h > table_.dy().back()) h = -h;
+  const double h = forward_step(dy, sample);
   table_.lookup(side_, dy + h, workspace_, shifted_);
   ekp_.solve(shifted_.gap, approach, 0.0, side_, field_);
   // U = ∫₀^δ N ds ≈ (2/5) N δ for N ∝ δ^{3/2}
   return 0.4 * approach * (field_.normal_force - normal_force) / h;
+}
+
+double ContactPotentialGradient::forward_step(double dy, const contact::ContactSample& sample) const {
+  const double h = step_fraction * (sample.piece_upper - sample.piece_lower);
+  return dy + h > table_.dy().back() ? -h : h;
+}
+
+double ContactPotentialGradient::strip_law(double dy, const contact::ContactSample& sample, double approach,
+                                           double energy, double bed_constant) {
+  if (!(approach > 0.0) || sample.piece_constant) return 0.0;
+  const double h = forward_step(dy, sample);
+  table_.lookup(side_, dy + h, workspace_, shifted_);
+  return (contact::strip_law_energy(shifted_.gap, approach, bed_constant, virtual_penetration_factor_).energy - energy) /
+         h;
 }
 
 }  // namespace wtsim::system

@@ -35,6 +35,7 @@ struct Args {
   ProfileOptions p;
   std::string side = "left", creepage = "0,0,0", normal = "ekp", patch, output;
   std::string reference = schema_text("contact.reference");
+  std::string normal_energy = schema_text("contact.normal_energy");
   double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, vertical_load = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
   double halfspace_cell = 2e-4;  // m, --normal halfspace
   int strips = 19, cells = 20;
@@ -73,6 +74,11 @@ int run_contact(const Args& a) {
           "--normal '" + a.normal + "': error: expected ekp, hertz or halfspace");
   require(a.reference == "point" || a.reference == "patch",
           "--reference '" + a.reference + "': error: expected point or patch");
+  require(a.normal_energy == "model" || a.normal_energy == "strip_law",
+          "--normal-energy '" + a.normal_energy + "': error: expected model or strip_law");
+  const bool strip_law = a.normal_energy == "strip_law";
+  require(!strip_law || a.normal != "halfspace",
+          "--normal-energy strip_law: error: not with --normal halfspace (the reference has its own energy)");
   // numeric ranges: checked while parsing (io/option_schema.cpp)
   const bool by_vertical = a.vertical_load_opt->count() > 0;
   const bool by_load = a.load_opt->count() > 0;
@@ -191,8 +197,44 @@ int run_contact(const Args& a) {
   hs.poisson_ratio = a.nu;
   hs.cell_size = a.halfspace_cell;
   contact::ContactPatchField halfspace_field(1, 1, 1);
+  // --normal-energy strip_law (strip_law_energy.hpp): the normal force and the approach are the
+  // strip law's, its bed constant calibrated to the normal model on the centred row (Δy = 0) at
+  // the load (the coupled model calibrates at the static wheel load); the normal model at that
+  // approach supplies the patch shape for the reference and FASTSIM, scaled to the strip law's N.
+  const double epsilon = cs.virtual_penetration_factor;
+  double bed_constant = 0.0, strip_approach = a.approach;
+  if (!a.strip_study && strip_law) {
+    auto ws0 = table->make_workspace();
+    contact::ContactSample centred;
+    table->lookup(side, 0.0, ws0, centred);
+    const double A0 = 0.5 * centred.longitudinal_curvature, B0 = 0.5 * centred.gap.transverse_curvature;
+    const auto model_approach = [&](double load) {
+      return hertz ? contact::HertzContact(A0, B0, a.E, a.nu).from_load(load).approach
+                   : solver.evaluate_ekp_for_load(centred.gap, load, 0.0, side, contact::Creepages{}, a.friction).approach;
+    };
+    double calibration_load = by_vertical ? a.vertical_load : a.load;
+    if (!by_load && !by_vertical)  // at an approach: the model's load at that approach on the centred row
+      calibration_load = hertz ? contact::HertzContact(A0, B0, a.E, a.nu).from_approach(a.approach).normal_force
+                               : solver.solve_normal_ekp(centred.gap, a.approach, 0.0, side).normal_force;
+    require(calibration_load > 0.0, "--approach " + num(a.approach) +
+                                        ": error: no contact on the centred row to calibrate the strip law");
+    bed_constant = contact::strip_law_bed_constant(centred.gap, model_approach(calibration_load), calibration_load, epsilon);
+    const double n_z = std::cos(sample.gap.contact_angle);  // frictionless: Fz = N n_z at the geometric point
+    if (by_load || by_vertical)
+      strip_approach = contact::strip_law_approach_for_load(sample.gap, by_load ? a.load : a.vertical_load / n_z,
+                                                            bed_constant, epsilon);
+  }
   const auto solve_once = [&]() -> const contact::ContactPatchField& {
     const bool load_given = by_load || by_vertical;
+    if (strip_law) {
+      const double n = contact::strip_law_energy(sample.gap, strip_approach, bed_constant, epsilon).normal_force;
+      const auto& shape = hertz ? solver.solve_normal_hertz(hertz->from_approach(strip_approach), side)
+                                : solver.solve_normal_ekp(sample.gap, strip_approach, a.yaw, side);
+      if (shape.n_patches == 0) return shape;
+      solver.scale_normal_pressure(n / shape.normal_force);
+      ref = contact::contact_reference(kind, sample.gap, solver.field());
+      return solver.solve_tangential(creep, a.friction, ref.s);
+    }
     if (halfspace) {
       try {
         contact::solve_halfspace_normal(sample.gap, normal_load, hs, side, halfspace_field);
@@ -215,7 +257,7 @@ int run_contact(const Args& a) {
     return solver.solve_tangential(creep, a.friction, ref.s);
   };
   const auto solve = [&]() -> const contact::ContactPatchField& {
-    if (!by_vertical) return solve_once();
+    if (!by_vertical || strip_law) return solve_once();
     const contact::ContactPatchField* last = nullptr;
     for (int it = 0; it < 50; ++it) {
       last = &solve_once();
@@ -263,13 +305,27 @@ int run_contact(const Args& a) {
     return contact::contact_frame(r.contact_angle, side).to_track(0.0, 0.0, f.normal_force);
   };
   const Eigen::Vector3d point_force = normal_resultant(ref_point), patch_force = normal_resultant(ref_patch);
-  double potential = 0.0;
+  double potential = 0.0, energy = 0.0;
   if (touching && !halfspace) {  // the half-space reference has no table energy U(δ, Δy): 0
     system::ContactPotentialGradient gradient(*table, side, cs);
-    potential = hertz ? -gradient.hertz(sample, f.approach) : -gradient.ekp(dy, sample, f.approach, f.normal_force);
+    if (strip_law) {
+      const contact::StripLawEnergyField field(*table, side, bed_constant, epsilon);
+      const auto v = field.evaluate(f.approach, dy);
+      energy = v.energy;
+      potential = -v.lateral_slope;
+    } else {
+      energy = 0.4 * f.normal_force * f.approach;  // U ≈ (2/5) N δ (contact_potential_gradient.hpp)
+      potential = hertz ? -gradient.hertz(sample, f.approach) : -gradient.ekp(dy, sample, f.approach, f.normal_force);
+    }
   }
-  const Eigen::Vector3d force_track = contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, f.normal_force) +
-                                      Eigen::Vector3d(0.0, a.potential_force ? potential : 0.0, 0.0);
+  // strip law: N along the geometric normal plus −dU/dΔy (always: together they are −∇U), creep
+  // forces at the reference (the coupled model's split, wheel_rail_coupling.cpp)
+  const bool with_potential = a.potential_force || strip_law;
+  const Eigen::Vector3d force_track =
+      (strip_law ? Eigen::Vector3d(contact::contact_frame(sample.gap.contact_angle, side).to_track(0.0, 0.0, f.normal_force) +
+                                   contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, 0.0))
+                 : contact::contact_frame(ref.contact_angle, side).to_track(f.fx, f.fy, f.normal_force)) +
+      Eigen::Vector3d(0.0, with_potential ? potential : 0.0, 0.0);
   // geometric spin of pure rolling at each reference: φ = −σ sin γ_ref / r(reference point)
   const double sigma = contact::lateral_sign(side);
   const auto rolling_spin = [&](const contact::ContactReferencePoint& r) {
@@ -298,6 +354,7 @@ int run_contact(const Args& a) {
       {"vertical_force_track", force_track.z()},
       {"longitudinal_force_track", force_track.x()},
       {"lateral_potential_force", potential},
+      {"contact_energy", energy},
       {"contact_angle_point", ref_point.contact_angle},
       {"contact_angle_patch", ref_patch.contact_angle},
       {"reference_offset_patch", ref_patch.s},
@@ -316,7 +373,8 @@ int run_contact(const Args& a) {
     w.key("solve_time_us").value(solve_us);
     w.key("normal_model").value(a.normal);
     w.key("contact_reference").value(a.reference);
-    w.key("lateral_potential_force_included").value(a.potential_force);
+    w.key("lateral_potential_force_included").value(with_potential);
+    w.key("normal_energy").value(a.normal_energy);
     w.key("side").value(a.side);
     w.key("shift").value(a.shift);
     w.key("has_second_contact").value(sample.has_second);
@@ -325,11 +383,12 @@ int run_contact(const Args& a) {
     return 0;
   }
   static const char* units[] = {"N", "m", "rad", "m", "m", "m", "m", "m", "m2", "Pa", "m", "m", "N", "N", "N m",
-                                "N", "1", "N", "N", "N", "N", "rad", "rad", "m", "N", "N", "N", "N", "1/m", "1/m"};
+                                "N", "1", "N", "N", "N", "N", "J", "rad", "rad", "m", "N", "N", "N", "N", "1/m", "1/m"};
   static_assert(sizeof(units) / sizeof(units[0]) == sizeof(results) / sizeof(results[0]));
   std::cout << a.normal << " + FASTSIM, " << a.side << " wheel, shift " << a.shift << " m, yaw " << a.yaw
             << " rad, creepages " << creep.longitudinal << ", " << creep.lateral << ", " << creep.spin << " 1/m, mu "
-            << a.friction << ", reference " << a.reference << (a.potential_force ? " + lateral potential force" : "")
+            << a.friction << ", reference " << a.reference << (with_potential ? " + lateral potential force" : "")
+            << (strip_law ? ", strip-law normal energy" : "")
             << "\n";
   for (std::size_t i = 0; i < std::size(results); ++i)
     std::printf("  %-26s %14.6g %s\n", results[i].first, results[i].second, units[i]);
@@ -360,6 +419,10 @@ Command add_contact_command(CLI::App& app) {
   sub->add_option("--potential-force", a->potential_force,
                   "Include the lateral potential force in lateral_force_track (true/false; "
                   "contact.lateral_potential_force)")
+      ->capture_default_str();
+  sub->add_option("--normal-energy", a->normal_energy,
+                  "Normal force and lateral potential force: model (the normal model's N, EKP or Hertz) or strip_law "
+                  "(one stored energy on the gap, conservative; contact.normal_energy)")
       ->capture_default_str();
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();

@@ -1,0 +1,135 @@
+#include "model/contact/strip_law_energy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace wtsim::contact {
+
+StripLawEnergy strip_law_energy(const ContactGapView& gap, double approach, double bed_constant,
+                                double virtual_penetration_factor) {
+  StripLawEnergy r;
+  const std::size_t n = gap.s.size();
+  if (!(approach > 0.0) || n < 2) return r;
+  const double level = virtual_penetration_factor * approach;  // ε δ
+  double sum_c = 0.0, sum_c2 = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double c = level - gap.separation[j];
+    if (!(c > 0.0)) continue;
+    // trapezoid weight of grid point j (half cells at the ends)
+    const double w = 0.5 * (gap.s[std::min(j + 1, n - 1)] - gap.s[j == 0 ? 0 : j - 1]);
+    const double inv_sqrt_kappa = 1.0 / std::sqrt(gap.longitudinal_curvature[j]);
+    sum_c += w * c * inv_sqrt_kappa;
+    sum_c2 += w * c * c * inv_sqrt_kappa;
+  }
+  const double a = std::numbers::pi / std::numbers::sqrt2 * bed_constant;  // (π/√2) k
+  r.normal_force = a * sum_c;
+  r.energy = 0.5 * a / virtual_penetration_factor * sum_c2;
+  return r;
+}
+
+double strip_law_bed_constant(const ContactGapView& gap, double approach, double normal_force,
+                              double virtual_penetration_factor) {
+  const double unit = strip_law_energy(gap, approach, 1.0, virtual_penetration_factor).normal_force;
+  if (!(unit > 0.0) || !(normal_force > 0.0))
+    throw std::invalid_argument("strip-law contact: no interpenetration at approach " + std::to_string(approach) +
+                                " m to calibrate the bed constant to " + std::to_string(normal_force) + " N");
+  return normal_force / unit;
+}
+
+double strip_law_approach_for_load(const ContactGapView& gap, double normal_force, double bed_constant,
+                                   double virtual_penetration_factor) {
+  const auto force = [&](double d) {
+    return strip_law_energy(gap, d, bed_constant, virtual_penetration_factor).normal_force;
+  };
+  double hi = 1e-3;
+  if (!(force(hi) >= normal_force))
+    throw std::runtime_error("strip-law contact: " + std::to_string(normal_force) + " N is not reached below 1 mm approach");
+  double lo = hi;
+  while (force(lo) >= normal_force && lo > 1e-15) lo *= 0.5;
+  while (hi / lo - 1.0 > 1e-13) {
+    const double mid = std::sqrt(lo * hi);
+    (force(mid) < normal_force ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+StripLawEnergyField::StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
+                                         double virtual_penetration_factor)
+    : table_(table), side_(side), bed_constant_(bed_constant), epsilon_(virtual_penetration_factor) {
+  const auto& c = table.side(side);
+  const auto roll = table.roll();
+  const std::size_t n = table.rows();
+  const double r0 = table.setup().nominal_rolling_radius, sigma = lateral_sign(side);
+  slide_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // roll slope of the table's linear rows: central at a row, one-sided at the ends
+    const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(i + 1, n - 1);
+    const double roll_slope = (roll[b] - roll[a]) / (table.dy()[b] - table.dy()[a]);
+    slide_[i] = sigma * (1.0 + r0 * roll_slope) / std::cos(c.contact_angle[i]);
+  }
+}
+
+StripLawEnergyField::RowTerms StripLawEnergyField::row_terms(std::size_t i, double approach) const {
+  RowTerms t{0.0, 0.0, 0.0, 0.0};
+  if (!(approach > 0.0)) return t;
+  const auto& c = table_.side(side_);
+  const auto s = table_.s_grid();
+  const std::size_t n = s.size();
+  const double* sep = c.separation.data() + i * n;
+  const double* kappa = c.longitudinal_curvature_s.data() + i * n;
+  const double* slope = c.surface_slope.data() + i * n;
+  const double level = epsilon_ * approach;
+  double sum_c = 0.0, sum_c2 = 0.0, sum_c_sin = 0.0, sum_sin = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double cj = level - sep[j];
+    if (!(cj > 0.0)) continue;
+    const double w = 0.5 * (s[std::min(j + 1, n - 1)] - s[j == 0 ? 0 : j - 1]) / std::sqrt(kappa[j]);
+    const double sin_theta = slope[j] / std::sqrt(1.0 + slope[j] * slope[j]);  // sin atan(slope)
+    sum_c += w * cj;
+    sum_c2 += w * cj * cj;
+    sum_c_sin += w * cj * sin_theta;
+    sum_sin += w * sin_theta;
+  }
+  const double a = std::numbers::pi / std::numbers::sqrt2 * bed_constant_;  // (π/√2) k
+  t.energy = 0.5 * a / epsilon_ * sum_c2;
+  t.normal_force = a * sum_c;
+  t.slope = slide_[i] * a * sum_c_sin;
+  t.slope_d_delta = slide_[i] * a * epsilon_ * sum_sin;
+  return t;
+}
+
+StripLawEnergyField::Value StripLawEnergyField::row(std::size_t i, double approach) const {
+  const auto t = row_terms(i, approach);
+  return {t.energy, t.normal_force, t.slope};
+}
+
+StripLawEnergyField::Value StripLawEnergyField::evaluate(double approach, double dy) const {
+  const auto grid = table_.dy();
+  if (!(dy >= grid.front() && dy <= grid.back())) throw OutOfTableRange(dy, grid.front(), grid.back());
+  const double step = table_.options().dy_step;
+  const std::size_t i0 = std::size_t(std::clamp(std::floor((dy - grid.front()) / step), 0.0, double(grid.size() - 2)));
+  const double u = std::clamp((dy - grid[i0]) / step, 0.0, 1.0);
+  if (table_.side(side_).contact_jump[i0 + 1] != 0) {
+    // nearer row, as ContactGeometryTable::lookup, continued along its own slope D (C¹ at the
+    // row; U jumps at the interval's midpoint, where the geometric contact point jumps)
+    const std::size_t i = u < 0.5 ? i0 : i0 + 1;
+    const auto t = row_terms(i, approach);
+    const double d = dy - grid[i];
+    return {t.energy + t.slope * d, t.normal_force + t.slope_d_delta * d, t.slope};
+  }
+  const auto a = row_terms(i0, approach), b = row_terms(i0 + 1, approach);
+  const auto [h00, h10, h01, h11] = hermite_basis(u);
+  const double u2 = u * u;
+  const double d00 = (6 * u2 - 6 * u) / step, d10 = 3 * u2 - 4 * u + 1, d11 = 3 * u2 - 2 * u;
+  Value v;
+  v.energy = h00 * a.energy + h10 * step * a.slope + h01 * b.energy + h11 * step * b.slope;
+  v.normal_force = h00 * a.normal_force + h10 * step * a.slope_d_delta + h01 * b.normal_force +
+                   h11 * step * b.slope_d_delta;
+  v.lateral_slope = d00 * (a.energy - b.energy) + d10 * a.slope + d11 * b.slope;
+  return v;
+}
+
+}  // namespace wtsim::contact
