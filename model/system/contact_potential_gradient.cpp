@@ -20,7 +20,6 @@ ContactPotentialGradient::ContactPotentialGradient(const contact::ContactGeometr
       side_(side),
       youngs_modulus_(s.youngs_modulus),
       poisson_ratio_(s.poisson_ratio),
-      virtual_penetration_factor_(s.virtual_penetration_factor),
       ekp_(contact::EkpSettings{s.youngs_modulus, s.poisson_ratio, s.virtual_penetration_factor}),
       field_(s.max_patches, s.strips, s.cells_per_strip),
       workspace_(table.make_workspace()) {}
@@ -56,15 +55,6 @@ double ContactPotentialGradient::ekp(double dy, const contact::ContactSample& sa
 double ContactPotentialGradient::forward_step(double dy, const contact::ContactSample& sample) const {
   const double h = step_fraction * (sample.piece_upper - sample.piece_lower);
   return dy + h > table_.dy().back() ? -h : h;
-}
-
-double ContactPotentialGradient::strip_law(double dy, const contact::ContactSample& sample, double approach,
-                                           double energy, double bed_constant) {
-  if (!(approach > 0.0) || sample.piece_constant) return 0.0;
-  const double h = forward_step(dy, sample);
-  table_.lookup(side_, dy + h, workspace_, shifted_);
-  return (contact::strip_law_energy(shifted_.gap, approach, bed_constant, virtual_penetration_factor_).energy - energy) /
-         h;
 }
 
 }  // namespace wtsim::system

@@ -21,7 +21,6 @@
 #include "model/contact/contact_patch.hpp"
 #include "model/contact/contact_solver.hpp"
 #include "model/contact/ekp.hpp"
-#include "model/contact/strip_law_energy.hpp"
 
 namespace wtsim::system {
 
@@ -36,11 +35,6 @@ class ContactPotentialGradient {
   /// ∂U/∂Δy at fixed δ, N, for EKP; `normal_force` is the EKP force of `sample` at δ (N).
   /// Uses its own workspace and field (no shared state between contacts; no allocation).
   [[nodiscard]] double ekp(double dy, const contact::ContactSample& sample, double approach, double normal_force);
-  /// ∂U/∂Δy at fixed δ, N, of the strip-law energy (strip_law_energy.hpp) with bed constant k
-  /// (Pa/√m); `energy` is its U at (δ, Δy) (J). Same forward difference as ekp(), on U itself
-  /// (no power-law approximation: the force is the difference quotient of the stored energy).
-  [[nodiscard]] double strip_law(double dy, const contact::ContactSample& sample, double approach, double energy,
-                                 double bed_constant);
 
  private:
   const contact::ContactGeometryTable& table_;
@@ -48,7 +42,7 @@ class ContactPotentialGradient {
   /// Forward step in Δy for a lookup at dy of `sample` (backward at the table's upper end), m.
   [[nodiscard]] double forward_step(double dy, const contact::ContactSample& sample) const;
 
-  double youngs_modulus_, poisson_ratio_, virtual_penetration_factor_;
+  double youngs_modulus_, poisson_ratio_;
   contact::EkpNormalSolver ekp_;
   contact::ContactPatchField field_;
   contact::ContactLookupWorkspace workspace_;
