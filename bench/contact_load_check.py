@@ -21,9 +21,10 @@ from contact_reference_check import DEFAULT_CSV
 from wtsim_runs import update_section
 
 
-def fy_over_fz(wtsim, shift_mm, load, normal, reference, cell):
+def fy_over_fz(wtsim, shift_mm, load, normal, reference, cell, normal_energy="model"):
     cmd = [wtsim, "contact", "--side", "right", "--shift", repr(shift_mm * 1e-3), "--vertical-load", repr(load),
-           "--normal", normal, "--reference", reference, "--potential-force", "false", "--zero-roll", "--json"]
+           "--normal", normal, "--reference", reference, "--potential-force", "false", "--zero-roll", "--json",
+           "--normal-energy", normal_energy]
     if normal == "halfspace":
         cmd += ["--halfspace-cell", repr(cell)]
     j = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
@@ -52,32 +53,35 @@ def main():
                 "halfspace": fy_over_fz(a.wtsim, y, load, "halfspace", "patch", a.cell),
                 "patch": fy_over_fz(a.wtsim, y, load, "ekp", "patch", a.cell),
                 "point": fy_over_fz(a.wtsim, y, load, "ekp", "point", a.cell),
+                "strip_law": fy_over_fz(a.wtsim, y, load, "ekp", "point", a.cell, "strip_law"),
             }
 
     kn = lambda load: f"{load / 1e3:g} kN"
     lines = [f"Fy/Fz (right wheel, S1002/UIC60 1:40, frictionless, roll 0) against the exact half-space solver "
              f"(`wtsim contact --normal halfspace`, {a.cell * 1e3:g} mm cells, patch-resultant direction); "
              "error of each variant in % of the half-space value:", ""]
-    lines.append("| shift, mm | " + " | ".join(f"{kn(l)}: half-space | {kn(l)}: patch | {kn(l)}: point" for l in loads) +
+    lines.append("| shift, mm | " + " | ".join(f"{kn(l)}: half-space | {kn(l)}: patch | {kn(l)}: point | {kn(l)}: strip law" for l in loads) +
                  " | 60 kN: CONTACT reference (half-space error) |")
-    lines.append("|---|" + "---|---|---|" * len(loads) + "---|")
+    lines.append("|---|" + "---|---|---|---|" * len(loads) + "---|")
     for y in shifts:
         cells = []
         for l in loads:
             r = res[(y, l)]
             h = r["halfspace"]
             cells.append(f"{h:.4f} | {r['patch']:.4f} ({100 * (r['patch'] / h - 1):+.1f} %) | "
-                         f"{r['point']:.4f} ({100 * (r['point'] / h - 1):+.1f} %)")
+                         f"{r['point']:.4f} ({100 * (r['point'] / h - 1):+.1f} %) | "
+                         f"{r['strip_law']:.4f} ({100 * (r['strip_law'] / h - 1):+.1f} %)")
         ref60 = contact_ref.get(y)
         h60 = res.get((y, 60e3), {}).get("halfspace")
         last = f"{ref60:.4f} ({100 * (h60 / ref60 - 1):+.1f} %)" if ref60 is not None and h60 is not None else "–"
         lines.append(f"| {y:g} | " + " | ".join(cells) + f" | {last} |")
     lines += ["", "Per load over these shifts: rms of Fy − Fy_halfspace in % of the rms of Fy_halfspace, and the "
               "largest |error| / Fy_halfspace:", "",
-              "| load | patch: rms | patch: max | point: rms | point: max |", "|---|---|---|---|---|"]
+              "| load | patch: rms | patch: max | point: rms | point: max | strip law: rms | strip law: max |",
+              "|---|---|---|---|---|---|---|"]
     for l in loads:
         row = [kn(l)]
-        for v in ("patch", "point"):
+        for v in ("patch", "point", "strip_law"):
             err = [(res[(y, l)][v] - res[(y, l)]["halfspace"]) * l for y in shifts]
             ref_rms = math.sqrt(sum((res[(y, l)]["halfspace"] * l) ** 2 for y in shifts) / len(shifts))
             rms = math.sqrt(sum(e * e for e in err) / len(err))
@@ -86,10 +90,10 @@ def main():
         lines.append("| " + " | ".join(row) + " |")
     lo, hi = loads[0], loads[-1]
     lines += ["", f"Load dependence: change of Fy/Fz from {kn(lo)} to {kn(hi)}:", "",
-              "| shift, mm | half-space | patch | point |", "|---|---|---|---|"]
+              "| shift, mm | half-space | patch | point | strip law |", "|---|---|---|---|---|"]
     for y in shifts:
-        d = {v: res[(y, hi)][v] - res[(y, lo)][v] for v in ("halfspace", "patch", "point")}
-        lines.append(f"| {y:g} | {d['halfspace']:+.4f} | {d['patch']:+.4f} | {d['point']:+.4f} |")
+        d = {v: res[(y, hi)][v] - res[(y, lo)][v] for v in ("halfspace", "patch", "point", "strip_law")}
+        lines.append(f"| {y:g} | {d['halfspace']:+.4f} | {d['patch']:+.4f} | {d['point']:+.4f} | {d['strip_law']:+.4f} |")
     text = "\n".join(lines) + "\n"
     print(text)
     if a.update:

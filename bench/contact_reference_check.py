@@ -32,9 +32,10 @@ CANDIDATES = [os.path.join(HERE, "..", *up, "shared", "reference", "contact_late
 DEFAULT_CSV = next((os.path.normpath(c) for c in CANDIDATES if os.path.exists(c)), os.path.normpath(CANDIDATES[0]))
 
 
-def contact(wtsim, shift_mm, reference, vertical_load):
+def contact(wtsim, shift_mm, reference, vertical_load, normal_energy="model"):
     out = subprocess.run([wtsim, "contact", "--side", "right", "--shift", repr(shift_mm * 1e-3), "--vertical-load",
-                          repr(vertical_load), "--reference", reference, "--potential-force", "false", "--zero-roll", "--json"],
+                          repr(vertical_load), "--reference", reference, "--potential-force", "false", "--zero-roll",
+                          "--normal-energy", normal_energy, "--json"],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out)
 
@@ -49,10 +50,16 @@ def variants(wtsim, shift_mm, vertical_load):
         r[(reference, True)] = (j["lateral_force_track"] + j["lateral_potential_force"]) / fz
         r[(reference, "angle")] = j["contact_angle_" + reference]
         r[(reference, "offset")] = j["reference_offset_patch"] if reference == "patch" else 0.0
+    # strip-law energy (contact.normal_energy): N along the geometric normal plus its own −dU/dΔy,
+    # always included; frictionless, so the reference does not enter
+    j = contact(wtsim, shift_mm, "point", vertical_load, "strip_law")
+    r[("strip_law", True)] = j["lateral_force_track"] / j["vertical_force_track"]
     return r
 
 
 def name(v):
+    if v[0] == "strip_law":
+        return "strip-law energy (N + its −dU/dΔy)"
     return f"{v[0]}{' + potential force' if v[1] else ''}"
 
 
@@ -67,7 +74,7 @@ def main():
 
     with open(a.reference) as f:
         ref = [row for row in csv.DictReader(f)]
-    keys = [("point", False), ("point", True), ("patch", False), ("patch", True)]
+    keys = [("point", False), ("point", True), ("patch", False), ("patch", True), ("strip_law", True)]
     rows = []
     for row in ref:
         y = float(row["y_ws_mm"])

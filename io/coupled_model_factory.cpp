@@ -189,6 +189,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.tangential = c.text("contact.tangential") == "fastsim";
   contact.lateral_potential_force = c.boolean("contact.lateral_potential_force");
   contact.reference = contact::parse_contact_reference(c.text("contact.reference"));
+  contact.strip_law_energy = c.text("contact.normal_energy") == "strip_law";
   contact.probe_grid_step = c.real("contact.probe_grid_step");
   contact.solver.youngs_modulus = c.real("contact.youngs_modulus");
   contact.solver.poisson_ratio = c.real("contact.poisson_ratio");

@@ -171,6 +171,14 @@ std::vector<ParameterSpec> build_schema() {
        "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the point "
        "coupling conserves energy (not in the paper; with contact.reference = \"patch\" it double-counts the "
        "lateral resultant: docs/verification.md, static check against the 3D reference)"},
+      choice("contact.normal_energy", "model", {"model", "strip_law"},
+             "Flexible track: where the normal force comes from. model: the normal model's N (EKP or Hertz), the "
+             "lateral potential force per contact.lateral_potential_force. strip_law: one stored energy U(approach, "
+             "lateral shift) on the tabulated gaps (Kik-Piotrowski strip pressure law, bed constant calibrated to the "
+             "normal model at half the axle load at zero shift), whose derivatives are the normal force (along the "
+             "geometric normal, at the geometric point) and the lateral potential force (always applied): exactly "
+             "conservative and within 2 % rms of the 3D half-space reference; the normal model supplies the patch "
+             "shape (scaled) for contact.reference and FASTSIM (docs/contact.md)"),
       choice("contact.reference", "patch", {"point", "patch"},
              "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
              "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "

@@ -44,6 +44,8 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     s.tangential = contact_.tangential;
     s.lateral_potential_force = contact_.lateral_potential_force;
     s.reference = contact_.reference;
+    s.strip_law_energy = contact_.strip_law_energy;
+    s.strip_law_calibration_load = 0.5 * contact_.axle_load;
     s.grid_step = contact_.probe_grid_step;
     s.solver = contact_.solver;
     s.friction_coefficient = contact_.friction_coefficient;

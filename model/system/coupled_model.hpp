@@ -34,6 +34,7 @@ struct CoupledContactSetup {
   bool tangential = true;  ///< FASTSIM creep forces (false: frictionless, for verification)
   bool lateral_potential_force = false;  ///< −dU/dΔy (WheelRailCouplingSettings)
   contact::ContactReference reference = contact::ContactReference::patch;  ///< WheelRailCouplingSettings
+  bool strip_law_energy = false;  ///< WheelRailCouplingSettings (calibrated at half the axle load)
   double probe_grid_step = 1e-3;  ///< m, spacing of the contact probe points across tread and head
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;

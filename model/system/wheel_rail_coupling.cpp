@@ -64,6 +64,8 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
       rail_grid_(track.basis(settings.rail), *rail_head_, settings.side, column_range(table_->side(settings.side).rail_y),
                  2e-3, settings.grid_step, track.cant_angle(settings.rail)),
       rail_point_(rail_grid_.make_work_probe()),
+      wheel_geometric_(wheelset.dof_count()),
+      rail_geometric_(rail_grid_.make_work_probe()),
       rigid_path_(*table_, settings.side),
       potential_(*table_, settings.side, settings.solver),
       lookup_ws_(table_->make_workspace()),
@@ -98,6 +100,18 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
     }
   }
   wheel_point_ = wheel_grid_.front();
+  wheel_geometric_ = wheel_grid_.front();
+  if (settings.strip_law_energy) {
+    // bed constant: the strip law's N equals the normal model's at the calibration load, Δy = 0
+    const double load = settings.strip_law_calibration_load;
+    if (!(load > 0.0))
+      throw std::invalid_argument("wheel-rail coupling: the strip-law calibration load must be > 0 N");
+    const double approach0 = approach_for_normal_load(load);  // looks up Δy = 0 into sample_
+    const double k = contact::strip_law_bed_constant(sample_.gap, approach0, load,
+                                                     settings.solver.virtual_penetration_factor);
+    strip_law_ = std::make_unique<contact::StripLawEnergyField>(*table_, settings.side, k,
+                                                                settings.solver.virtual_penetration_factor);
+  }
 }
 
 WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
@@ -143,6 +157,10 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
   const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
   const Eigen::Vector3d ur0 = track_.displacement(rail, *rb.lower, x, y), ur1 = track_.displacement(rail, *rb.upper, x, y);
+  if (strip_law_) {  // the strip law's normal force acts where δ is measured
+    wheel_geometric_.P = wheel_point_.P;
+    rail_geometric_.assign_interpolated(*rb.lower, *rb.upper, rb.weight);
+  }
   s.wheel_displacement = (1.0 - wb.weight) * uw0 + wb.weight * uw1;
   s.rail_displacement = (1.0 - rb.weight) * ur0 + rb.weight * ur1;
   const Eigen::Vector3d duw_dS = wb.inside ? Eigen::Vector3d((uw1 - uw0) / wheel_step_) : Eigen::Vector3d::Zero();
@@ -246,6 +264,10 @@ const contact::ContactPatchField& WheelRailCoupling::solve_normal(double approac
 
 const contact::ContactPatchField& WheelRailCoupling::solve_patch(double approach, const contact::Creepages& creepages) {
   const auto& field = solve_normal(approach);
+  if (strip_law_ && field.n_patches > 0) {  // the normal model's patch shape at the strip law's N
+    const double n = strip_law_->evaluate(approach, state_.lateral_shift).normal_force;
+    solver_.scale_normal_pressure(std::max(n, 0.0) / field.normal_force);
+  }
   if (!settings_.tangential || field.n_patches == 0) return field;
   // spin pole at the reference of the last evaluate() (held fixed, like the geometry)
   return solver_.solve_tangential(creepages, settings_.friction_coefficient, state_.reference_offset);
@@ -283,11 +305,27 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
     s.adhesion_fraction = 1.0;
   }
   contact_force_ = track_force(*field);
+  normal_force_geometric_.setZero();
+  contact::StripLawEnergyField::Value strip{};
+  if (strip_law_) {
+    // N and ∂U/∂Δy of the stored energy (even where the normal model's patch is empty); the
+    // normal force along the geometric normal at the geometric points, the creep forces at the
+    // reference (contact_force_)
+    if (s.approach > 0.0) strip = strip_law_->evaluate(s.approach, s.lateral_shift);
+    s.normal_force = std::max(strip.normal_force, 0.0);
+    contact_force_ = reference_frame_.to_track(settings_.tangential ? field->fx : 0.0,
+                                               settings_.tangential ? field->fy : 0.0, 0.0);
+    normal_force_geometric_ = frame_.to_track(0.0, 0.0, s.normal_force);
+    s.contact_energy = strip.energy;
+  } else {
+    s.contact_energy = s.approach > 0.0 ? 0.4 * s.normal_force * s.approach : 0.0;  // U ≈ (2/5) N δ
+  }
   // 6. lateral potential force: −dU/dΔy = −(∂U/∂Δy|_δ + N dδ/dΔy), by parts
   s.potential_lateral_force = s.potential_force_stiffness = s.potential_force_rail_gradient =
       s.potential_force_wheel_gradient = s.potential_force_turning = 0.0;
-  if (settings_.lateral_potential_force && s.normal_force > 0.0) {
-    const double dU_dy_at_delta = settings_.normal == NormalContactModel::ekp
+  if ((settings_.lateral_potential_force || strip_law_) && s.normal_force > 0.0) {
+    const double dU_dy_at_delta = strip_law_ ? strip.lateral_slope
+                                  : settings_.normal == NormalContactModel::ekp
                                       ? potential_.ekp(s.lateral_shift, sample_, s.approach, s.normal_force)
                                       : potential_.hertz(sample_, s.approach);
     s.potential_force_stiffness = -dU_dy_at_delta;
@@ -297,12 +335,15 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
         -s.normal_force * (s.approach_slope - s.approach_slope_rail - s.approach_slope_wheel);
     s.potential_lateral_force = -(dU_dy_at_delta + s.normal_force * s.approach_slope);
   }
-  s.force_track = contact_force_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
+  s.force_track = contact_force_ + normal_force_geometric_ + Eigen::Vector3d(0.0, s.potential_lateral_force, 0.0);
   if (ydot != nullptr) apply_forces(ydot);
   return s;
 }
 
 Eigen::Vector3d WheelRailCoupling::track_force(const contact::ContactPatchField& field) const {
+  if (strip_law_)  // N (scaled to the strip law) along the geometric normal, creep forces at the reference
+    return frame_.to_track(0.0, 0.0, field.normal_force) +
+           reference_frame_.to_track(settings_.tangential ? field.fx : 0.0, settings_.tangential ? field.fy : 0.0, 0.0);
   if (!settings_.tangential) return reference_frame_.to_track(0.0, 0.0, field.normal_force);
   return reference_frame_.to_track(field.fx, field.fy, field.normal_force);
 }
@@ -313,6 +354,10 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   double* qddot = ydot + settings_.wheelset_v_offset;
   wheel_point_.add_acceleration(contact_force_, qddot);
   track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -contact_force_, ydot);
+  if (strip_law_) {
+    wheel_geometric_.add_acceleration(normal_force_geometric_, qddot);
+    track_.add_point_force(settings_.rail, rail_geometric_, settings_.contact_x, -normal_force_geometric_, ydot);
+  }
   if (s.spin_moment != 0.0) add_normal_moment(s.spin_moment, ydot);
   if (s.potential_lateral_force == 0.0) return;
   // the potential force acts on Δy = mean of the two tape-circle points − rail crown

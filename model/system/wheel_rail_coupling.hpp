@@ -44,6 +44,7 @@
 #include "model/contact/contact_reference.hpp"
 #include "model/contact/contact_solver.hpp"
 #include "model/contact/creepage.hpp"
+#include "model/contact/strip_law_energy.hpp"
 #include "model/excitation/roughness.hpp"
 #include "model/geometry/profile_curve.hpp"
 #include "model/system/contact_potential_gradient.hpp"
@@ -76,6 +77,11 @@ struct WheelRailCouplingSettings {
   bool lateral_potential_force = false;
   /// normal, reference point and spin at the geometric point or from the patch resultant (step 5)
   contact::ContactReference reference = contact::ContactReference::patch;
+  /// the normal force and the lateral potential force from the strip-law energy U(δ, Δy)
+  /// (strip_law_energy.hpp; always both: they are −∇U, applied at the geometric point) instead of
+  /// the normal model's N; the normal model then supplies the patch shape (scaled) for FASTSIM
+  bool strip_law_energy = false;
+  double strip_law_calibration_load = 0.0;  ///< N, normal load at which the strip law matches the normal model at Δy = 0
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
   /// steady creepage added to the kinematic ξ (traction < 0, braking > 0): stands for a
@@ -112,6 +118,8 @@ struct WheelRailContactState {
   double potential_force_stiffness = 0, potential_force_rail_gradient = 0, potential_force_wheel_gradient = 0,
          potential_force_turning = 0;
   double approach_slope = 0;    ///< dδ/dΔy at fixed modal state, m/m
+  /// U of the normal contact, J: the strip law's stored energy, or (2/5) N δ for the normal model
+  double contact_energy = 0;
   double approach_slope_rail = 0, approach_slope_wheel = 0;  ///< its rail / wheel gradient parts, m/m
   double area = 0, max_pressure = 0, semi_axis_x = 0, semi_axis_y = 0;  ///< m², Pa, m, m
   double wear_number = 0;       ///< Tγ, N
@@ -210,6 +218,11 @@ class WheelRailCoupling {
   wheelset::PointKinematics wheel_point_;
   RailheadProbes rail_grid_;
   rail::RailPointProbe rail_point_;
+  // strip-law energy: the field and the geometric contact points where its normal force acts
+  std::unique_ptr<contact::StripLawEnergyField> strip_law_;
+  wheelset::PointKinematics wheel_geometric_;
+  rail::RailPointProbe rail_geometric_;
+  Eigen::Vector3d normal_force_geometric_ = Eigen::Vector3d::Zero();  // strip law: N n at the geometric point, track axes
   RigidContactPath rigid_path_;
   ContactPotentialGradient potential_;
   // lookup

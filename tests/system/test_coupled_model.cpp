@@ -264,7 +264,7 @@ class EnergyForm {
     for (const auto& l : load_) L -= l.second * y[l.first];
     for (int w = 0; w < 2; ++w) {
       const auto& s = m_.contact_state(w, t, y.data());
-      if (s.approach > 0) U += 0.4 * s.normal_force * s.approach;
+      U += s.contact_energy;  // (2/5) N δ, or the strip law's stored energy
     }
     return T + V + L + U;
   }
@@ -427,6 +427,49 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
       CHECK(worst < 1e-5);
     else
       CHECK(rise < 1e-5);
+  }
+}
+
+// The strip-law energy (contact.normal_energy = "strip_law") is conservative by construction: its
+// normal force and lateral potential force are the derivatives of the one stored U(δ, Δy)
+// (tests/contact/test_strip_law_energy.cpp), applied where δ and Δy are measured. So with the
+// default patch reference (which then only places the creep forces; frictionless here) and
+// without contact.lateral_potential_force, H must stay constant to the same integrator-truncation
+// bound as the point + potential coupling above (rtol 1e-8 per step over 10 outputs: 1e-5 E).
+TEST_CASE("coupled model: energy is conserved with the strip-law normal energy and the default patch reference") {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const char* normal : {"hertz", "ekp"}) {
+    auto ov = undamped();
+    ov.push_back("contact.reference=patch");
+    ov.push_back("contact.lateral_potential_force=false");
+    ov.push_back("contact.normal_energy=strip_law");
+    ov.push_back(std::string("contact.normal=") + normal);
+    auto b = build(ov);
+    EnergyForm H(*b.m, b.c);
+    auto y = b.m->static_equilibrium(0.0);
+    MESSAGE("static start: " << b.m->static_report().summary());
+    // the start settles laterally off-centre (Δy differs per wheel), so check the vertical balance
+    double vertical = 0.0;
+    for (int w = 0; w < 2; ++w) {
+      const auto& s = b.m->contact_state(w, 0.0, y.data());
+      CHECK(s.potential_lateral_force != 0.0);  // the energy's lateral gradient is applied
+      vertical += s.force_track.z();
+    }
+    CHECK(std::abs(vertical - 2 * wheel_load) < 0.062);  // the static-start bound of the first test, both wheels
+    y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
+    solver::IntegratorOptions o;
+    o.relative_tolerance = 1e-8;
+    o.absolute_tolerance = 1e-13;
+    const double E = H.kinetic(y), H0 = H(0.0, y);
+    auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+    double worst = 0.0;
+    for (int k = 1; k <= 10; ++k) {
+      integ->advance_to(k * 2e-4, y);
+      worst = std::max(worst, std::abs(H(k * 2e-4, y) - H0) / E);
+    }
+    MESSAGE("strip law, " << normal << ", patch reference: max |H - H0|/E over 2 ms = " << worst << " ("
+                          << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
+    CHECK(worst < 1e-5);
   }
 }
 

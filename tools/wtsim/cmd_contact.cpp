@@ -36,7 +36,7 @@ struct Args {
   ProfileOptions p;
   std::string side = "left", creepage = "0,0,0", normal = "ekp", patch, output;
   std::string reference = schema_text("contact.reference");
-  std::string normal_energy = "model";  // the coupled model's (strip_law is static-only so far)
+  std::string normal_energy = schema_text("contact.normal_energy");
   double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, vertical_load = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
   double halfspace_cell = 2e-4;  // m, --normal halfspace
   int strips = 19, cells = 20;
@@ -423,7 +423,7 @@ Command add_contact_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--normal-energy", a->normal_energy,
                   "Normal force and lateral potential force: model (the normal model's N, EKP or Hertz) or strip_law "
-                  "(one stored energy U(δ, Δy), conservative: model/contact/strip_law_energy.hpp; static command only)")
+                  "(one stored energy U(δ, Δy), conservative; contact.normal_energy)")
       ->capture_default_str();
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
