@@ -178,7 +178,8 @@ std::vector<ParameterSpec> build_schema() {
              "normal model at half the axle load at zero shift), whose derivatives are the normal force (along the "
              "geometric normal, at the geometric point) and the lateral potential force (always applied): exactly "
              "conservative and within 2 % rms of the 3D half-space reference; the normal model supplies the patch "
-             "shape (scaled) for contact.reference and FASTSIM (docs/contact.md)"),
+             "shape (scaled) for contact.reference and FASTSIM (docs/contact.md). Experimental: the static and "
+             "rolling starts do not converge with it yet on the small Timoshenko test model with FASTSIM"),
       choice("contact.reference", "patch", {"point", "patch"},
              "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
              "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "
