@@ -34,20 +34,39 @@ import time
 from wtsim_runs import report, update_section
 
 TOLERANCES = ["1e-3", "1e-4", "1e-5"]
-FAMILIES = {
-    "IMEX fixed": [(f"fixed {h} s", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
-                                     "solver.step_control=\"fixed\"", f"solver.fixed_step={h}"])
-                   for h in ["2e-5", "1e-5", "5e-6"]],
-    "IMEX adaptive": [(f"rtol {r}", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
-                                     "solver.step_control=\"adaptive\"", f"solver.relative_tolerance={r}",
-                                     f"solver.absolute_tolerance={float(r) * 1e-4:g}"]) for r in TOLERANCES],
-    "ERK": [(f"rtol {r}", ["solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
-                           "solver.step_control=\"adaptive\"", f"solver.relative_tolerance={r}",
-                           f"solver.absolute_tolerance={float(r) * 1e-4:g}"]) for r in TOLERANCES],
-    "CVODE": [(f"rtol {r}", ["solver.method=\"cvode-bdf\"", "solver.step_control=\"adaptive\"",
-                             f"solver.relative_tolerance={r}", f"solver.absolute_tolerance={float(r) * 1e-4:g}"])
-              for r in TOLERANCES],
-}
+ATOL_PER_RTOL = 1e-4  # absolute tolerance = this x the relative one unless --atol-per-rtol says otherwise
+ERK_TABLES = {"ERK": "DORMAND_PRINCE_7_4_5", "ERK Verner": "VERNER_8_5_6", "ERK Cash-Karp": "CASH_KARP_6_4_5",
+              "ERK Fehlberg 4(5)": "FEHLBERG_6_4_5", "ERK Bogacki-Shampine": "BOGACKI_SHAMPINE_4_2_3"}
+DEFAULT_FAMILIES = ["IMEX fixed", "IMEX adaptive", "ERK", "CVODE"]
+
+
+FIXED_STEPS = ["2e-5", "1e-5", "5e-6"]
+
+
+def families(tolerances, atol_per_rtol, fixed_steps=FIXED_STEPS):
+    """Integrator families -> [(setting label, case overrides)]; the tolerances of the adaptive ones."""
+    def tol(r):
+        return [f"solver.relative_tolerance={r}", f"solver.absolute_tolerance={float(r) * atol_per_rtol:g}"]
+    out = {
+        "IMEX fixed": [(f"fixed {h} s", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
+                                         "solver.step_control=\"fixed\"", f"solver.fixed_step={h}"])
+                       for h in fixed_steps],
+        "IMEX adaptive": [(f"rtol {r}", ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"",
+                                         "solver.step_control=\"adaptive\"", *tol(r)]) for r in tolerances],
+        "CVODE": [(f"rtol {r}", ["solver.method=\"cvode-bdf\"", "solver.step_control=\"adaptive\"", *tol(r)])
+                  for r in tolerances],
+    }
+    # fixed-step Dormand-Prince: where it blows up is the explicit system's stability limit
+    out["ERK fixed"] = [(f"fixed {h} s", ["solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
+                                          "solver.step_control=\"fixed\"", f"solver.fixed_step={h}"])
+                        for h in fixed_steps]
+    for family, table in ERK_TABLES.items():
+        out[family] = [(f"rtol {r}", ["solver.method=\"erk\"", f"solver.erk_table=\"{table}\"",
+                                      "solver.step_control=\"adaptive\"", *tol(r)]) for r in tolerances]
+    return out
+
+
+FAMILIES = families(TOLERANCES, ATOL_PER_RTOL)
 CHANNELS = [("vertical", "vertical_force[wheel=left]"), ("lateral", "lateral_force[wheel=left]")]
 
 
@@ -80,13 +99,13 @@ def solver_stats(nc_file):
         return ds.getncattr("solver_stats"), ds.getncattr("case_name")
 
 
-def plot(rows, title, path):
+def plot(rows, title, path, family_names):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharex=True)
     for ax, (label, _) in zip(axes, CHANNELS):
-        for family in FAMILIES:
+        for family in family_names:
             pts = [(r["cpu"], r["errors"][label][0]) for r in rows if r["family"] == family and r["errors"]]
             if pts:
                 pts.sort()
@@ -103,22 +122,52 @@ def plot(rows, title, path):
     plt.close(fig)
 
 
+def reference_settings(a):
+    """The fine run every setting is compared with: IMEX fixed steps, or ERK at a tight tolerance (an
+    independent method: its error is then not correlated with the IMEX rows')."""
+    if a.reference_rtol:
+        return ["solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"", "solver.step_control=\"adaptive\"",
+                f"solver.relative_tolerance={a.reference_rtol}",
+                f"solver.absolute_tolerance={float(a.reference_rtol) * ATOL_PER_RTOL:g}"]  # not --atol-per-rtol: one reference for all
+    return ["solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"", "solver.step_control=\"fixed\"",
+            "solver.fixed_step=" + a.reference_step]
+
+
+def reference_label(a):
+    if a.reference_rtol:
+        return f"erk DORMAND_PRINCE_7_4_5 rtol {a.reference_rtol} atol {float(a.reference_rtol) * ATOL_PER_RTOL:g}"
+    return f"imex-ark ARK436L2SA fixed {a.reference_step} s"
+
+
 def study(a, case, tmp):
     name = os.path.splitext(os.path.basename(case))[0]
     base = ["solver.end_time=" + a.end_time, "solver.run_in_distance=0", "solver.threads=1", *a.set]
     ref_file = os.path.join(tmp, name + "_reference.nc")
-    status, err, ref_cpu, ref_wall = run_case(a.wtsim, case, ref_file, base + [
-        "solver.method=\"imex-ark\"", "solver.imex_table=\"ARK436L2SA\"", "solver.step_control=\"fixed\"",
-        "solver.fixed_step=" + a.reference_step])
+    ref_sets = base + reference_settings(a)
+    # --work-dir keeps the reference: a later call with the same case and settings reuses it
+    ref_key = ref_file + ".settings.json"
+    key = json.dumps({"case": os.path.abspath(case), "sets": ref_sets, "wtsim": os.path.abspath(a.wtsim)})
+    if os.path.exists(ref_file) and os.path.exists(ref_key) and open(ref_key).read() == key:
+        ref_cpu, ref_wall = json.loads(open(ref_file + ".cost.json").read())
+        status, err = 0, ""
+        print(f"{name}: reusing the reference {ref_file}", file=sys.stderr)
+    else:
+        status, err, ref_cpu, ref_wall = run_case(a.wtsim, case, ref_file, ref_sets)
+        if status == 0:
+            with open(ref_key, "w") as f:
+                f.write(key)
+            with open(ref_file + ".cost.json", "w") as f:
+                f.write(json.dumps([ref_cpu, ref_wall]))
     if status != 0:
         raise SystemExit(f"{case}: reference run failed ({status}): {err}")
     ref_stats, _ = solver_stats(ref_file)
     rows = []
-    for family, runs in FAMILIES.items():
-        if a.only and family not in a.only.split(","):
+    chosen = a.only.split(",") if a.only else DEFAULT_FAMILIES
+    for family, runs in families(a.tolerances.split(","), a.atol_per_rtol, a.fixed_steps.split(",")).items():
+        if family not in chosen:
             continue
         for label, sets in runs:
-            out = os.path.join(tmp, name + "_run.nc")
+            out = os.path.join(tmp, f"{name}_{family}_{label}.nc".replace(" ", "_"))
             status, err, cpu, wall = run_case(a.wtsim, case, out, base + sets)
             row = {"family": family, "label": label, "cpu": cpu, "wall": wall, "status": status, "errors": None, "stats": ""}
             if status == 0:
@@ -134,10 +183,10 @@ def study(a, case, tmp):
                   file=sys.stderr)
     plot_path = os.path.join(a.plot_dir, f"work_precision_{name}.png")
     os.makedirs(a.plot_dir, exist_ok=True)
-    title = f"{name}, {a.end_time} s, {' '.join(a.set) or 'case resolution'}; reference fixed {a.reference_step} s"
-    plot(rows, title, plot_path)
+    title = f"{name}, {a.end_time} s, {' '.join(a.set) or 'case resolution'}; reference {reference_label(a)}"
+    plot(rows, title, plot_path, chosen)
     lines = [f"**{name}** ({' '.join(a.set) or 'case resolution'}, {a.end_time} s from the static start). "
-             f"Reference: imex-ark ARK436L2SA fixed {a.reference_step} s, {ref_cpu:.1f} s CPU / {ref_wall:.1f} s wall "
+             f"Reference: {reference_label(a)}, {ref_cpu:.1f} s CPU / {ref_wall:.1f} s wall "
              f"({ref_stats}).", "",
              f"![work-precision {name}]({os.path.relpath(plot_path, a.docs_dir)})", "",
              "| integrator | setting | CPU (s) | wall (s) | vertical rms / max err | lateral rms / max err | statistics |",
@@ -156,19 +205,32 @@ def main():
     p.add_argument("cases", nargs="+", metavar="CASE")
     p.add_argument("--wtsim", default=os.path.join(root, "build", "wtsim"))
     p.add_argument("--end-time", default="0.01")
-    p.add_argument("--reference-step", default="2.5e-6")
+    p.add_argument("--reference-step", default="2.5e-6", help="fixed step of the IMEX reference")
+    p.add_argument("--reference-rtol", default="", help="use an ERK reference at this relative tolerance instead")
+    p.add_argument("--tolerances", default=",".join(TOLERANCES), help="relative tolerances of the adaptive families")
+    p.add_argument("--fixed-steps", default=",".join(FIXED_STEPS), help="steps (s) of the IMEX fixed family")
+    p.add_argument("--atol-per-rtol", type=float, default=ATOL_PER_RTOL,
+                   help="absolute tolerance = this x the relative tolerance (state units: m, m/s, modal m kg^0.5)")
     p.add_argument("--set", action="append", default=[], help="extra case overrides for every run (e.g. track.rail.f_max=7000)")
-    p.add_argument("--only", default="", help="comma-separated integrator families: " + ", ".join(FAMILIES))
+    p.add_argument("--only", default="", help="comma-separated integrator families (default: " + ", ".join(DEFAULT_FAMILIES) + "); offered: "
+                   + ", ".join(FAMILIES))
+    p.add_argument("--work-dir", default="", help="keep the runs here and reuse a reference made with the same settings")
     p.add_argument("--plot-dir", default=os.path.join(root, "docs", "figures"))
     p.add_argument("-o", "--output", default="")
     p.add_argument("--update-docs", default="", help="page whose work_precision section is replaced (docs/performance.md)")
     a = p.parse_args()
     a.docs_dir = os.path.dirname(os.path.abspath(a.update_docs)) if a.update_docs else os.path.join(root, "docs")
     lines = [f"Command: `bench/work_precision.py {' '.join(os.path.relpath(c, root) for c in a.cases)}"
-             + "".join(f" --set {s}" for s in a.set) + f" --end-time {a.end_time}`; load average at the start "
+             + "".join(f" --set {s}" for s in a.set) + f" --end-time {a.end_time}"
+             + "".join(f" {k} {v}" for k, v in [("--only", f"'{a.only}'" if a.only else ""), ("--tolerances", a.tolerances if a.tolerances != ",".join(TOLERANCES) else ""),
+                                                ("--fixed-steps", a.fixed_steps if a.fixed_steps != ",".join(FIXED_STEPS) else ""),
+                                                ("--reference-rtol", a.reference_rtol),
+                                                ("--atol-per-rtol", f"{a.atol_per_rtol:g}" if a.atol_per_rtol != ATOL_PER_RTOL else "")] if v) + "`; load average at the start "
              f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores (CPU times are comparable between rows, "
              "wall times only on an idle machine).", ""]
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as scratch:
+        tmp = a.work_dir or scratch
+        os.makedirs(tmp, exist_ok=True)
         for case in a.cases:
             lines += study(a, case, tmp) + [""]
     report(lines, a.output)

@@ -392,15 +392,22 @@ TEST_CASE("coupled model: J is a conservative operator and the wheel side of the
 // ≲ 1e-8 of the energy stored in it; over the record the accumulated error must stay ≲ 1e-5 E
 // (E the kinetic energy of the perturbation, ~1000 steps at 1e-8). With rail modal damping (on
 // the moving-frame rate: −q̇ᵀ C̃ q̇ ≤ 0) H must not rise by more than that between outputs.
+// Both integrators the cases use: IMEX ARK436L2SA and the explicit Dormand-Prince pair (the
+// paper cases' choice, docs/performance.md), which takes the linear part into its explicit stages.
 TEST_CASE("coupled model: energy is conserved without damping and decreases with rail damping") {
   const auto t0 = std::chrono::steady_clock::now();
   const double v0 = 0.02;  // m/s bounce of the wheelset (laterally symmetric)
-  solver::IntegratorOptions o;
-  o.relative_tolerance = 1e-8;
-  o.absolute_tolerance = 1e-13;
   const double dt = 2e-4;
   const int n = 10;  // 2 ms
-  for (int damped = 0; damped < 2; ++damped) {
+  for (int pass = 0; pass < 4; ++pass) {
+    const int damped = pass % 2;
+    solver::IntegratorOptions o;
+    o.relative_tolerance = 1e-8;
+    o.absolute_tolerance = 1e-13;
+    if (pass >= 2) {
+      o.method = solver::Method::erk;
+      o.table = "DORMAND_PRINCE_7_4_5";
+    }
     auto ov = undamped();
     if (damped) ov.push_back("track.rail.loss_factor=0.012");
     auto b = build(ov);
@@ -419,7 +426,7 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
       rise = std::max(rise, (h - prev) / E);
       prev = h;
     }
-    MESSAGE(std::string(damped ? "rail loss factor 0.012" : "undamped") << ": E = " << E << " J, H0 - H_static = "
+    MESSAGE(std::string(pass >= 2 ? "erk, " : "imex-ark, ") + std::string(damped ? "rail loss factor 0.012" : "undamped") << ": E = " << E << " J, H0 - H_static = "
             << H0 - H_static << " J, max |H - H0|/E = " << worst << ", largest increase of H per " << dt * 1e3
             << " ms " << rise << " E over " << n * dt * 1e3 << " ms (" << integ->statistics().summary() << ", "
             << seconds_since(t0) << " s)");

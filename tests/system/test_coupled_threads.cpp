@@ -18,7 +18,8 @@ namespace {
 
 // Rigid wheelset on Timoshenko rails on discrete pads (the time-varying explicit support), EKP
 // + FASTSIM, independent random roughness on the two rails so the two halves differ.
-std::vector<double> run_on(int threads, std::vector<double>* forces, bool implicit_contact = false) {
+std::vector<double> run_on(int threads, std::vector<double>* forces, bool implicit_contact = false,
+                           std::vector<std::string> solver_settings = {}) {
   const std::string text = R"([wheelset]
 model = "rigid"
 [track]
@@ -36,9 +37,9 @@ rails = "independent"
 step_control = "fixed"
 fixed_step = 1e-5
 )";
-  auto c = io::parse_case_text(text, "threads-test",
-                               {"solver.threads=" + std::to_string(threads),
-                                std::string("solver.implicit_contact=") + (implicit_contact ? "true" : "false")});
+  solver_settings.push_back("solver.threads=" + std::to_string(threads));
+  solver_settings.push_back(std::string("solver.implicit_contact=") + (implicit_contact ? "true" : "false"));
+  auto c = io::parse_case_text(text, "threads-test", solver_settings);
   auto model = io::build_model(c);
   auto* m = dynamic_cast<system::CoupledModel*>(model.get());
   REQUIRE(m != nullptr);
@@ -94,6 +95,32 @@ TEST_CASE("coupled model with implicit contact: one and two threads bitwise equa
     worst = std::max(worst, std::abs(f1[k] - fe[k]));
   }
   MESSAGE("normal force: implicit vs explicit contact max difference " << worst << " N, fluctuation " << fluctuation << " N");
+  CHECK(fluctuation > 100.0);
+  CHECK(worst <= 3e-3 * fluctuation);
+}
+
+TEST_CASE("coupled model with adaptive explicit Dormand-Prince (the paper cases' integrator): one and two threads bitwise equal") {
+  // The error norm of the step controller sums over the whole state: the two halves' partial
+  // sums must combine in the same order on one and on two threads, or the step sequences drift.
+  const std::vector<std::string> erk = {"solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
+                                        "solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-3",
+                                        "solver.absolute_tolerance=1e-7"};
+  std::vector<double> f1, f2, fi;
+  const auto y1 = run_on(1, &f1, false, erk);
+  const auto y2 = run_on(2, &f2, false, erk);
+  CHECK(y1 == y2);
+  CHECK(f1 == f2);
+  // and it is the same physics as the IMEX run: the two differ by their truncation errors (max
+  // ≤ 1.4e-3 of the dynamic rms for ERK rtol 1e-3, ≤ 4e-4 for IMEX 10 µs, docs/performance.md),
+  // below 3e-3 of the fluctuation; a wrong right-hand side assembly in the ERK path gives 1e-2 or more
+  run_on(1, &fi, false);
+  REQUIRE(fi.size() == f1.size());
+  double fluctuation = 0, worst = 0;
+  for (std::size_t k = 0; k < fi.size(); k += 2) {
+    fluctuation = std::max(fluctuation, std::abs(fi[k] - fi[k % 4]));
+    worst = std::max(worst, std::abs(f1[k] - fi[k]));
+  }
+  MESSAGE("normal force: ERK vs IMEX max difference " << worst << " N, fluctuation " << fluctuation << " N");
   CHECK(fluctuation > 100.0);
   CHECK(worst <= 3e-3 * fluctuation);
 }

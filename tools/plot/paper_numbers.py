@@ -434,7 +434,7 @@ def common(F, n):
                          ("solver", "start"), ("excitation.random", "iso3095_extrapolation")):
         n[f"case_{key}"] = value(section, key)
     n["settle_ms"] = f"{1e3 * SETTLE_S:.0f}"
-    n["fixed_step_us"] = f"{1e6 * float(value('solver', 'fixed_step')):.0f}"
+    n["integrator"] = integrator_text(value)
     n["run_in_m"] = value("solver", "run_in_distance")
     n["speed_kmh"] = f"{3.6 * float(value('wheelset', 'speed')):.0f}"
     n["friction"] = value("contact", "friction_coefficient")
@@ -445,6 +445,21 @@ def common(F, n):
              PAPER_solid_hi=PAPER["solid_above_1k_db"][1])
     n["generated_utc"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     n["source"] = F.attr("fig12_random_solid_discrete", "source")
+
+
+def integrator_text(value):
+    """The time integration of the run, in words, from its resolved [solver] table."""
+    method, fixed = value("solver", "method"), value("solver", "step_control") == "fixed"
+    if method == "erk":
+        steps = (f"fixed {1e6 * float(value('solver', 'fixed_step')):.0f} µs steps" if fixed else
+                 f"adaptive steps (relative tolerance {float(value('solver', 'relative_tolerance')):g}, absolute "
+                 f"{float(value('solver', 'absolute_tolerance')):g})")
+        return f"explicit Runge–Kutta {value('solver', 'erk_table')} with {steps}"
+    if method == "imex-ark":
+        steps = (f"fixed {1e6 * float(value('solver', 'fixed_step')):.0f} µs steps" if fixed else
+                 f"adaptive steps (relative tolerance {float(value('solver', 'relative_tolerance')):g})")
+        return f"IMEX {value('solver', 'imex_table')} with {steps}"
+    return f"{method} (relative tolerance {float(value('solver', 'relative_tolerance')):g})"
 
 
 def main():
