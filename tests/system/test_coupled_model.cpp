@@ -426,7 +426,8 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
       rise = std::max(rise, (h - prev) / E);
       prev = h;
     }
-    MESSAGE(std::string(pass >= 2 ? "erk, " : "imex-ark, ") + std::string(damped ? "rail loss factor 0.012" : "undamped") << ": E = " << E << " J, H0 - H_static = "
+    const std::string label = std::string(pass >= 2 ? "erk, " : "imex-ark, ") + (damped ? "rail loss factor 0.012" : "undamped");
+    MESSAGE(label << ": E = " << E << " J, H0 - H_static = "
             << H0 - H_static << " J, max |H - H0|/E = " << worst << ", largest increase of H per " << dt * 1e3
             << " ms " << rise << " E over " << n * dt * 1e3 << " ms (" << integ->statistics().summary() << ", "
             << seconds_since(t0) << " s)");

@@ -57,6 +57,21 @@ fixed_step = 1e-5
   return y;
 }
 
+/// Largest normal-force difference of `run` from `baseline` (both as run_on records them) and the
+/// baseline's fluctuation (largest distance from its first record, per wheel).
+struct NormalForceDifference {
+  double fluctuation = 0, worst = 0;
+};
+NormalForceDifference normal_force_difference(const std::vector<double>& run, const std::vector<double>& baseline) {
+  REQUIRE(run.size() == baseline.size());
+  NormalForceDifference d;
+  for (std::size_t k = 0; k < baseline.size(); k += 2) {
+    d.fluctuation = std::max(d.fluctuation, std::abs(baseline[k] - baseline[k % 4]));
+    d.worst = std::max(d.worst, std::abs(run[k] - baseline[k]));
+  }
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("coupled model: one and two threads give bitwise the same run") {
@@ -78,49 +93,38 @@ TEST_CASE("coupled model: one and two threads give bitwise the same run") {
   CHECK(differ > 100.0);
 }
 
-TEST_CASE("coupled model with implicit contact: one and two threads bitwise equal, and the run of the explicit contact") {
-  std::vector<double> f1, f2, fe;
-  const auto y1 = run_on(1, &f1, true);
-  const auto y2 = run_on(2, &f2, true);
+/// Runs the case on one and on two threads with (implicit_contact, settings), checks them
+/// bitwise equal, and checks the forces against the explicit-contact IMEX run (run_on's default):
+/// the same right-hand side, so the two differ only by their truncation errors.
+static void check_threads_and_baseline(const char* what, bool implicit_contact, const std::vector<std::string>& settings) {
+  std::vector<double> f1, f2, fb;
+  const auto y1 = run_on(1, &f1, implicit_contact, settings);
+  const auto y2 = run_on(2, &f2, implicit_contact, settings);
   CHECK(y1 == y2);
   CHECK(f1 == f2);
-  // Same right-hand side, other splitting: the forces differ by the truncation errors of the two
-  // runs at 10 µs (≤ 4e-4 of the dynamic rms for the normal force, docs/performance.md), far
-  // below 3e-3 of the fluctuation; a wrong low-rank update (e.g. a lost column) gives 1e-2.
-  run_on(1, &fe, false);
-  REQUIRE(fe.size() == f1.size());
-  double fluctuation = 0, worst = 0;
-  for (std::size_t k = 0; k < fe.size(); k += 2) {
-    fluctuation = std::max(fluctuation, std::abs(fe[k] - fe[k % 4]));
-    worst = std::max(worst, std::abs(f1[k] - fe[k]));
-  }
-  MESSAGE("normal force: implicit vs explicit contact max difference " << worst << " N, fluctuation " << fluctuation << " N");
-  CHECK(fluctuation > 100.0);
-  CHECK(worst <= 3e-3 * fluctuation);
+  run_on(1, &fb, false);
+  const auto d = normal_force_difference(f1, fb);
+  MESSAGE("normal force: " << what << " vs IMEX with explicit contact: max difference " << d.worst
+          << " N, fluctuation " << d.fluctuation << " N");
+  CHECK(d.fluctuation > 100.0);
+  CHECK(d.worst <= 3e-3 * d.fluctuation);
 }
 
+// Other splitting: the truncation errors of the two runs at 10 µs are ≤ 4e-4 of the dynamic rms
+// for the normal force (docs/performance.md), far below 3e-3 of the fluctuation; a wrong
+// low-rank update (e.g. a lost column) gives 1e-2.
+TEST_CASE("coupled model with implicit contact: one and two threads bitwise equal, and the run of the explicit contact") {
+  check_threads_and_baseline("implicit contact", true, {});
+}
+
+// The paper cases' integrator. The error norm of the step controller sums over the whole state:
+// the two halves' partial sums must combine in the same order on one and on two threads, or the
+// step sequences drift apart. Against IMEX: max errors ≤ 1.4e-3 of the dynamic rms for ERK rtol
+// 1e-3 at atol 1e-7 (less at the cases' 1e-8), ≤ 4e-4 for IMEX 10 µs (docs/performance.md), so
+// below 3e-3 of the fluctuation (measured: 4e-5).
 TEST_CASE("coupled model with adaptive explicit Dormand-Prince (the paper cases' integrator): one and two threads bitwise equal") {
-  // The error norm of the step controller sums over the whole state: the two halves' partial
-  // sums must combine in the same order on one and on two threads, or the step sequences drift.
-  const std::vector<std::string> erk = {"solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
-                                        "solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-3",
-                                        "solver.absolute_tolerance=1e-7"};
-  std::vector<double> f1, f2, fi;
-  const auto y1 = run_on(1, &f1, false, erk);
-  const auto y2 = run_on(2, &f2, false, erk);
-  CHECK(y1 == y2);
-  CHECK(f1 == f2);
-  // and it is the same physics as the IMEX run: the two differ by their truncation errors (max
-  // ≤ 1.4e-3 of the dynamic rms for ERK rtol 1e-3, ≤ 4e-4 for IMEX 10 µs, docs/performance.md),
-  // below 3e-3 of the fluctuation; a wrong right-hand side assembly in the ERK path gives 1e-2 or more
-  run_on(1, &fi, false);
-  REQUIRE(fi.size() == f1.size());
-  double fluctuation = 0, worst = 0;
-  for (std::size_t k = 0; k < fi.size(); k += 2) {
-    fluctuation = std::max(fluctuation, std::abs(fi[k] - fi[k % 4]));
-    worst = std::max(worst, std::abs(f1[k] - fi[k]));
-  }
-  MESSAGE("normal force: ERK vs IMEX max difference " << worst << " N, fluctuation " << fluctuation << " N");
-  CHECK(fluctuation > 100.0);
-  CHECK(worst <= 3e-3 * fluctuation);
+  check_threads_and_baseline("ERK", false,
+                             {"solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
+                              "solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-3",
+                              "solver.absolute_tolerance=1e-8"});
 }
