@@ -104,7 +104,7 @@ static void check_threads_and_baseline(const char* what, bool implicit_contact, 
   CHECK(f1 == f2);
   run_on(1, &fb, false);
   const auto d = normal_force_difference(f1, fb);
-  MESSAGE("normal force: " << what << " vs IMEX with explicit contact: max difference " << d.worst
+  MESSAGE("normal force: " << std::string(what) << " vs IMEX with explicit contact: max difference " << d.worst
           << " N, fluctuation " << d.fluctuation << " N");
   CHECK(d.fluctuation > 100.0);
   CHECK(d.worst <= 3e-3 * d.fluctuation);
@@ -121,7 +121,7 @@ TEST_CASE("coupled model with implicit contact: one and two threads bitwise equa
 // the two halves' partial sums must combine in the same order on one and on two threads, or the
 // step sequences drift apart. Against IMEX: max errors ≤ 1.4e-3 of the dynamic rms for ERK rtol
 // 1e-3 at atol 1e-7 (less at the cases' 1e-8), ≤ 4e-4 for IMEX 10 µs (docs/performance.md), so
-// below 3e-3 of the fluctuation (measured: 4e-5).
+// below 3e-3 of the fluctuation (measured: 2.6e-5).
 TEST_CASE("coupled model with adaptive explicit Dormand-Prince (the paper cases' integrator): one and two threads bitwise equal") {
   check_threads_and_baseline("ERK", false,
                              {"solver.method=\"erk\"", "solver.erk_table=\"DORMAND_PRINCE_7_4_5\"",
