@@ -5,12 +5,19 @@ fine fixed-step reference run (`wtsim compare`) versus the CPU time of each whol
 usage: bench/work_precision.py CASE [CASE ...] [--wtsim build/wtsim] [--end-time 0.01]
                                [--reference-step 2.5e-6] [--set key=value ...] [--only FAMILIES]
                                [--plot-dir docs/figures] [-o table.md] [--update-docs docs/performance.md]
+                               [--tolerances 1e-3,1e-4,1e-5] [--atol-per-rtol 1e-4] [--fixed-steps 2e-5,1e-5,5e-6]
+                               [--reference-rtol 1e-6] [--work-dir DIR]
 
 Integrators (the solver keys that exist; the case's own solver settings are overridden):
   IMEX fixed     solver.method = imex-ark, ARK436L2SA, fixed steps 20 / 10 / 5 us
   IMEX adaptive  imex-ark, ARK436L2SA, relative tolerance 1e-3 / 1e-4 / 1e-5 (absolute = 1e-4 x relative)
   ERK            erk (Dormand-Prince 5(4)), relative tolerance 1e-3 / 1e-4 / 1e-5
   CVODE          cvode-bdf (KLU on the linear part), relative tolerance 1e-3 / 1e-4 / 1e-5
+  (--only may also name "ERK fixed" (Dormand-Prince at the --fixed-steps: its stability limit) and
+  "ERK Verner", "ERK Cash-Karp", "ERK Fehlberg 4(5)", "ERK Bogacki-Shampine"; --tolerances and
+  --atol-per-rtol set the adaptive families' tolerances, --reference-rtol replaces the IMEX
+  reference by an ERK one at that rtol and atol 1e-4 x rtol, --work-dir keeps the runs and reuses
+  a reference made with the same settings.)
 The reference is imex-ark ARK436L2SA with fixed steps of --reference-step. Every run starts at
 t = 0 from the static start (solver.run_in_distance = 0) and uses one thread (solver.threads = 1),
 so that its CPU time (user + system of the child process, model build and output included) is the
