@@ -475,7 +475,7 @@ TEST_CASE("coupled model: energy is conserved with the strip-law normal energy a
       integ->advance_to(k * 2e-4, y);
       worst = std::max(worst, std::abs(H(k * 2e-4, y) - H0) / E);
     }
-    MESSAGE("strip law, " << normal << ", patch reference: max |H - H0|/E over 2 ms = " << worst << " ("
+    MESSAGE("strip law, " << std::string(normal) << ", patch reference: max |H - H0|/E over 2 ms = " << worst << " ("
                           << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
     CHECK(worst < 1e-5);
   }
