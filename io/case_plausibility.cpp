@@ -38,17 +38,37 @@ void check_case_plausibility(const CaseParameters& c) {
     c.reject("solver.run_in_distance", "at wheelset.speed = " + three_digits(speed) + " m/s the run-in takes " +
                                            three_digits(run_in / speed) + " s, longer than the longest run (" +
                                            three_digits(longest_run) + " s): shorten the run-in or raise the speed");
-  // a driving torque: the rigid wheelset's spin coordinate carries it; below the adhesion limit
-  if (const double torque = c.real("wheelset.drive_torque"); torque != 0.0) {
-    if (c.text("track.model") != "flexible" || c.text("wheelset.model") != "rigid")
-      c.reject("wheelset.drive_torque", "a driving torque needs track.model = \"flexible\" and wheelset.model = "
-                                        "\"rigid\" (the rigid wheelset's spin coordinate carries it; the flexible "
-                                        "wheelset has no torque input)");
+  // traction/braking: a torque on the wheelset's spin coordinate, below the adhesion limit, or a
+  // prescribed creepage whose torque the rolling start solves
+  const double torque = c.real("wheelset.drive_torque"), creepage = c.real("contact.longitudinal_creepage");
+  if (torque != 0.0) {
+    if (c.text("track.model") != "flexible")
+      c.reject("wheelset.drive_torque", "a driving torque needs track.model = \"flexible\" (the wheelset's spin "
+                                        "coordinate carries it)");
     const double limit = c.real("contact.friction_coefficient") * c.real("wheelset.axle_load") *
                          c.real("wheelset.nominal_rolling_radius");
     if (!(std::abs(torque) < limit))
       c.reject("wheelset.drive_torque", "|" + three_digits(torque) + "| N m must stay below the adhesion limit mu N r0 = " +
                                             three_digits(limit) + " N m (no steady rolling state beyond it)");
+    if (creepage != 0.0)
+      c.reject("contact.longitudinal_creepage", "give traction/braking either as wheelset.drive_torque or as a prescribed "
+                                                "creepage, not both");
+  }
+  // the flexible wheelset has a free longitudinal rigid-body mode (the rigid one has none): the
+  // net tractive force must be taken by the primary suspension, or the wheelset accelerates
+  // along the track and relaxes the creepage within milliseconds
+  if ((torque != 0.0 || creepage != 0.0) && c.text("wheelset.model") == "flexible" &&
+      !(c.real("wheelset.suspension.longitudinal_stiffness") > 0.0))
+    c.reject(torque != 0.0 ? "wheelset.drive_torque" : "contact.longitudinal_creepage",
+             "traction/braking on the flexible wheelset needs a longitudinal primary suspension "
+             "(wheelset.suspension.longitudinal_stiffness > 0) to take the tractive force (its longitudinal "
+             "rigid-body mode is free otherwise)");
+  if (creepage != 0.0) {
+    if (c.text("track.model") != "flexible")
+      c.reject("contact.longitudinal_creepage", "a prescribed creepage needs track.model = \"flexible\"");
+    if (c.text("solver.start") != "rolling")
+      c.reject("contact.longitudinal_creepage", "a prescribed creepage needs solver.start = \"rolling\" (the rolling start "
+                                                "solves the torque that holds it)");
   }
   // the shortest roughness wavelength passes the contact at V / lambda: above the output
   // Nyquist frequency the recorded response is aliased

@@ -196,7 +196,8 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.solver.cells_per_strip = int(c.integer("contact.cells_per_strip"));
   contact.solver.virtual_penetration_factor = c.real("contact.virtual_penetration_factor");
   contact.friction_coefficient = c.real("contact.friction_coefficient");
-  contact.imposed_longitudinal_creepage = c.real("contact.longitudinal_creepage");
+  contact.drive_torque = c.real("wheelset.drive_torque");
+  contact.prescribed_longitudinal_creepage = c.real("contact.longitudinal_creepage");
   contact.axle_load = c.real("wheelset.axle_load");
   contact.roughness_extent.width = c.real("excitation.lateral_width");
   contact.roughness_extent.centre = c.real("excitation.lateral_centre");

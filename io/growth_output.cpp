@@ -95,7 +95,7 @@ GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layo
           "long_name of " + var.name);
   }
   check(nc_enddef(ncid_), "end of definitions");
-  publish(partial);
+  publish(partial, nullptr);
 }
 
 GrowthOutput::GrowthOutput(const std::string& path, const GrowthFileLayout& layout) : path_(path), layout_(layout) {
@@ -117,19 +117,32 @@ void GrowthOutput::ensure_open() const {
 }
 
 void GrowthOutput::modify(const std::function<void()>& change) {
-  // A kill inside an HDF5 write can leave the file unreadable: change a copy, make it durable,
-  // then rename it over the file (atomic), so the file is always the old or the new version.
+  // A kill inside an HDF5 write can leave the file unreadable, so the file itself is never
+  // written: the change goes to the shadow copy, which is made durable and renamed over the file
+  // (atomic), so the file is always the old or the new version. The replaced version becomes the
+  // next shadow (a hard link keeps it), one change behind: the next update first repeats the
+  // lagging change on it and then makes its own — two records written instead of the whole file
+  // copied (docs/performance.md: the copy grew to most of the loop's time on a 6 m section).
+  // Only a shadow this process made is trusted: after a restart the first update copies the file.
   close();
-  const std::string partial = path_ + ".partial";
-  std::error_code ec;
-  std::filesystem::copy_file(path_, partial, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) throw OutputError(partial + ": cannot copy the growth file for the update: " + ec.message());
-  check(nc_open(partial.c_str(), NC_WRITE, &ncid_), "cannot open the update copy " + partial);
+  const std::string shadow = path_ + ".partial";
+  // until the shadow is again the replaced version, no shadow is trusted (an exception below
+  // leaves it half-changed)
+  const auto lagging = std::move(lagging_change_);
+  lagging_change_ = nullptr;
+  if (lagging && nc_open(shadow.c_str(), NC_WRITE, &ncid_) == NC_NOERR) {
+    lagging();
+  } else {
+    std::error_code ec;
+    std::filesystem::copy_file(path_, shadow, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) throw OutputError(shadow + ": cannot copy the growth file for the update: " + ec.message());
+    check(nc_open(shadow.c_str(), NC_WRITE, &ncid_), "cannot open the update copy " + shadow);
+  }
   change();
-  publish(partial);
+  publish(shadow, &change);
 }
 
-void GrowthOutput::publish(const std::string& partial) {
+void GrowthOutput::publish(const std::string& partial, const std::function<void()>* change) {
   close();
   std::error_code ec;
   const int fd = ::open(partial.c_str(), O_RDONLY);
@@ -138,16 +151,26 @@ void GrowthOutput::publish(const std::string& partial) {
     throw OutputError(partial + ": cannot sync the update copy: " + std::strerror(errno));
   }
   ::close(fd);
+  // keep the version about to be replaced (no hard links on this file system: copy next time)
+  const std::string previous = path_ + ".previous";
+  std::filesystem::remove(previous, ec);
+  const bool kept = change != nullptr && std::filesystem::exists(path_) &&
+                    (std::filesystem::create_hard_link(path_, previous, ec), !ec);
   std::filesystem::rename(partial, path_, ec);
   if (ec) throw OutputError(path_ + ": cannot replace the growth file by its update: " + ec.message());
+  if (kept && (std::filesystem::rename(previous, partial, ec), !ec)) lagging_change_ = *change;
 }
 
 GrowthOutput::~GrowthOutput() {
   if (ncid_ >= 0) nc_close(ncid_);
+  if (lagging_change_) {  // the shadow is a whole second copy: not left behind by a clean end
+    std::error_code ec;
+    std::filesystem::remove(path_ + ".partial", ec);
+  }
 }
 
 void GrowthOutput::write(std::size_t g, const GenerationRecord& record) {
-  modify([&] { write_record(g, record); });
+  modify([this, g, record] { write_record(g, record); });  // by value: repeated on the next shadow
 }
 
 void GrowthOutput::write_record(std::size_t g, const GenerationRecord& record) {
@@ -205,7 +228,7 @@ void GrowthOutput::set_attribute(const std::string& name, const std::string& val
 }
 
 void GrowthOutput::set_attributes(const std::vector<std::pair<std::string, std::string>>& attributes) {
-  modify([&] {
+  modify([this, attributes] {
     for (const auto& [name, value] : attributes)
       check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), "attribute " + name);
   });

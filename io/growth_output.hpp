@@ -1,10 +1,14 @@
 #pragma once
 /// The NetCDF-4 (CF) file of `wtsim grow` (docs/growth.md "Output"): dimension `generation`
 /// unlimited, fixed dimensions x, s, band, passage; one record per generation written whole,
-/// with `generation_complete` set last. Every change after the creation is made on a copy that
-/// is synced and renamed over the file, so a run killed at any point (also inside a write)
-/// leaves the file as it was before or after the change: every completed generation readable,
-/// and `--resume` restarts after the last complete one.
+/// with `generation_complete` set last. Every change after the creation is made on a shadow copy
+/// (`<file>.partial`) that is synced and renamed over the file, so a run killed at any point
+/// (also inside a write) leaves the file as it was before or after the change: every completed
+/// generation readable, and `--resume` restarts after the last complete one. The replaced
+/// version is kept as the next shadow and brought up to date by repeating the one change it
+/// lacks, so an update costs two records, not a copy of the file (GrowthOutput::modify). The
+/// replaced version is reused, so a reader that holds the file open across an update sees its
+/// file change: readers reopen the file after each generation.
 #include <functional>
 #include <map>
 #include <utility>
@@ -60,14 +64,18 @@ class GrowthOutput {
  private:
   void check(int status, const std::string& what) const;
   void modify(const std::function<void()>& change);
-  /// Closes the update copy, syncs it and renames it over the file.
-  void publish(const std::string& partial);
+  /// Closes the update copy, syncs it and renames it over the file; with the change just made
+  /// (nullptr at creation) the replaced version is kept as the next shadow.
+  void publish(const std::string& partial, const std::function<void()>* change);
   void write_record(std::size_t g, const GenerationRecord& record);
   std::vector<std::size_t> shape(const GrowthVariable& v) const;
   std::string path_;
   GrowthFileLayout layout_;
   /// open for writing only on the update copy (modify); read-only otherwise, reopened on demand
   mutable int ncid_ = -1;
+  /// the last change, which the shadow (the replaced version of the file) lacks; empty: no
+  /// trusted shadow (the next update copies the file)
+  std::function<void()> lagging_change_;
   void ensure_open() const;
   std::map<std::string, int> dims_;
 };

@@ -73,19 +73,22 @@ GrowthSettings growth_settings(const CaseParameters& c) {
       p.axles = e.real("axles") / n;
       p.drive_torque = e.real("torque");
       if (p.drive_torque != 0.0) {
-        if (c.text("wheelset.model") != "rigid")
-          c.reject_entry(e, "torque", "a driving torque needs wheelset.model = \"rigid\" (its spin coordinate carries "
-                                      "it; the flexible wheelset has no torque input)");
         // beyond the adhesion limit there is no steady rolling state: the wheelset spins up
         const double limit = p.friction_coefficient * p.axle_load * c.real("wheelset.nominal_rolling_radius");
         if (!(std::abs(p.drive_torque) < limit))
           c.reject_entry(e, "torque", "|torque| must stay below the adhesion limit mu N r0 = " + num(limit) +
                                       " N m (no steady rolling state beyond it)");
       }
-      if (p.longitudinal_creepage != 0.0 && !(c.real("wheelset.suspension.longitudinal_stiffness") > 0.0))
-        c.reject_entry(e, "longitudinal_creepage",
-                       "a traction/braking creepage needs a longitudinal primary suspension "
+      if ((p.longitudinal_creepage != 0.0 || p.drive_torque != 0.0) && c.text("wheelset.model") == "flexible" &&
+          !(c.real("wheelset.suspension.longitudinal_stiffness") > 0.0))  // as wheelset.drive_torque
+        c.reject_entry(e, p.drive_torque != 0.0 ? "torque" : "longitudinal_creepage",
+                       "traction/braking on the flexible wheelset needs a longitudinal primary suspension "
                        "(wheelset.suspension.longitudinal_stiffness > 0) to take the tractive force");
+      if (p.longitudinal_creepage != 0.0 && p.drive_torque != 0.0)
+        c.reject_entry(e, "longitudinal_creepage", "give traction/braking either as torque or as longitudinal_creepage, not both");
+      if (p.longitudinal_creepage != 0.0 && c.text("solver.start") != "rolling")
+        c.reject_entry(e, "longitudinal_creepage",
+                       "a prescribed creepage needs solver.start = \"rolling\" (the rolling start solves its torque)");
       g.passages.push_back(p);
     }
   }

@@ -42,9 +42,10 @@ std::vector<ParameterSpec> build_schema() {
       real("wheelset.axle_load", "N", 120e3, above(0.0), at_most(500e3),
            "Static axle load including the wheelset weight (paper Table 1); half of it acts on each wheel"),
       real("wheelset.drive_torque", "N m", 0.0, at_least(-1e5), at_most(1e5),
-           "Flexible track, rigid wheelset: driving torque on the axle about +Y (> 0 traction, < 0 braking), "
-           "balanced in the steady rolling state by the longitudinal creep forces (sum F_x r = T); the net "
-           "tractive force T/r is taken by the imposed constant speed"),
+           "Flexible track: driving torque on the axle about +Y (> 0 traction, < 0 braking) on the wheelset's "
+           "spin coordinate (rigid wheelset: the spin angle; flexible: the rigid rotation mode), balanced in the "
+           "steady rolling state by the longitudinal creep forces (sum F_x r = T); the net tractive force T/r is "
+           "taken by the imposed constant speed; |T| < mu N r0. Exclusive with contact.longitudinal_creepage"),
       real("wheelset.nominal_rolling_radius", "m", 0.46, above(0.2), at_most(0.7),
            "Nominal rolling radius r0 of the wheels"),
       choice("wheelset.tread", "s1002", {"s1002", "conical"},
@@ -191,10 +192,10 @@ std::vector<ParameterSpec> build_schema() {
       text("contact.rail_profile", "uic60",
            "Flexible track: rail head profile for the contact geometry: uic60 or a .prr / two-column file (mm)"),
       real("contact.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
-           "Flexible track: steady longitudinal creepage added to the kinematic one on both wheels (traction < 0, "
-           "braking > 0). With a free wheelset spin (rigid wheelset; flexible with its rigid spin mode) the "
-           "spin adjusts until the creep moment vanishes, so this creepage gives no steady creep force: give "
-           "traction/braking as wheelset.drive_torque)"),
+           "Flexible track: prescribed steady longitudinal creepage (mean of the two wheels; traction < 0, "
+           "braking > 0): the rolling start (solver.start = rolling) solves the driving torque that holds it on "
+           "the undisturbed rail and the run keeps that torque (reported in the static_start attribute). "
+           "Exclusive with wheelset.drive_torque"),
       real("contact.youngs_modulus", "Pa", 2.1e11, above(0.0), at_most(1e12), "Young's modulus of wheel and rail steel"),
       real("contact.poisson_ratio", "1", 0.28, at_least(0.0), below(0.5), "Poisson's ratio of wheel and rail steel"),
       real("contact.lumped.wheel_transverse_curvature", "m-1", 0.0, at_least(0.0), at_most(1000.0),
@@ -320,10 +321,11 @@ std::vector<ParameterSpec> build_schema() {
       real("growth.traffic.friction_coefficient", "1", 0.0, at_least(0.0), at_most(1.0),
            "Per [[growth.traffic]] entry: friction coefficient (0: contact.friction_coefficient)"),
       real("growth.traffic.longitudinal_creepage", "1", 0.0, at_least(-0.05), at_most(0.05),
-           "Per [[growth.traffic]] entry: steady traction (< 0) or braking (> 0) creepage added to the kinematic one"),
+           "Per [[growth.traffic]] entry: prescribed steady traction (< 0) or braking (> 0) creepage "
+           "(contact.longitudinal_creepage of the passages: the torque that holds it is solved at the start)"),
       real("growth.traffic.torque", "N m", 0.0, at_least(-1e5), at_most(1e5),
            "Per [[growth.traffic]] entry: driving torque on the axle (> 0 traction, < 0 braking; "
-           "wheelset.drive_torque of the passages; rigid wheelset)"),
+           "wheelset.drive_torque of the passages)"),
       real("growth.traffic.phase", "1", -1.0, at_least(-1.0), below(1.0),
            "Per [[growth.traffic]] entry: start position in the sleeper bay as a fraction of track.sleeper_spacing "
            "(-1: the entries' passages are spread uniformly over the bay)"),

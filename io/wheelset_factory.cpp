@@ -231,7 +231,6 @@ wheelset::RigidWheelsetOptions rigid_wheelset_options(const CaseParameters& c) {
   wheelset::RigidWheelsetOptions o;
   o.speed = c.real("wheelset.speed");
   o.loads.axle_load = c.real("wheelset.axle_load");
-  o.loads.drive_torque = c.real("wheelset.drive_torque");
   o.suspension = suspension(c);
   return o;
 }

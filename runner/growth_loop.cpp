@@ -64,14 +64,6 @@ constexpr const char* per_rail_variables[] = {"roughness",      "roughness_map",
                                               "passage_worn_volume"};
 constexpr const char* opposite_suffix = "_opposite";
 
-std::vector<io::GrowthVariable> growth_variables_both_rails() {
-  auto v = growth_variables();
-  for (const char* name : per_rail_variables)
-    for (const auto& base : growth_variables())
-      if (base.name == name)
-        v.push_back({base.name + opposite_suffix, base.units, base.long_name + " (opposite rail)", base.dimensions});
-  return v;
-}
 
 /// The initial roughness of the case, sampled on the lattice X_k = x_start + (k + ½) dx over
 /// [x_min, x_max] (the passage range).
@@ -92,6 +84,15 @@ double wear_sample_interval(const io::CaseParameters& c, double dx, double speed
 }
 
 }  // namespace
+
+std::vector<io::GrowthVariable> growth_file_variables() {
+  auto v = growth_variables();
+  for (const char* name : per_rail_variables)
+    for (const auto& base : growth_variables())
+      if (base.name == name)
+        v.push_back({base.name + opposite_suffix, base.units, base.long_name + " (opposite rail)", base.dimensions});
+  return v;
+}
 
 GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -138,7 +139,7 @@ GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& option
   }
   for (const auto& p : g.passages)
     layout.passage_labels.push_back("traffic " + std::to_string(p.entry + 1) + " passage " + std::to_string(p.repeat + 1));
-  layout.variables = growth_variables_both_rails();
+  layout.variables = growth_file_variables();
   // the name of a per-rail variable for a side
   const auto named = [](const std::string& name, int side) { return side == 0 ? name : name + opposite_suffix; };
 

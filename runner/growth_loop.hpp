@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/case_file.hpp"
+#include "io/growth_output.hpp"
 #include "io/progress.hpp"
 #include "runner/process_pool.hpp"
 
@@ -37,6 +38,9 @@ struct GrowthResult {
   double cumulative_axles = 0.0;
   double wall_time = 0.0;       ///< s
 };
+
+/// The per-generation variables of the growth file (both rails; docs/growth.md "Output").
+std::vector<io::GrowthVariable> growth_file_variables();
 
 /// Throws InputError for invalid input (bad growth keys, resume from another case).
 GrowthResult run_growth(const io::CaseParameters& c, const GrowthOptions& options);

@@ -62,7 +62,7 @@ LinearGrowthResult linear_growth(const io::CaseParameters& c, const LinearGrowth
       c.canonical_toml(), c.source_file,
       {"wheelset.speed=" + num(tp.speed), "wheelset.axle_load=" + num(tp.axle_load),
        "contact.friction_coefficient=" + num(tp.friction_coefficient),
-       "contact.longitudinal_creepage=" + num(tp.longitudinal_creepage),
+       "contact.longitudinal_creepage=" + num(tp.longitudinal_creepage), "wheelset.drive_torque=" + num(tp.drive_torque),
        // the operating point is that of the smooth rail (the roughness is the linear input)
        "excitation.type=\"none\"", "solver.end_time=" + num((g.grid.x_end + g.run_out_distance) / tp.speed)});
   const double V = tp.speed;

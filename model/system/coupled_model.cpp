@@ -25,6 +25,12 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
   if (!contact_.table || !contact_.wheel_tread || !contact_.rail_head || !contact_.roughness_left ||
       !contact_.roughness_right)
     throw std::invalid_argument("coupled model: contact table, profiles and roughness are required");
+  if ((contact_.drive_torque != 0.0 || contact_.prescribed_longitudinal_creepage != 0.0) &&
+      !(wheelset_->spin_coordinate() >= 0 && wheelset_->spin_acceleration_per_torque() != 0.0))
+    throw std::invalid_argument("coupled model: traction/braking needs a wheelset with a spin coordinate");
+  if (contact_.drive_torque != 0.0 && contact_.prescribed_longitudinal_creepage != 0.0)
+    throw std::invalid_argument("coupled model: give either a driving torque or a prescribed creepage, not both");
+  drive_torque_ = contact_.drive_torque;
   const std::size_t nw = std::size_t(wheelset_->dof_count());
   size_ = track_->size() + 2 * nw;
   // J = track J ⊕ wheelset J
@@ -47,7 +53,6 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     s.grid_step = contact_.probe_grid_step;
     s.solver = contact_.solver;
     s.friction_coefficient = contact_.friction_coefficient;
-    s.imposed_longitudinal_creepage = contact_.imposed_longitudinal_creepage;
     s.speed = track_->speed();
     s.contact_x = contact_.contact_x;
     s.wheelset_q_offset = wheelset_q_offset();
@@ -90,6 +95,9 @@ void CoupledModel::wheelset_rows_from_contacts(double* ydot) const {
   const std::size_t nw = std::size_t(wheelset_->dof_count());
   std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
   for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
+  if (drive_torque_ != 0.0)  // I β̈ = M_y + T on the spin coordinate
+    ydot[wheelset_v_offset() + std::size_t(wheelset_->spin_coordinate())] +=
+        drive_torque_ * wheelset_->spin_acceleration_per_torque();
   for (const auto& w : wheels_) w->apply_forces(ydot);
 }
 
@@ -255,17 +263,27 @@ std::vector<double> CoupledModel::static_equilibrium(double t0) {
   if (rolling_start_) {
     std::vector<double> y = start_state(t0, true);
     if (static_report_.converged) {
-      static_report_.note = "steady rolling state (spin rate " + std::to_string(rolling_spin_rate_) + " per s of the spin coordinate)";
+      static_report_.note = "steady rolling state (spin rate " + std::to_string(rolling_spin_rate_) +
+                            " per s of the spin coordinate, driving torque " + std::to_string(drive_torque_) + " N m" +
+                            (contact_.prescribed_longitudinal_creepage != 0.0
+                                 ? " solved for the longitudinal creepage " +
+                                       std::to_string(contact_.prescribed_longitudinal_creepage)
+                                 : std::string()) +
+                            ")";
       return y;
     }
     // e.g. an undamped support, whose layer is singular at its critical wavenumber
     const std::string failed = static_report_.summary();
+    if (contact_.prescribed_longitudinal_creepage != 0.0)  // the static start has no spin rate to set
+      throw std::runtime_error("steady rolling state for the prescribed longitudinal creepage: " + failed);
     y = start_state(t0, false);
     static_report_.note = "static start: the steady rolling state did not converge (" + failed + ")";
     if (!static_report_.converged)
       throw std::runtime_error("static equilibrium under the axle load: " + static_report_.summary());
     return y;
   }
+  if (contact_.prescribed_longitudinal_creepage != 0.0)
+    throw std::invalid_argument("a prescribed longitudinal creepage needs the rolling start (solver.start = rolling)");
   std::vector<double> y = start_state(t0, false);
   static_report_.note = "static start (solver.start = static)";
   if (!static_report_.converged)
@@ -316,9 +334,56 @@ std::vector<double> CoupledModel::start_state(double t0, bool rolling) {
     diag.push_back(-operator_.coeff(int(v), int(v)) - (pert[v] - base[v]) / dv);
   }
   static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
-  static_report_.held_coordinates = int(all_pairs.size() + (spin_rate ? 1 : 0) - pairs.size());
+  const int held = int(all_pairs.size() + (spin_rate ? 1 : 0) - pairs.size());
+  if (spin_rate && contact_.prescribed_longitudinal_creepage != 0.0 && static_report_.converged) {
+    pairs.pop_back(), diag.pop_back();  // the spin rate is set, not solved, from here on
+    hold_prescribed_creepage(t0, std::move(pairs), std::move(diag), y);
+  }
+  static_report_.held_coordinates = held;
   rolling_spin_rate_ = spin_rate ? y[wheelset_v_offset() + std::size_t(spin)] : 0.0;
   return y;
+}
+
+double CoupledModel::mean_longitudinal_creepage(double t, const std::vector<double>& y) {
+  return 0.5 * (contact_state(0, t, y.data()).creepages.longitudinal + contact_state(1, t, y.data()).creepages.longitudinal);
+}
+
+void CoupledModel::hold_prescribed_creepage(double t0, std::vector<PositionVelocityPair> pairs, std::vector<double> diag,
+                                            std::vector<double>& y) {
+  // A prescribed steady creepage ξ0 is a spin rate, not a load: the creepage is linear in the
+  // spin rate (∂ξ/∂β̇ = the wheel's lever / V), the rest of the steady state depends on it only
+  // through the creep forces. So: set the rate for ξ0, solve the other coordinates with the rate
+  // held, then the torque is what the spin row lacks, T = −β̈ / (β̈ per N m), which makes the
+  // state an exact steady rolling state of the run with that torque. The creep forces shift the
+  // rest slightly, which moves ξ: a few Newton steps on the rate (ξ is linear in it up to the
+  // second-order contact geometry) until |ξ − ξ0| is at the static solve's resolution.
+  const double xi0 = contact_.prescribed_longitudinal_creepage;
+  const std::size_t v = wheelset_v_offset() + std::size_t(wheelset_->spin_coordinate());
+  const double lever = wheels_[0]->wheel_contact_map().col(wheelset_->spin_coordinate()).norm();
+  const double dv = 1e-6 * track_->speed() / std::max(lever, 1e-12);
+  const double tolerance = 1e-4 * std::abs(xi0) + 1e-9;
+  double xi = mean_longitudinal_creepage(t0, y);
+  for (int it = 0; it < 6 && std::abs(xi - xi0) > tolerance; ++it) {
+    y[v] += dv;
+    const double slope = (mean_longitudinal_creepage(t0, y) - xi) / dv;
+    y[v] -= dv;
+    if (!(slope != 0.0) || !std::isfinite(slope)) break;
+    y[v] += (xi0 - xi) / slope;
+    const long before = static_report_.residual_evaluations;
+    static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
+    static_report_.residual_evaluations += before;
+    xi = mean_longitudinal_creepage(t0, y);
+  }
+  if (std::abs(xi - xi0) > tolerance) {
+    static_report_.converged = false;
+    static_report_.note = "the prescribed longitudinal creepage " + std::to_string(xi0) + " was not reached (" +
+                          std::to_string(xi) + ")";
+    return;
+  }
+  std::vector<double> ydot(size_, 0.0), fe(size_, 0.0);
+  operator_.multiply_add(y.data(), ydot.data());
+  explicit_rhs(t0, y.data(), fe.data());
+  drive_torque_ -= (ydot[v] + fe[v]) / wheelset_->spin_acceleration_per_torque();
 }
 
 std::vector<OutputChannel> CoupledModel::output_channels() const {
@@ -461,6 +526,8 @@ std::vector<std::pair<std::string, std::string>> CoupledModel::attributes() cons
     }
     return s;
   };
+  char torque[64];  // N m: the given torque or the one solved for a prescribed creepage
+  std::snprintf(torque, sizeof torque, "%.17g N m", drive_torque_);
   std::vector<double> rail_hz;
   for (double w : track_->basis(0).pair_omegas()) rail_hz.push_back(w / (2.0 * 3.14159265358979323846));
   return {{"rail_mode_count", std::to_string(track_->basis(0).mode_count()) + " per rail"},
@@ -468,7 +535,8 @@ std::vector<std::pair<std::string, std::string>> CoupledModel::attributes() cons
           {"wheelset_mode_count", std::to_string(wheelset_->dof_count())},
           {"wheelset_mode_frequencies_hz",
            outputs_.wheelset_mode_frequencies.empty() ? "rigid wheelset" : list(outputs_.wheelset_mode_frequencies) + " (at rest)"},
-          {"static_start", static_report_.summary()}};
+          {"static_start", static_report_.summary()},
+          {"drive_torque", torque}};
 }
 
 std::vector<SubsystemInfo> CoupledModel::subsystems() const {

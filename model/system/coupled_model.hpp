@@ -37,7 +37,18 @@ struct CoupledContactSetup {
   double probe_grid_step = 1e-3;  ///< m, spacing of the contact probe points across tread and head
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
-  double imposed_longitudinal_creepage = 0.0;  ///< WheelRailCouplingSettings
+  /// Traction/braking. Driving torque on the axle about +Y, N m (DESIGN.md §1: the wheelset
+  /// spins at Ω = V/r0 > 0 about +Y): > 0 traction (the creep forces on the wheels point along
+  /// +X), < 0 braking; it acts on the wheelset's spin coordinate (rigid spin angle or the
+  /// flexible basis's rigid rotation mode). In the steady rolling state it is balanced by the
+  /// longitudinal creep forces, Σ F_x r = T; the net tractive force T/r is taken by the imposed
+  /// constant speed (no longitudinal degree of freedom: the moving frame holds the wheelset, like
+  /// a rigid longitudinal link to the vehicle).
+  double drive_torque = 0.0;
+  /// ≠ 0: the rolling start solves the torque that holds this steady longitudinal creepage
+  /// (mean of the two wheels; traction < 0, braking > 0) on the undisturbed rail, and the run
+  /// keeps that torque (static_equilibrium(); replaces drive_torque).
+  double prescribed_longitudinal_creepage = 0.0;
   double contact_x = 0.0;  ///< m, moving-frame position of the wheelset on the rails
   double axle_load = 120e3;  ///< N, static load of the wheelset on the rails (for the static start)
   RoughnessLateralExtent roughness_extent;
@@ -76,7 +87,8 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::vector<SubsystemInfo> subsystems() const override;
   [[nodiscard]] std::string description() const override { return description_; }
   /// rail_mode_count, rail_mode_frequencies_hz (per (n, j) pair), wheelset_mode_count,
-  /// wheelset_mode_frequencies_hz, static_start (solver report)
+  /// wheelset_mode_frequencies_hz, static_start (solver report), drive_torque ("T N m": given, or
+  /// solved for a prescribed creepage)
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> attributes() const override;
 
   [[nodiscard]] const TrackSystem& track() const { return *track_; }
@@ -93,6 +105,9 @@ class CoupledModel final : public SimulationModel {
   /// Mutable coupling of wheel w, for linearisations about a state (WheelRailCoupling::patch_at).
   [[nodiscard]] WheelRailCoupling& coupling(int w) { return *wheels_[std::size_t(w)]; }
   [[nodiscard]] const StaticSolveReport& static_report() const { return static_report_; }
+  /// N m, the driving torque of the run: CoupledContactSetup::drive_torque, or the torque the
+  /// rolling start solved for a prescribed creepage (valid after static_equilibrium()).
+  [[nodiscard]] double drive_torque() const { return drive_torque_; }
   /// true (default): static_equilibrium() is the steady rolling state (steady spin rate solved
   /// for, negative-stiffness support coordinates solved); false: the plain static start that
   /// holds both at zero (the behaviour before issue #15). See static_equilibrium().
@@ -113,6 +128,12 @@ class CoupledModel final : public SimulationModel {
   void initial_wheelset_guess(double t0, std::vector<double>& y);
   /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_
   std::vector<double> start_state(double t0, bool rolling);
+  /// the rolling start with the spin rate set to hold contact_.prescribed_longitudinal_creepage
+  /// and the torque solved; sets static_report_ and drive_torque_
+  void hold_prescribed_creepage(double t0, std::vector<PositionVelocityPair> pairs, std::vector<double> diag,
+                                std::vector<double>& y);
+  /// mean longitudinal creepage of the two wheels at (t, y)
+  double mean_longitudinal_creepage(double t, const std::vector<double>& y);
 
   std::unique_ptr<TrackSystem> track_;
   std::unique_ptr<wheelset::WheelsetModel> wheelset_;
@@ -127,6 +148,7 @@ class CoupledModel final : public SimulationModel {
   std::vector<double> linearisation_scratch_;  // track rows, zero between uses
   bool rolling_start_ = true;
   double rolling_spin_rate_ = 0.0;  // steady rate of the spin coordinate found by the rolling start
+  double drive_torque_ = 0.0;       // N m about +Y on the spin coordinate (CoupledContactSetup)
   std::unique_ptr<core::ForkJoin> fork_join_ = std::make_unique<core::ForkJoin>(1);
 };
 

@@ -227,7 +227,6 @@ contact::Creepages WheelRailCoupling::creepages_for(const Eigen::Vector3d& relat
   ck.side = settings_.side;
   contact::Creepages c = contact::creepages(ck);
   c.spin += elastic_spin_rate_ / settings_.speed;  // elastic rotation rates about n (step 7)
-  c.longitudinal += settings_.imposed_longitudinal_creepage;  // traction/braking (growth traffic)
   return c;
 }
 

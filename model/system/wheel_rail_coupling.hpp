@@ -78,9 +78,6 @@ struct WheelRailCouplingSettings {
   contact::ContactReference reference = contact::ContactReference::patch;
   contact::ContactSolverSettings solver;
   double friction_coefficient = 0.3;
-  /// steady creepage added to the kinematic ξ (traction < 0, braking > 0): stands for a
-  /// driving/braking torque, which the wheelset (no spin DOF) cannot take as a load
-  double imposed_longitudinal_creepage = 0.0;
   double speed = 0.0;          ///< V, m/s
   double contact_x = 0.0;      ///< moving-frame x of the wheelset centre on the rail, m
   std::size_t wheelset_q_offset = 0, wheelset_v_offset = 0;  ///< wheelset state blocks

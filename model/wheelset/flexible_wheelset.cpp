@@ -52,6 +52,7 @@ FlexibleWheelset::FlexibleWheelset(std::shared_ptr<const WheelsetModalBasis> bas
   const auto mp = geometry::section_mass_properties(b.mesh, b.material.density, true);
   mass_ = mp.mass, polar_ = mp.polar_inertia, transverse_ = mp.transverse_inertia;
   compute_modal_integrals();
+  compute_spin_rotation();
   options_.loads.validate(mass_);
   compute_stress_stiffness();
   compute_suspension_and_loads();
@@ -62,6 +63,19 @@ int FlexibleWheelset::spin_coordinate() const {
   for (int i = 0; i < b.size(); ++i)
     if (b.is_rigid(i) && b.harmonic[i] == 0 && b.family[i] == 1 && b.symmetry[i] > 0) return i;
   return -1;
+}
+
+void FlexibleWheelset::compute_spin_rotation() {
+  const int spin = spin_coordinate();
+  if (spin < 0) return;
+  // a rigid rotation β about +Y moves every particle by u_θ = β r; the mode's circumferential
+  // displacement is u_θ = −T(r, y) (family 1, n = 0: evaluate_point), so β per unit coordinate is
+  // −T / r at any node off the axis — taken at the outermost node, where it is best resolved
+  const auto& b = *basis_;
+  int outer = 0;
+  for (int a = 1; a < b.mesh.node_count(); ++a)
+    if (b.mesh.r[std::size_t(a)] > b.mesh.r[std::size_t(outer)]) outer = a;
+  spin_rotation_ = -node_major_(3 * b.shape[spin] + 1, outer) / b.mesh.r[std::size_t(outer)];
 }
 
 std::string FlexibleWheelset::dof_name(int i) const {

@@ -49,6 +49,9 @@ class FlexibleWheelset final : public WheelsetModel {
   [[nodiscard]] double mass() const override { return mass_; }
   /// the rigid n = 0 torsional ("sin"), mirror-symmetric mode; −1 if the basis lacks it
   [[nodiscard]] int spin_coordinate() const override;
+  /// the rotation about +Y per unit coordinate of the rigid rotation mode (mass-normalised:
+  /// ±1/√I_p), which is also its acceleration per N m of axle torque
+  [[nodiscard]] double spin_acceleration_per_torque() const override { return spin_rotation_; }
 
   [[nodiscard]] const WheelsetModalBasis& basis() const { return *basis_; }
   /// G (skew), A, K_σ (per Ω²), f (per Ω²) in modal coordinates.
@@ -65,6 +68,7 @@ class FlexibleWheelset final : public WheelsetModel {
 
  private:
   void compute_modal_integrals();
+  void compute_spin_rotation();
   void compute_stress_stiffness();
   void compute_suspension_and_loads();
 
@@ -72,6 +76,7 @@ class FlexibleWheelset final : public WheelsetModel {
   FlexibleWheelsetOptions options_;
   SectionLocator locator_;
   double omega_ = 0, mass_ = 0, polar_ = 0, transverse_ = 0;
+  double spin_rotation_ = 0;  // rad about +Y per unit of the spin coordinate
   int max_harmonic_ = 0;
   Eigen::MatrixXd G_, A_, Ks_, Keff_, Ceff_;
   /// Shapes node-major: column = node, rows (R, T, Y) of every shape column (contiguous reads

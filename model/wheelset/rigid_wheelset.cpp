@@ -48,7 +48,6 @@ void RigidWheelset::build(const RigidWheelsetOptions& o) {
   }
   // Weight plus sprung load = the axle load, downward through the centre (symmetric journals).
   Q[vertical] = -o.loads.axle_load;
-  Q[spin] = o.loads.drive_torque;  // I_p β̈ = M_y + T
   constant_ = M_.diagonal().cwiseInverse().cwiseProduct(Q);
 }
 

@@ -37,6 +37,7 @@ class RigidWheelset final : public WheelsetModel {
   [[nodiscard]] const Eigen::VectorXd& constant_acceleration() const override { return constant_; }
   [[nodiscard]] double mass() const override { return mass_; }
   [[nodiscard]] int spin_coordinate() const override { return spin; }
+  [[nodiscard]] double spin_acceleration_per_torque() const override { return 1.0 / polar_; }  // I_p β̈ = M_y + T
   [[nodiscard]] double polar_inertia() const { return polar_; }
   [[nodiscard]] double transverse_inertia() const { return transverse_; }
   /// Mass, stiffness and damping matrices (5×5) of M q̈ + C q̇ + K q = Q.

@@ -31,13 +31,6 @@ struct SpatialPoint {
 struct WheelsetLoads {
   double axle_load = 120e3;  ///< total vertical load of the wheelset on the rails, N (paper Table 1)
   double gravity = 9.81;     ///< m/s²
-  /// Driving torque on the axle about +Y, N m (DESIGN.md §1: the wheelset spins at Ω = V/r0 > 0
-  /// about +Y): > 0 traction (drives the spin, the creep forces on the wheels point along +X),
-  /// < 0 braking. In the steady rolling state it is balanced by the longitudinal creep forces,
-  /// Σ F_x r = T. The net tractive force T/r is taken by the imposed constant speed (the
-  /// wheelset has no longitudinal degree of freedom: the moving frame holds it, like a rigid
-  /// longitudinal link to the vehicle).
-  double drive_torque = 0.0;
   /// The wheelset weight acts as a body force; the rest of the axle load (the sprung load)
   /// acts downward at the two journal centres, half each. Throws if axle_load < weight.
   void validate(double wheelset_mass) const;
@@ -97,6 +90,10 @@ class WheelsetModel {
   /// Index of the coordinate of the rigid rotation about the axle (the spin perturbation), whose
   /// steady rate the rolling start solves for; −1 if the model has none.
   [[nodiscard]] virtual int spin_coordinate() const = 0;
+  /// Acceleration of the spin coordinate per N m of torque about +Y on the axle (its generalised
+  /// force per unit torque over its mass): 1/I_p for the rigid spin angle, the rotation per unit
+  /// coordinate of the mass-normalised rigid rotation mode for the flexible basis; 0 without one.
+  [[nodiscard]] virtual double spin_acceleration_per_torque() const = 0;
 };
 
 /// Cartesian (track axes) unit vectors of the cylindrical basis at angle θ.
