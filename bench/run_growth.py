@@ -139,6 +139,7 @@ def main():
     if "file" in parts:
         exe = a.file_bench or os.path.join(os.path.dirname(os.path.abspath(a.wtsim)), "bench", "bench_growth_file")
         t0, c0 = time.monotonic(), cpu_children()
+        blocks0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_oublock  # 512-byte blocks written
         r = subprocess.run([exe, "--generations", "100", "--dir", os.path.join(tmp, "file")], capture_output=True,
                            text=True)
         if r.returncode != 0:
@@ -147,7 +148,9 @@ def main():
         blocks["file"] = block([
             f"| growth file of case (a)'s size (12000 × 40 cells, both rails), 101 appends through the writer of "
             f"`wtsim grow` | {total.removeprefix('total: ')} |",
-            f"| ... CPU time (user + system) | {cpu_children() - c0:.1f} s |"])
+            f"| ... CPU time (user + system) | {cpu_children() - c0:.1f} s |",
+            f"| ... bytes written to storage (getrusage ru_oublock × 512) | "
+            f"{512e-9 * (resource.getrusage(resource.RUSAGE_CHILDREN).ru_oublock - blocks0):.1f} GB |"])
 
     lines = []
     for name in ("generations", "wear", "full", "file"):

@@ -25,10 +25,10 @@ namespace {
 constexpr double max_update = 5e-8;      // m, growth.max_update of the small case
 constexpr double wheel_load = 0.5 * 120e3;  // N, static load per wheel (wheelset.axle_load default)
 
-// The small growth case with one passage per generation over a 60 mm section (5 patch lengths).
+// The small growth case (150 mm section, the shortest allowed is 10 patch lengths) with one
+// passage per generation.
 std::string one_passage_case(const std::string& traffic_extra = "") {
   std::string s = wtsim::test::small_growth_case();
-  s.replace(s.find("section_end = 0.25"), 18, "section_end = 0.16");
   s.replace(s.find("passages = 2"), 12, "passages = 1");
   return s + traffic_extra;
 }
@@ -51,17 +51,21 @@ GrowthRun grow_one_generation(const std::string& name, const std::string& text, 
   const auto done = nc.read("generation_complete");
   REQUIRE(done.size() == 2);
   CHECK(done[1] == 1.0);
-  const auto volume = nc.read("passage_worn_volume"), map = nc.read("roughness_map");
+  const auto volume = nc.read("passage_worn_volume");
   const auto force = nc.read("passage_normal_force_mean"), force_rms = nc.read("passage_normal_force_rms");
   REQUIRE(volume.size() == 2);  // [generation][passage]
   CHECK(std::isfinite(volume[1]));
   CHECK(volume[1] > 0.0);
-  const std::size_t cells = map.size() / 2;
+  // the adaptive update: the largest change of r(X, s) over both rails is max_update
   double largest = 0.0;
-  for (std::size_t k = 0; k < cells; ++k) largest = std::max(largest, std::abs(map[cells + k] - map[k]));
+  for (const char* name : {"roughness_map", "roughness_map_opposite"}) {
+    const auto map = nc.read(name);  // [generation][x][s]
+    const std::size_t cells = map.size() / 2;
+    for (std::size_t k = 0; k < cells; ++k) largest = std::max(largest, std::abs(map[cells + k] - map[k]));
+  }
   MESSAGE(name << ": worn volume " << volume[1] << " m3, largest change of r " << largest << " m, mean normal force "
                << force[1] << " N (rms " << force_rms[1] << " N)");
-  CHECK(largest == doctest::Approx(max_update).epsilon(1e-6));  // rounding of r ~ 1e-5 m: << 1e-6 of 5e-8 m
+  CHECK(std::abs(largest - max_update) <= 1e-9 * max_update);  // rounding of r ~ 1e-5 m: ~1e-21 m
   // mean over the passage = static load, up to the finite record of a fluctuating force (3 rms)
   // and 1/cos γ − 1 ≤ 1 % of the normal to the vertical load (contact angle < 8°)
   CHECK(std::abs(force[1] - wheel_load) <= 3.0 * force_rms[1] + 0.01 * wheel_load);

@@ -1,7 +1,9 @@
 // The growth file survives a SIGKILL at any point of its updates (io/growth_output.hpp: every
-// change is made on a copy that is renamed over the file): a child process writes generations
-// of a large record as fast as it can and is killed after delays spread over creation, writes
-// and renames; after every kill the file opens, and its complete generations read back intact.
+// change is made on a shadow copy that is renamed over the file; the replaced version is the next
+// shadow): a child process writes generations of a large record as fast as it can and is killed
+// after delays spread over creation, writes, catch-ups of the shadow and renames; after every
+// kill the file opens, its complete generations read back intact, and a resumed writer appends
+// to it.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,19 +49,33 @@ TEST_CASE("growth file: readable with every complete generation intact after a S
   for (int trial = 0; trial < 24; ++trial) {
     fs::remove(path);
     fs::remove(path + ".partial");
+    fs::remove(path + ".previous");
+    int progress[2];
+    REQUIRE(pipe(progress) == 0);
     const pid_t pid = fork();
     REQUIRE(pid >= 0);
     if (pid == 0) {
+      close(progress[0]);
       try {
         wtsim::io::GrowthOutput out(path, layout(), true);
         out.set_attribute("run_status", "running");
-        for (std::size_t g = 0;; ++g) out.write(g, record(g));
+        for (std::size_t g = 0;; ++g) {
+          out.write(g, record(g));
+          if (write(progress[1], "g", 1) != 1) break;  // one byte per completed generation
+        }
       } catch (...) {
       }
       _exit(3);
     }
-    usleep(useconds_t(5000 + 25000 * trial));  // 5 ms … 0.6 s: creation, attribute, writes, renames
+    close(progress[1]);
+    // kill after trial % 4 completed generations (0: during the creation) plus a delay spread
+    // over an update (0 … 23 × 4 ms): creation, attribute, writes, catch-ups of the shadow and
+    // renames, whatever the machine's load
+    char byte = 0;
+    for (int g = 0; g < trial % 4; ++g) REQUIRE(read(progress[0], &byte, 1) == 1);
+    usleep(useconds_t(4000 * trial));
     kill(pid, SIGKILL);
+    close(progress[0]);
     int status = 0;
     waitpid(pid, &status, 0);
     INFO("trial " << trial);
@@ -78,6 +94,30 @@ TEST_CASE("growth file: readable with every complete generation intact after a S
         CHECK(map[g * 80000 + 12345] == double(g) + 1e-6 * 12345.0);
       }
       if (complete > 0) ++killed_with_generations;
+    }
+    // a resumed writer (its first update copies the file: the shadow a killed process left is not
+    // trusted) appends two more generations, the second on the kept shadow: all read back intact
+    {
+      std::size_t complete = 0;
+      {
+        wtsim::io::GrowthOutput out(path, layout());
+        complete = out.completed_generations();
+        out.write(complete, record(complete));
+        out.write(complete + 1, record(complete + 1));
+        out.set_attribute("run_status", "completed");
+      }
+      CHECK_FALSE(fs::exists(path + ".partial"));  // a clean end removes the shadow
+      const wtsim::io::NetcdfReader nc(path);
+      const auto done = nc.read("generation_complete");
+      const auto axles = nc.read("cumulative_axles");
+      const auto map = nc.read("roughness_map");
+      REQUIRE(done.size() == complete + 2);
+      for (std::size_t g = 0; g < complete + 2; ++g) {
+        CHECK(done[g] == 1.0);
+        CHECK(axles[g] == double(g));
+        CHECK(map[g * 80000 + 12345] == double(g) + 1e-6 * 12345.0);
+      }
+      CHECK(nc.attribute("", "run_status") == "completed");
     }
   }
   CHECK(killed_with_generations > 0);  // the delays reached the generation writes
