@@ -62,6 +62,12 @@ TEST_CASE("wtsim grow: bad growth input is rejected with exit code 2") {
       "growth.dx");
   bad("no_traffic.toml", std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")),
       "[[growth.traffic]]", false);
+  {  // traction on the flexible wheelset needs a longitudinal suspension to take the force
+    std::string flexible = small_case;
+    flexible.replace(flexible.find("model = \"rigid\""), 15, "model = \"flexible\"");
+    flexible.insert(flexible.find("axles = 1000.0"), "torque = 1000.0\n");
+    bad("flexible_traction.toml", flexible, "longitudinal_stiffness");
+  }
   bad("traffic_as_table.toml",
       std::string(small_case).substr(0, std::string(small_case).find("[[growth.traffic]]")) + "[growth.traffic]\naxles = 1.0\n",
       "array of tables");
