@@ -39,6 +39,9 @@ class ContactPotentialGradient {
  private:
   const contact::ContactGeometryTable& table_;
   contact::WheelSide side_;
+  /// Forward step in Δy for a lookup at dy of `sample` (backward at the table's upper end), m.
+  [[nodiscard]] double forward_step(double dy, const contact::ContactSample& sample) const;
+
   double youngs_modulus_, poisson_ratio_;
   contact::EkpNormalSolver ekp_;
   contact::ContactPatchField field_;
