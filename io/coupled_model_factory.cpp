@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
+#include "io/contact_table_cache.hpp"
 #include "io/input_error.hpp"
 #include "io/model_factory.hpp"
 #include "io/profile_selection.hpp"
@@ -35,32 +35,6 @@ std::vector<OutlineCrossing> crossings(const std::vector<Eigen::Vector2d>& outli
     out.push_back({p[1 - k], d.y(), -d.x()});  // CCW: outward normal = (dz, −dy)
   }
   return out;
-}
-
-/// The contact geometry table depends only on the two profiles and the wheel–rail setup, and
-/// is about 40 % of a flexible model build; the members of a sweep (validated one after the
-/// other at plan time) mostly share it, so the last table built is kept for an identical input.
-std::shared_ptr<const contact::ContactGeometryTable> contact_table(const geometry::ProfileCurve& wheel,
-                                                                   const geometry::ProfileCurve& rail,
-                                                                   const geometry::WheelRailSetup& setup) {
-  const auto key_of = [&] {
-    std::vector<double> k = {setup.gauge, setup.gauge_measuring_depth, setup.back_to_back, setup.tape_circle_offset,
-                             setup.nominal_rolling_radius, setup.rail_inclination, double(wheel.y_samples().size())};
-    for (const auto* p : {&wheel, &rail}) {
-      k.insert(k.end(), p->y_samples().begin(), p->y_samples().end());
-      k.insert(k.end(), p->z_samples().begin(), p->z_samples().end());
-    }
-    return k;
-  };
-  static std::mutex guard;
-  static std::vector<double> last_key;
-  static std::shared_ptr<const contact::ContactGeometryTable> last_table;
-  auto key = key_of();
-  const std::lock_guard<std::mutex> lock(guard);
-  if (last_table && key == last_key) return last_table;
-  last_table = std::make_shared<const contact::ContactGeometryTable>(wheel, rail, setup);
-  last_key = std::move(key);
-  return last_table;
 }
 
 }  // namespace
@@ -179,7 +153,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
     setup.validate();
     contact.wheel_tread = std::make_shared<geometry::ProfileCurve>(load_wheel_profile(profiles));
     contact.rail_head = std::make_shared<geometry::ProfileCurve>(load_rail_profile(profiles));
-    contact.table = contact_table(*contact.wheel_tread, *contact.rail_head, setup);
+    contact.table = cached_contact_table(*contact.wheel_tread, *contact.rail_head, setup, {}, cache).table;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -312,6 +312,40 @@ ContactGeometryTable::ContactGeometryTable(const ProfileCurve& wheel_left, const
   build(wheels, rails);
 }
 
+ContactGeometryTable::ContactGeometryTable(const geometry::WheelRailSetup& setup, const ContactTableOptions& options,
+                                           ContactTableColumns columns)
+    : setup_(setup), options_(options) {
+  setup_.validate();
+  options_.validate();
+  const std::size_t nrows = static_cast<std::size_t>(std::llround((options_.dy_max - options_.dy_min) / options_.dy_step)) + 1;
+  const std::size_t ns = static_cast<std::size_t>(2 * std::lround(options_.gap_half_width / options_.gap_step) + 1);
+  const auto require = [&](const char* name, std::size_t size, std::size_t expected) {
+    if (size != expected) {
+      std::ostringstream os;
+      os << "contact table column " << name << " has " << size << " entries, expected " << expected;
+      throw std::invalid_argument(os.str());
+    }
+  };
+  require("dy", columns.dy.size(), nrows);
+  require("roll", columns.roll.size(), nrows);
+  require("vertical", columns.vertical.size(), nrows);
+  require("delta_r", columns.delta_r.size(), nrows);
+  require("s", columns.s.size(), ns);
+  for (auto& side : columns.side)
+    ContactTableSide::for_each_column(side, [&](const char* name, const auto& column, bool per_s) {
+      require(name, column.size(), per_s ? nrows * ns : nrows);
+    });
+  dy_ = std::move(columns.dy);
+  roll_ = std::move(columns.roll);
+  vertical_ = std::move(columns.vertical);
+  delta_r_ = std::move(columns.delta_r);
+  s_ = std::move(columns.s);
+  for (int w = 0; w < 2; ++w) {
+    side_[w] = std::move(columns.side[w]);
+    rail_y0_[w] = columns.rail_origin_y[w];
+  }
+}
+
 void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCurve* rails[2]) {
   const ContactTableOptions& o = options_;
   const std::size_t nrows = static_cast<std::size_t>(std::llround((o.dy_max - o.dy_min) / o.dy_step)) + 1;

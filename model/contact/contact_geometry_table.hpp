@@ -92,6 +92,48 @@ struct ContactTableSide {
   /// side) — the deformed interface of two bodies with equal elastic constants; its normal is
   /// inclined by atan(slope) toward the gauge side from n (ContactGapView::surface_slope)
   std::vector<double> surface_slope;
+
+  /// Calls f(name, column, per_s) for every column above (std::vector<double> or
+  /// std::vector<int>; per_s: row-major over (row, s) rather than one entry per row):
+  /// the contact-table cache (io/contact_table_cache.cpp) stores and restores exactly these, so
+  /// a new column must be listed here (the static_assert below counts them).
+  template <class Self, class F>
+  static void for_each_column(Self& side, F&& f) {
+    f("wheel_y", side.wheel_y, false);
+    f("rail_y", side.rail_y, false);
+    f("track_y", side.track_y, false);
+    f("track_z", side.track_z, false);
+    f("contact_angle", side.contact_angle, false);
+    f("rolling_radius", side.rolling_radius, false);
+    f("longitudinal_curvature", side.longitudinal_curvature, false);
+    f("transverse_curvature", side.transverse_curvature, false);
+    f("wheel_transverse_curvature", side.wheel_transverse_curvature, false);
+    f("rail_transverse_curvature", side.rail_transverse_curvature, false);
+    f("contact_jump", side.contact_jump, false);
+    f("has_second", side.has_second, false);
+    f("second_wheel_y", side.second_wheel_y, false);
+    f("second_rail_y", side.second_rail_y, false);
+    f("second_s", side.second_s, false);
+    f("second_gap", side.second_gap, false);
+    f("second_contact_angle", side.second_contact_angle, false);
+    f("second_rolling_radius", side.second_rolling_radius, false);
+    f("gap_valid_s_min", side.gap_valid_s_min, false);
+    f("gap_valid_s_max", side.gap_valid_s_max, false);
+    f("separation", side.separation, true);
+    f("longitudinal_curvature_s", side.longitudinal_curvature_s, true);
+    f("surface_slope", side.surface_slope, true);
+  }
+  static constexpr int column_count = 23;
+};
+static_assert(sizeof(ContactTableSide) == ContactTableSide::column_count * sizeof(std::vector<double>),
+              "a column was added to ContactTableSide: list it in for_each_column");
+
+/// Every array of a built table: what the contact-table cache stores, and what the restoring
+/// constructor takes back (row i <-> dy[i]; the per-s columns are row-major [row * s.size() + j]).
+struct ContactTableColumns {
+  std::vector<double> dy, roll, vertical, delta_r, s;  ///< m, rad, m, m, m
+  ContactTableSide side[2];
+  double rail_origin_y[2] = {0.0, 0.0};  ///< m
 };
 
 /// Interpolated contact of one wheel; `gap` spans point into the workspace and the table.
@@ -149,6 +191,10 @@ struct ContactTableSummary {
   int jumps_right = 0;
 };
 
+/// Version of the table construction (build()): part of the contact-table cache key, so bump it
+/// whenever a change to the construction changes any column, or cached tables stay stale.
+inline constexpr int kContactTableConstructionVersion = 1;
+
 class ContactGeometryTable {
  public:
   /// Same wheel and rail profile on both sides (mirrored).
@@ -158,6 +204,11 @@ class ContactGeometryTable {
   ContactGeometryTable(const geometry::ProfileCurve& wheel_left, const geometry::ProfileCurve& wheel_right,
                        const geometry::ProfileCurve& rail_left, const geometry::ProfileCurve& rail_right,
                        const geometry::WheelRailSetup& setup, const ContactTableOptions& options = {});
+
+  /// A table built before, from its columns (the contact-table cache). Throws
+  /// std::invalid_argument if the column lengths do not match the options' grids.
+  ContactGeometryTable(const geometry::WheelRailSetup& setup, const ContactTableOptions& options,
+                       ContactTableColumns columns);
 
   std::size_t rows() const { return dy_.size(); }
   std::span<const double> dy() const { return dy_; }               ///< m

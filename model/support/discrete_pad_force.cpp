@@ -135,11 +135,11 @@ long DiscretePadForce::block_entries() const {
 
 // Class r = min(n mod S, S − n mod S). Block columns: the congruent convolution at x_0 = 0,
 // V = 0 (synthesise → convolve_fast → project) for one unit modal displacement (β part) or rate
-// (η part) at a time, evaluated only where it is not zero: the unit input of a mode at harmonic n
-// fills the field at ±n only, and the convolution carries it only to the harmonics of its class.
-// The terms left out are exact zeros of the full evaluation, so the blocks are bitwise those of
-// probing the whole operator (which cost ~nclass times more: 4e9 instructions for two rails at
-// 7 kHz, a third of a cached run's set-up).
+// (η part) at a time. The unit input of a mode at harmonic n fills the field at ±n only, and the
+// convolution carries it only to the harmonics of its class, so each entry is a kernel value
+// times a foot-channel Gram product of the two pairs' shapes (computed per class as a matrix
+// product; probing the whole operator cost 4e9 instructions for two rails at 7 kHz, the scalar
+// loop over the channels per entry 1e9).
 void DiscretePadForce::build_blocks() {
   const int nclass = sleepers_ / 2 + 1;
   const auto class_of = [&](int n) {
@@ -157,20 +157,50 @@ void DiscretePadForce::build_blocks() {
       pair_of_mode[static_cast<std::size_t>(pair_mode_[static_cast<std::size_t>(p)] + f)] = p;
     }
   }
-  std::vector<std::vector<int>> class_harmonics(static_cast<std::size_t>(nclass));  // n = 0 … n_max of each class
-  for (int n = 0; n <= n_max_; ++n) class_harmonics[static_cast<std::size_t>(class_of(n))].push_back(n);
-
-  const std::size_t nc = static_cast<std::size_t>(channels_);
-  const double theta = 0.0;  // x_0 = 0
+  // The probe of mode t (harmonic n, pair p) seen by mode o (harmonic n_o, pair p_o) reduces to
+  // foot-channel Gram products: the congruent convolution at x_0 = 0 carries the unit field
+  // g = ½ s_p ζ_c (ζ_c = β_c z + η_c z_v, σ_x applied; ½ only for n > 0) to harmonic n_o with the
+  // kernel a = K_j at n_o + jS = n and b = K_j at n_o + jS = −n (K_j = −S ℓ sinc(|j|S k_1 ℓ/2)),
+  // so the projection Σ_i (B s)_{c,p_o,i} f_{c,i} is ½ G_c(p_o, p) (a ζ_c + b conj ζ_c) with
+  // G_c = (B s)_c s_cᵀ over the pairs of the class. One matrix product per class and component
+  // replaces the scalar loop over the ~100 foot channels per block entry (round-off equal to it).
   const int jmax = (2 * n_max_) / sleepers_;
-  std::vector<Complex> g_pos(nc), f_class;  // field at +n (−n is its conjugate), force at the class harmonics
+  const auto kernel_to = [&](int n_o, int target) {  // K_j with n_o + jS = target, 0 if none
+    const int d = target - n_o;
+    if (d % sleepers_ != 0 || std::abs(d / sleepers_) > jmax) return 0.0;
+    return -(sleepers_ * footprint_ * sinc_[static_cast<std::size_t>(std::abs(d))]);
+  };
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const auto channels_of = [&](const std::vector<double>& shapes, int c) {  // pairs × nf view of component c
+    return Eigen::Map<const RowMatrix, 0, Eigen::OuterStride<>>(shapes.data() + c * nf_, pairs_, nf_,
+                                                               Eigen::OuterStride<>(channels_));
+  };
+  std::vector<int> local_pair(static_cast<std::size_t>(pairs_), -1);
   std::vector<double> out(static_cast<std::size_t>(modes_), 0.0);
   std::vector<std::array<Eigen::MatrixXd, 2>> probed(static_cast<std::size_t>(nclass));  // [K | C] per class and parity
   double leak = 0.0, scale = 0.0;
   for (int r = 0; r < nclass; ++r) {
     const auto& mem = members[static_cast<std::size_t>(r)];
-    const auto& harmonics = class_harmonics[static_cast<std::size_t>(r)];
-    f_class.assign(harmonics.size() * nc, Complex(0.0));
+    std::vector<int> class_pairs;
+    for (const auto& family_list : mem)
+      for (int o : family_list) {
+        const int p = pair_of_mode[static_cast<std::size_t>(o)];
+        if (local_pair[static_cast<std::size_t>(p)] < 0) {
+          local_pair[static_cast<std::size_t>(p)] = static_cast<int>(class_pairs.size());
+          class_pairs.push_back(p);
+        }
+      }
+    const auto np = static_cast<Eigen::Index>(class_pairs.size());
+    std::array<Eigen::MatrixXd, 3> gram;  // G_c(p_o, p), local pair indices
+    for (int c = 0; c < 3; ++c) {
+      const auto sh = channels_of(shape_, c), sb = channels_of(shape_b_, c);
+      RowMatrix sh_class(np, nf_), sb_class(np, nf_);
+      for (Eigen::Index k = 0; k < np; ++k) {
+        sh_class.row(k) = sh.row(class_pairs[static_cast<std::size_t>(k)]);
+        sb_class.row(k) = sb.row(class_pairs[static_cast<std::size_t>(k)]);
+      }
+      gram[static_cast<std::size_t>(c)].noalias() = sb_class * sh_class.transpose();
+    }
     for (int f = 0; f < 2; ++f) {
       const auto& list = mem[static_cast<std::size_t>(f)];
       const auto sz = static_cast<Eigen::Index>(list.size());
@@ -179,46 +209,31 @@ void DiscretePadForce::build_blocks() {
       for (Eigen::Index t = 0; t < sz; ++t) {
         const int mode = list[static_cast<std::size_t>(t)], p = pair_of_mode[static_cast<std::size_t>(mode)];
         const int n = pair_n_[static_cast<std::size_t>(p)], family = mode - pair_mode_[static_cast<std::size_t>(p)];
+        const auto lp = static_cast<Eigen::Index>(local_pair[static_cast<std::size_t>(p)]);
+        const double half = n > 0 ? 0.5 : 1.0;  // one-sided → two-sided series
         for (int part = 0; part < 2; ++part) {
           // synthesise: Z = q_c − i q_s (or the rate), β Z + η Z_v per component, σ_x = −i
           const Complex unit = n == 0 ? Complex(1.0) : (family == 0 ? Complex(1.0, 0.0) : Complex(0.0, -1.0));
           const Complex z = part == 0 ? unit : Complex(0.0), zv = part == 0 ? Complex(0.0) : unit;
-          const double* sh = shape_.data() + static_cast<std::size_t>(p) * nc;
+          Complex zeta[3];
           for (int c = 0; c < 3; ++c) {
             Complex zk = beta_[c] * z, zc = eta_[c] * zv;
             if (c == 0 && n > 0) {
               zk = {zk.imag(), -zk.real()};
               zc = {zc.imag(), -zc.real()};
             }
-            const Complex zz = zk + zc;
-            for (int i = 0; i < nf_; ++i) {
-              Complex a = sh[c * nf_ + i] * zz;
-              if (n > 0) a *= 0.5;  // one-sided → two-sided series
-              g_pos[static_cast<std::size_t>(c * nf_ + i)] = a;
-            }
-          }
-          // convolve_fast onto the class harmonics: only m = ±n carries a field
-          for (std::size_t h = 0; h < harmonics.size(); ++h) {
-            Complex* fo = f_class.data() + h * nc;
-            for (std::size_t ch = 0; ch < nc; ++ch) fo[ch] = 0.0;
-            for (int j = -jmax; j <= jmax; ++j) {
-              const int m = harmonics[h] + j * sleepers_;
-              if (m != n && m != -n) continue;
-              const Complex kern = -(sleepers_ * footprint_ * sinc_[static_cast<std::size_t>(std::abs(j) * sleepers_)]) * expi(j * theta);
-              for (std::size_t ch = 0; ch < nc; ++ch) fo[ch] += mul(kern, m == n ? g_pos[ch] : std::conj(g_pos[ch]));
-            }
+            zeta[c] = zk + zc;
           }
           // project onto the modes of the class (both families: the other one must stay zero)
           for (const auto& family_list : mem)
             for (int o : family_list) {
               const int po = pair_of_mode[static_cast<std::size_t>(o)], no = pair_n_[static_cast<std::size_t>(po)];
-              const auto h = static_cast<std::size_t>(std::lower_bound(harmonics.begin(), harmonics.end(), no) - harmonics.begin());
-              const double* sb = shape_b_.data() + static_cast<std::size_t>(po) * nc;
-              const Complex* fo = f_class.data() + h * nc;
+              const double a = kernel_to(no, n), b = n > 0 ? kernel_to(no, -n) : 0.0;  // n = 0: ±n is one term
+              const auto lo = static_cast<Eigen::Index>(local_pair[static_cast<std::size_t>(po)]);
               Complex y = 0.0;
               for (int c = 0; c < 3; ++c) {
-                Complex acc = 0.0;
-                for (int i = 0; i < nf_; ++i) acc += sb[c * nf_ + i] * fo[c * nf_ + i];
+                const double gc = half * gram[static_cast<std::size_t>(c)](lo, lp);
+                Complex acc = gc * (a * zeta[c] + b * std::conj(zeta[c]));
                 if (c == 0 && no > 0) acc = {-acc.imag(), acc.real()};  // conj(σ_x) = i
                 y += acc;
               }
@@ -235,6 +250,7 @@ void DiscretePadForce::build_blocks() {
         }
       }
     }
+    for (int p : class_pairs) local_pair[static_cast<std::size_t>(p)] = -1;
   }
   // the parity split is exact (mirror symmetry of the uniform pads about a sleeper): check it
   if (leak > 1e-10 * scale)
