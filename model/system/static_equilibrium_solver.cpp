@@ -133,7 +133,6 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
   auto measure = [&](const Vector& res) { return (res.cwiseProduct(inv_diag)).lpNorm<Eigen::Infinity>(); };
   StaticSolveReport report;
   report.initial_residual = report.final_residual = measure(r);
-  double forcing = std::clamp(options.max_forcing, options.krylov_tolerance, 1.0), previous_residual = 0.0;
   for (int it = 0; it < options.max_newton_iterations; ++it) {
     if (report.final_residual <= options.displacement_tolerance) {
       report.converged = true;
@@ -151,20 +150,8 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
       // (e.g. a longitudinal drift rate and a spin rate of a free wheelset act alike)
       return Vector((R(x + h * dx) - r) / h + options.regularisation * z);
     };
-    // Inexact Newton with Eisenstat–Walker forcing terms (their choice 2, γ = 0.9, α = 2, with
-    // the safeguard against a sudden decrease): far from the solution a loose linear solve gives
-    // the same Newton progress for a fraction of the residual evaluations; near it the forcing
-    // term falls quadratically with the residual, down to krylov_tolerance, so the final
-    // convergence and the stopping test are unchanged.
-    if (it > 0) {
-      const double ratio = report.final_residual / previous_residual;
-      double eta = 0.9 * ratio * ratio;
-      const double safeguard = 0.9 * forcing * forcing;
-      if (safeguard > 0.1) eta = std::max(eta, safeguard);
-      forcing = std::clamp(eta, options.krylov_tolerance, options.max_forcing);
-    }
-    previous_residual = report.final_residual;
-    const Vector z = gmres(apply, Vector(-r), options.krylov_dimension, options.max_krylov_iterations, forcing);
+    const Vector z = gmres(apply, Vector(-r), options.krylov_dimension, options.max_krylov_iterations,
+                           options.krylov_tolerance);
     const Vector dx = z.cwiseProduct(inv_diag);
     if (std::getenv("WTSIM_DEBUG_STATIC")) {
       Eigen::Index imax;

@@ -25,10 +25,7 @@ struct StaticSolveOptions {
   int max_newton_iterations = 40;
   int krylov_dimension = 80;     ///< GMRES restart length
   int max_krylov_iterations = 2000;
-  /// relative residual reduction of the linear solve in the last Newton steps (the most accurate one)
-  double krylov_tolerance = 1e-8;
-  /// the loosest relative reduction (first Newton step; later ones follow Eisenstat–Walker)
-  double max_forcing = 1e-4;
+  double krylov_tolerance = 1e-8;  ///< relative residual reduction per Newton step
   /// λ added to the preconditioned Jacobian (≈ identity for stiff coordinates), 1
   double regularisation = 1e-7;
   /// Converged when the preconditioned residual (an equivalent displacement, m) is below this.
