@@ -58,7 +58,7 @@ void check_bitwise_equal(const contact::ContactGeometryTable& a, const contact::
 
 }  // namespace
 
-TEST_CASE("contact table cache: the cached table equals the built one bitwise; corrupt, unwritable and disabled caches") {
+TEST_CASE("contact table cache: the cached table equals the built one bitwise, with corrupt, unwritable and disabled caches") {
   const auto root = std::filesystem::path(WTSIM_BINARY_DIR) / "test_contact_table_cache";
   std::filesystem::remove_all(root);
   const auto wheel = geometry::make_s1002_profile();
