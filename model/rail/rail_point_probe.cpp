@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "model/rail/cyclic_rail_basis.hpp"
 #include "model/rail/rail_cant.hpp"
@@ -191,6 +192,164 @@ void RailPointProbe::mode_values(double x, std::span<double> out) const {
       out[3 * m + 5] = az_[i] * s;
     }
   });
+}
+
+// Batched evaluations: the loops of displacement(), material_velocity() and add_modal_forces()
+// with the probe loop innermost. Every accumulator receives the same terms in the same order as
+// in the single-probe loop (no reassociation), so the batch is bitwise the single calls.
+void RailPointProbe::check_batch(std::span<const RailPointProbe* const> probes) {
+  if (probes.empty() || probes.size() > static_cast<std::size_t>(max_batch))
+    throw std::invalid_argument("rail point probe: a batch of " + std::to_string(probes.size()) + " probes, expected 1 ... " +
+                                std::to_string(max_batch));
+  const RailPointProbe& first = *probes[0];
+  for (const RailPointProbe* p : probes)
+    if (p->mode_count_ != first.mode_count_ || p->k1_ != first.k1_ || p->groups_.size() != first.groups_.size())
+      throw std::invalid_argument("rail point probe: a batch mixes probes of different bases");
+}
+
+template <int N>
+void RailPointProbe::displacements_n(const RailPointProbe* const* probes, double x, const double* q, Eigen::Vector3d* out) {
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
+  double ux[N], uy[N], uz[N];
+  for (int p = 0; p < N; ++p) {
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    ux[p] = uy[p] = uz[p] = 0.0;
+  }
+  probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m)
+        for (int p = 0; p < N; ++p) {
+          ux[p] += ax[p][i] * q[m];
+          uy[p] += ay[p][i] * q[m];
+          uz[p] += az[p][i] * q[m];
+        }
+      return;
+    }
+    const double* qq = q + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      const double t1 = qq[j] * c + qq[j + 1] * s, t2 = qq[j] * s - qq[j + 1] * c;
+      for (int p = 0; p < N; ++p) {
+        ux[p] += ax[p][i] * t2;
+        uy[p] += ay[p][i] * t1;
+        uz[p] += az[p][i] * t1;
+      }
+    }
+  });
+  for (int p = 0; p < N; ++p) out[p] = {ux[p], uy[p], uz[p]};
+}
+
+template <int N>
+void RailPointProbe::material_velocities_n(const RailPointProbe* const* probes, double x, const double* q, const double* qdot,
+                                           double speed, Eigen::Vector3d* out) {
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
+  double vx[N], vy[N], vz[N];
+  for (int p = 0; p < N; ++p) {
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    vx[p] = vy[p] = vz[p] = 0.0;
+  }
+  probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m)
+        for (int p = 0; p < N; ++p) {
+          vx[p] += ax[p][i] * qdot[m];
+          vy[p] += ay[p][i] * qdot[m];
+          vz[p] += az[p][i] * qdot[m];
+        }
+      return;
+    }
+    const double vk = speed * g.k;
+    const double* qq = q + g.mode_begin;
+    const double* dd = qdot + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
+      const double t1 = ec * c + es * s, t2 = ec * s - es * c;
+      for (int p = 0; p < N; ++p) {
+        vx[p] += ax[p][i] * t2;
+        vy[p] += ay[p][i] * t1;
+        vz[p] += az[p][i] * t1;
+      }
+    }
+  });
+  for (int p = 0; p < N; ++p) out[p] = {vx[p], vy[p], vz[p]};
+}
+
+template <int N>
+void RailPointProbe::add_modal_forces_n(const RailPointProbe* const* probes, double x, const Eigen::Vector3d* forces,
+                                        double* modal_forces) {
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
+  double fx[N], fy[N], fz[N];
+  for (int p = 0; p < N; ++p) {
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    fx[p] = forces[p].x(), fy[p] = forces[p].y(), fz[p] = forces[p].z();
+  }
+  probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
+        double f = modal_forces[m];
+        for (int p = 0; p < N; ++p) f += ax[p][i] * fx[p] + ay[p][i] * fy[p] + az[p][i] * fz[p];
+        modal_forces[m] = f;
+      }
+      return;
+    }
+    double* ff = modal_forces + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      double fc = ff[j], fs = ff[j + 1];
+      for (int p = 0; p < N; ++p) {
+        const double ex = ax[p][i] * fx[p], et = ay[p][i] * fy[p] + az[p][i] * fz[p];
+        fc += ex * s + et * c;   // Φ^c·F
+        fs += -ex * c + et * s;  // Φ^s·F
+      }
+      ff[j] = fc;
+      ff[j + 1] = fs;
+    }
+  });
+}
+
+namespace {
+// calls body(std::integral_constant<int, N>) for N = count (1 … max_batch, checked before)
+template <typename Body>
+void dispatch_batch(std::size_t count, Body&& body) {
+  switch (count) {
+    case 1: body(std::integral_constant<int, 1>{}); break;
+    case 2: body(std::integral_constant<int, 2>{}); break;
+    case 3: body(std::integral_constant<int, 3>{}); break;
+    default: body(std::integral_constant<int, 4>{}); break;
+  }
+}
+}  // namespace
+
+void RailPointProbe::displacements(std::span<const RailPointProbe* const> probes, double x, std::span<const double> q,
+                                   std::span<Eigen::Vector3d> out) {
+  check_batch(probes);
+  check_size(q.size(), probes[0]->mode_count_, "q");
+  check_size(out.size(), static_cast<int>(probes.size()), "batch output (one per probe)");
+  dispatch_batch(probes.size(), [&](auto n) { displacements_n<decltype(n)::value>(probes.data(), x, q.data(), out.data()); });
+}
+
+void RailPointProbe::material_velocities(std::span<const RailPointProbe* const> probes, double x, std::span<const double> q,
+                                         std::span<const double> qdot, double speed, std::span<Eigen::Vector3d> out) {
+  check_batch(probes);
+  check_size(q.size(), probes[0]->mode_count_, "q");
+  check_size(qdot.size(), probes[0]->mode_count_, "qdot");
+  check_size(out.size(), static_cast<int>(probes.size()), "batch output (one per probe)");
+  dispatch_batch(probes.size(), [&](auto n) {
+    material_velocities_n<decltype(n)::value>(probes.data(), x, q.data(), qdot.data(), speed, out.data());
+  });
+}
+
+void RailPointProbe::add_modal_forces(std::span<const RailPointProbe* const> probes, double x,
+                                      std::span<const Eigen::Vector3d> forces, std::span<double> modal_forces) {
+  check_batch(probes);
+  check_size(modal_forces.size(), probes[0]->mode_count_, "modal force vector");
+  check_size(forces.size(), static_cast<int>(probes.size()), "batch forces (one per probe)");
+  dispatch_batch(probes.size(),
+                 [&](auto n) { add_modal_forces_n<decltype(n)::value>(probes.data(), x, forces.data(), modal_forces.data()); });
 }
 
 }  // namespace wtsim::rail

@@ -42,6 +42,21 @@ class RailPointProbe {
   /// Reuses this probe's storage: no allocation when it was built on the same basis.
   void assign_interpolated(const RailPointProbe& a, const RailPointProbe& b, double w);
 
+  /// Batched forms for up to max_batch probes of the same basis at the same x: one pass over the
+  /// modal coordinates (and one cos/sin recurrence) serves every probe. Each probe's sums are
+  /// formed in the same order as by the single-probe call, so the results are bitwise the same.
+  static constexpr int max_batch = 4;
+  /// out[i] = probes[i]->displacement(x, q)
+  static void displacements(std::span<const RailPointProbe* const> probes, double x, std::span<const double> q,
+                            std::span<Eigen::Vector3d> out);
+  /// out[i] = probes[i]->material_velocity(x, q, qdot, speed)
+  static void material_velocities(std::span<const RailPointProbe* const> probes, double x, std::span<const double> q,
+                                  std::span<const double> qdot, double speed, std::span<Eigen::Vector3d> out);
+  /// probes[0]->add_modal_forces(x, forces[0], f), then probes[1]… in that order (per entry the
+  /// same additions in the same order)
+  static void add_modal_forces(std::span<const RailPointProbe* const> probes, double x,
+                               std::span<const Eigen::Vector3d> forces, std::span<double> modal_forces);
+
  private:
   // one group per harmonic n: its pairs are consecutive, and so are their modes
   // (n = 0: one mode per pair; n ≥ 1: cos, sin, cos, sin, ...)
@@ -55,6 +70,15 @@ class RailPointProbe {
   // cos/sin(k_n x) of every group, by the rotation recurrence (groups ascend in n)
   template <typename F>
   void for_each_group(double x, F&& f) const;
+  static void check_batch(std::span<const RailPointProbe* const> probes);
+  template <int N>
+  static void displacements_n(const RailPointProbe* const* probes, double x, const double* q, Eigen::Vector3d* out);
+  template <int N>
+  static void material_velocities_n(const RailPointProbe* const* probes, double x, const double* q, const double* qdot,
+                                    double speed, Eigen::Vector3d* out);
+  template <int N>
+  static void add_modal_forces_n(const RailPointProbe* const* probes, double x, const Eigen::Vector3d* forces,
+                                 double* modal_forces);
 
   std::vector<Group> groups_;
   std::vector<double> ax_, ay_, az_;  // scaled section-shape values of u_x, u_y, u_z at the point, per pair

@@ -168,6 +168,26 @@ void TrackSystem::add_point_force(int rail, const rail::RailPointProbe& probe, d
   probe.add_modal_forces(x, force, {ydot + r.offset + m, m});
 }
 
+void TrackSystem::displacements(int rail, std::span<const rail::RailPointProbe* const> probes, double x, const double* y,
+                                std::span<Eigen::Vector3d> out) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  rail::RailPointProbe::displacements(probes, x, {y + r.offset, static_cast<std::size_t>(r.modes)}, out);
+}
+
+void TrackSystem::material_velocities(int rail, std::span<const rail::RailPointProbe* const> probes, double x, const double* y,
+                                      std::span<Eigen::Vector3d> out) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  rail::RailPointProbe::material_velocities(probes, x, {y + r.offset, m}, {y + r.offset + m, m}, speed_, out);
+}
+
+void TrackSystem::add_point_forces(int rail, std::span<const rail::RailPointProbe* const> probes, double x,
+                                   std::span<const Eigen::Vector3d> forces, double* ydot) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  rail::RailPointProbe::add_modal_forces(probes, x, forces, {ydot + r.offset + m, m});
+}
+
 std::size_t TrackSystem::rail_end(int rail) const { return rails_[static_cast<std::size_t>(rail)].end; }
 
 void TrackSystem::add_pad_forces(Rail& r, double t, const double* y, double* ydot) {

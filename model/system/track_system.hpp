@@ -93,6 +93,14 @@ class TrackSystem final : public FirstOrderSystem {
   [[nodiscard]] Eigen::Vector3d material_velocity(int rail, const rail::RailPointProbe& probe, double x, const double* y) const;
   /// ydot's q̈ rows += Φ(x)ᵀ F: a point force F (N) on the rail at the probe's point and x (unit modal masses)
   void add_point_force(int rail, const rail::RailPointProbe& probe, double x, const Eigen::Vector3d& force, double* ydot) const;
+  /// The same for up to RailPointProbe::max_batch probes at one x in one pass over the modes
+  /// (bitwise the single calls; forces are added in probe order)
+  void displacements(int rail, std::span<const rail::RailPointProbe* const> probes, double x, const double* y,
+                     std::span<Eigen::Vector3d> out) const;
+  void material_velocities(int rail, std::span<const rail::RailPointProbe* const> probes, double x, const double* y,
+                           std::span<Eigen::Vector3d> out) const;
+  void add_point_forces(int rail, std::span<const rail::RailPointProbe* const> probes, double x,
+                        std::span<const Eigen::Vector3d> forces, double* ydot) const;
   /// ydot += discrete-support forces on all rails and sleepers at time t (the explicit support part)
   void add_support_forces(double t, const double* y, double* ydot);
   /// One rail's share of explicit_rhs: zeroes the rows of `rail` (modes, sleepers or layer) and

@@ -142,7 +142,10 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   const WheelBracket wb = interpolate_wheel_point(sample_.wheel_y);
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
   const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
-  const Eigen::Vector3d ur0 = track_.displacement(rail, *rb.lower, x, y), ur1 = track_.displacement(rail, *rb.upper, x, y);
+  const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
+  Eigen::Vector3d ur[2];
+  track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
+  const Eigen::Vector3d &ur0 = ur[0], &ur1 = ur[1];
   s.wheel_displacement = (1.0 - wb.weight) * uw0 + wb.weight * uw1;
   s.rail_displacement = (1.0 - rb.weight) * ur0 + rb.weight * ur1;
   const Eigen::Vector3d duw_dS = wb.inside ? Eigen::Vector3d((uw1 - uw0) / wheel_step_) : Eigen::Vector3d::Zero();
@@ -198,17 +201,21 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   const double x = settings_.contact_x;
   const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
                                   Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
-  const Eigen::Vector3d v_rail =
-      track_.material_velocity(rail, rail_point_, x, y) + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  // the contact point and, for the elastic spin, its two grid neighbours in one pass over the rail modes
+  const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
+  const rail::RailPointProbe* rail_probes[3] = {&rail_point_, reference_rail_.upper, reference_rail_.lower};
+  Eigen::Vector3d rail_velocity[3];
+  const std::size_t rail_count = neighbours ? 3 : 1;
+  track_.material_velocities(rail, {rail_probes, rail_count}, x, y, {rail_velocity, rail_count});
+  const Eigen::Vector3d v_rail = rail_velocity[0] + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
   relative_velocity_ = v_wheel - v_rail;
   // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
   elastic_spin_rate_ = 0.0;
-  if (reference_wheel_.inside && reference_rail_.inside) {
+  if (neighbours) {
     const auto& w0 = wheel_grid_[reference_wheel_.lower];
     const auto& w1 = wheel_grid_[reference_wheel_.lower + 1];
     const double dvw = w1.material_velocity(q, qdot, omega).x() - w0.material_velocity(q, qdot, omega).x();
-    const double dvr = track_.material_velocity(rail, *reference_rail_.upper, x, y).x() -
-                       track_.material_velocity(rail, *reference_rail_.lower, x, y).x();
+    const double dvr = rail_velocity[1].x() - rail_velocity[2].x();
     elastic_spin_rate_ = -sigma_ * (wheel_dS_ds_ * dvw / wheel_step_ - rail_dR_ds_ * dvr / rail_grid_.step());
   }
 }
@@ -312,28 +319,39 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   if (!(s.normal_force > 0.0)) return;
   double* qddot = ydot + settings_.wheelset_v_offset;
   wheel_point_.add_acceleration(contact_force_, qddot);
-  track_.add_point_force(settings_.rail, rail_point_, settings_.contact_x, -contact_force_, ydot);
-  if (s.spin_moment != 0.0) add_normal_moment(s.spin_moment, ydot);
-  if (s.potential_lateral_force == 0.0) return;
-  // the potential force acts on Δy = mean of the two tape-circle points − rail crown
-  const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
-  wheel_ref_top_.add_acceleration(half, qddot);
-  wheel_ref_bottom_.add_acceleration(half, qddot);
-  track_.add_point_force(settings_.rail, rail_crown_, settings_.contact_x,
-                         Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0), ydot);
+  // the rail's point forces (contact, spin couple, potential force) in one pass over its modes
+  RailForces rail_forces;
+  rail_forces.add(rail_point_, -contact_force_);
+  if (s.spin_moment != 0.0) add_normal_moment(s.spin_moment, qddot, rail_forces);
+  if (s.potential_lateral_force != 0.0) {
+    // the potential force acts on Δy = mean of the two tape-circle points − rail crown
+    const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
+    wheel_ref_top_.add_acceleration(half, qddot);
+    wheel_ref_bottom_.add_acceleration(half, qddot);
+    rail_forces.add(rail_crown_, Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0));
+  }
+  track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
+                          {rail_forces.forces, rail_forces.count}, ydot);
 }
 
 void WheelRailCoupling::add_normal_moment(double moment, double* ydot) const {
+  RailForces rail_forces;
+  add_normal_moment(moment, ydot + settings_.wheelset_v_offset, rail_forces);
+  if (rail_forces.count > 0)
+    track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
+                            {rail_forces.forces, rail_forces.count}, ydot);
+}
+
+void WheelRailCoupling::add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const {
   if (!reference_wheel_.inside || !reference_rail_.inside) return;
   // Couple of longitudinal forces between the grid neighbours (profile coordinates S, R; y = σ s,
   // ∂/∂y = σ (dS/ds) ∂/∂S): generalized force M (−∂P_x/∂y) = the rotation about n times M.
-  double* qddot = ydot + settings_.wheelset_v_offset;
   const double fw = sigma_ * moment * wheel_dS_ds_ / wheel_step_;
   wheel_grid_[reference_wheel_.lower + 1].add_acceleration(Eigen::Vector3d(-fw, 0.0, 0.0), qddot);
   wheel_grid_[reference_wheel_.lower].add_acceleration(Eigen::Vector3d(fw, 0.0, 0.0), qddot);
   const double fr = sigma_ * moment * rail_dR_ds_ / rail_grid_.step();  // −moment on the rail
-  track_.add_point_force(settings_.rail, *reference_rail_.upper, settings_.contact_x, Eigen::Vector3d(fr, 0.0, 0.0), ydot);
-  track_.add_point_force(settings_.rail, *reference_rail_.lower, settings_.contact_x, Eigen::Vector3d(-fr, 0.0, 0.0), ydot);
+  rail_forces.add(*reference_rail_.upper, Eigen::Vector3d(fr, 0.0, 0.0));
+  rail_forces.add(*reference_rail_.lower, Eigen::Vector3d(-fr, 0.0, 0.0));
 }
 
 Eigen::RowVectorXd WheelRailCoupling::wheel_normal_rotation_map() const {

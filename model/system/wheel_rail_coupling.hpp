@@ -176,6 +176,19 @@ class WheelRailCoupling {
   [[nodiscard]] double approach_for_normal_load(double normal_force);
 
  private:
+  // point forces on this wheel's rail, gathered so that one pass over the rail modes adds them
+  // all (in the order they were gathered)
+  struct RailForces {
+    const rail::RailPointProbe* probes[rail::RailPointProbe::max_batch];
+    Eigen::Vector3d forces[rail::RailPointProbe::max_batch];
+    std::size_t count = 0;
+    void add(const rail::RailPointProbe& probe, const Eigen::Vector3d& force) {
+      probes[count] = &probe;
+      forces[count++] = force;
+    }
+  };
+  /// wheel part of add_normal_moment into qddot (the wheelset rows), rail part into rail_forces
+  void add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const;
   void kinematics(double t, const double* y);
   /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
   [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
