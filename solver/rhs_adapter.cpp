@@ -61,16 +61,13 @@ void RhsAdapter::attach(system::FirstOrderSystem& s) {
   system = &s;
   const auto& J = s.implicit_operator();
   blocks = find_diagonal_blocks(std::int64_t(J.cols), J.col_ptr.data(), J.row_index.data());
+  rows = RowCompressedOperator::from_csc(J);
 }
 
 void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_first) const {
-  const auto& J = system->implicit_operator();
   auto side = [&](int s) {
-    for (int b : blocks.side[std::size_t(s)]) {
-      const auto c0 = blocks.begin[std::size_t(b)], c1 = blocks.end[std::size_t(b)];
-      if (zero_first) std::fill(d + c0, d + c1, 0.0);
-      J.multiply_add_columns(int(c0), int(c1), y, d);  // rows of a block's columns stay in the block
-    }
+    for (int b : blocks.side[std::size_t(s)])  // a block's rows hold only the block's columns
+      rows.apply_rows(blocks.begin[std::size_t(b)], blocks.end[std::size_t(b)], y, d, zero_first);
   };
   core::run_pair(system->fork_join(), [&] { side(0); }, [&] { side(1); });
 }

@@ -100,16 +100,20 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
   wheel_point_ = wheel_grid_.front();
 }
 
-WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
+WheelRailCoupling::WheelBracket WheelRailCoupling::wheel_bracket(double wheel_y) const {
   const double x = (wheel_y - wheel_y0_) / wheel_step_;
   const double u = std::clamp(x, 0.0, double(wheel_grid_.size() - 1));
   const std::size_t i = std::min(std::size_t(u), wheel_grid_.size() - 2);
-  const double w = u - double(i);
-  const auto& a = wheel_grid_[i];
-  const auto& b = wheel_grid_[i + 1];
-  wheel_point_.P = (1.0 - w) * a.P + w * b.P;
-  wheel_point_.P_theta = (1.0 - w) * a.P_theta + w * b.P_theta;
-  return {i, w, x == u};
+  return {i, u - double(i), x == u};
+}
+
+WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
+  const WheelBracket wb = wheel_bracket(wheel_y);
+  const auto& a = wheel_grid_[wb.lower];
+  const auto& b = wheel_grid_[wb.lower + 1];
+  wheel_point_.P = (1.0 - wb.weight) * a.P + wb.weight * b.P;
+  wheel_point_.P_theta = (1.0 - wb.weight) * a.P_theta + wb.weight * b.P_theta;
+  return wb;
 }
 
 void WheelRailCoupling::kinematics(double t, const double* y) {
@@ -139,7 +143,7 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   // 3. surface displacements at the geometric point, from the two grid neighbours, whose
   // difference is the derivative along the profile of the (piecewise-linear) sampled
   // displacement (step 6)
-  const WheelBracket wb = interpolate_wheel_point(sample_.wheel_y);
+  const WheelBracket wb = wheel_bracket(sample_.wheel_y);  // the wheel point itself is placed at the reference
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
   const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
   const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
@@ -252,7 +256,11 @@ const contact::ContactPatchField& WheelRailCoupling::solve_normal(double approac
 }
 
 const contact::ContactPatchField& WheelRailCoupling::solve_patch(double approach, const contact::Creepages& creepages) {
-  const auto& field = solve_normal(approach);
+  return solve_tangential_after_normal(solve_normal(approach), creepages);
+}
+
+const contact::ContactPatchField& WheelRailCoupling::solve_tangential_after_normal(const contact::ContactPatchField& field,
+                                                                                    const contact::Creepages& creepages) {
   if (!settings_.tangential || field.n_patches == 0) return field;
   // spin pole at the reference of the last evaluate() (held fixed, like the geometry)
   return solver_.solve_tangential(creepages, settings_.friction_coefficient, state_.reference_offset);
@@ -262,10 +270,13 @@ const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double*
   kinematics(t, y);
   auto& s = state_;
   // 5. normal problem at the geometric approach, then the reference and the tangential problem
-  const auto ref = contact::contact_reference(settings_.reference, sample_.gap, solve_normal(s.approach));
+  const contact::ContactPatchField& normal = solve_normal(s.approach);
+  const auto ref = contact::contact_reference(settings_.reference, sample_.gap, normal);
   place_reference(ref, y);
   s.creepages = creepages_for(relative_velocity_);
-  const contact::ContactPatchField* field = &solve_patch(s.approach, s.creepages);
+  // the solver still holds that normal solution (placing the reference solves nothing), so only
+  // the tangential problem is left: solve_patch would repeat the same normal solve
+  const contact::ContactPatchField* field = &solve_tangential_after_normal(normal, s.creepages);
   s.normal_force = field->normal_force;
   s.longitudinal_force = field->fx;
   s.lateral_force = field->fy;

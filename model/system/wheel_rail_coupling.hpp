@@ -197,6 +197,9 @@ class WheelRailCoupling {
   /// Normal and tangential problem at the last kinematics()' geometry, FASTSIM's spin pole at the
   /// reference of the last evaluate().
   const contact::ContactPatchField& solve_patch(double approach, const contact::Creepages& creepages);
+  /// The tangential problem on `field`, the solver's normal solution of the last solve_normal().
+  const contact::ContactPatchField& solve_tangential_after_normal(const contact::ContactPatchField& field,
+                                                                  const contact::Creepages& creepages);
   /// Contact force on the wheel in track axes from a solved patch (creep forces dropped if !tangential).
   [[nodiscard]] Eigen::Vector3d track_force(const contact::ContactPatchField& field) const;
   struct WheelBracket {
@@ -205,6 +208,8 @@ class WheelRailCoupling {
     bool inside;        // false when wheel_y was clamped to the grid
   };
   WheelBracket interpolate_wheel_point(double wheel_y);
+  /// the grid neighbours of wheel_y only (no interpolation of the wheel point)
+  [[nodiscard]] WheelBracket wheel_bracket(double wheel_y) const;
   void place_reference(const contact::ContactReferencePoint& ref, const double* y);
 
   WheelRailCouplingSettings settings_;

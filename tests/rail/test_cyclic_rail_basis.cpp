@@ -218,6 +218,55 @@ TEST_CASE("point probe: displacement, slope, material velocity and the transpose
   CHECK_THROWS_AS((void)probe.displacement(0.0, wrong), std::invalid_argument);
 }
 
+TEST_CASE("point probe batches: displacements, material velocities and point forces bitwise equal to the single calls") {
+  rail::CyclicRailOptions o;
+  o.length = 1.2;
+  o.f_max = 20000.0;
+  const rail::CyclicRailBasis b(small_safe(), o);
+  const std::vector<rail::RailPointProbe> probes = {b.probe(0.013, 0.087), b.probe(-0.01, 0.06), b.probe(0.02, 0.02),
+                                                     b.probe(0.0, 0.099)};
+  const int nm = b.mode_count();
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd;
+  std::vector<double> q(nm), qd(nm), base(nm);
+  for (int i = 0; i < nm; ++i) q[i] = nd(rng), qd[i] = nd(rng), base[i] = nd(rng);
+  const double speed = 83.3;
+  for (std::size_t count = 1; count <= probes.size(); ++count) {
+    std::vector<const rail::RailPointProbe*> batch;
+    for (std::size_t i = 0; i < count; ++i) batch.push_back(&probes[i]);
+    for (double x : {0.0, 0.31, 1.19}) {
+      std::vector<Eigen::Vector3d> u(count), v(count), forces(count);
+      rail::RailPointProbe::displacements(batch, x, q, u);
+      rail::RailPointProbe::material_velocities(batch, x, q, qd, speed, v);
+      std::vector<double> batched = base, single = base;
+      for (std::size_t i = 0; i < count; ++i) {
+        // exact equality: the batch adds the same terms in the same order
+        CHECK(u[i] == probes[i].displacement(x, q));
+        CHECK(v[i] == probes[i].material_velocity(x, q, qd, speed));
+        forces[i] = Eigen::Vector3d(1.3 - double(i), -0.4 * double(i), 2.2 + double(i));
+        probes[i].add_modal_forces(x, forces[i], single);
+      }
+      rail::RailPointProbe::add_modal_forces(batch, x, forces, batched);
+      CHECK(batched == single);
+    }
+  }
+  // bad batches: empty, too many, wrong output size, probes of another basis
+  std::vector<Eigen::Vector3d> out(1);
+  CHECK_THROWS_AS(rail::RailPointProbe::displacements({}, 0.0, q, out), std::invalid_argument);
+  std::vector<const rail::RailPointProbe*> five(5, &probes[0]);
+  std::vector<Eigen::Vector3d> out5(5);
+  CHECK_THROWS_AS(rail::RailPointProbe::displacements(five, 0.0, q, out5), std::invalid_argument);
+  const rail::RailPointProbe* two[2] = {&probes[0], &probes[1]};
+  CHECK_THROWS_AS(rail::RailPointProbe::displacements(two, 0.0, q, out), std::invalid_argument);
+  rail::CyclicRailOptions other = o;
+  other.length = 2.4;
+  const rail::CyclicRailBasis b2(small_safe(), other);
+  const rail::RailPointProbe foreign = b2.probe(0.013, 0.087);
+  const rail::RailPointProbe* mixed[2] = {&probes[0], &foreign};
+  std::vector<Eigen::Vector3d> out2(2);
+  CHECK_THROWS_AS(rail::RailPointProbe::displacements(mixed, 0.0, q, out2), std::invalid_argument);
+}
+
 TEST_CASE("cyclic basis: restored from its plain arrays it gives the same operator and probe values") {
   rail::CyclicRailOptions o;
   o.length = 1.2;

@@ -1,0 +1,28 @@
+#pragma once
+/// The constant implicit operator J in compressed rows, for the products J·y of every
+/// right-hand side (f_I of IMEX, the full right-hand side of ERK/CVODE).
+///
+/// The model hands J over in compressed columns (model/system/csc_matrix.hpp), whose product
+/// scatters into d: per non-zero a load and a store of d[row]. In rows, each d[r] is loaded
+/// and stored once and the row's terms are summed in a register. The terms of a row are added
+/// in ascending column order, starting from d[r] (or 0), exactly as the column-wise product adds
+/// them, so both products are bitwise the same.
+#include <cstdint>
+#include <vector>
+
+#include "model/system/csc_matrix.hpp"
+
+namespace wtsim::solver {
+
+struct RowCompressedOperator {
+  std::vector<std::int64_t> row_ptr;  ///< length rows + 1
+  std::vector<int> col_index;         ///< ascending within each row
+  std::vector<double> values;
+
+  /// Transposes the storage of a CSC matrix (same entries, explicit zeros included).
+  static RowCompressedOperator from_csc(const system::CscMatrix& J);
+  /// d[r] = Σ_c J(r, c) y[c] (zero_first) or d[r] += that, for the rows [r0, r1).
+  void apply_rows(std::int64_t r0, std::int64_t r1, const double* y, double* d, bool zero_first) const;
+};
+
+}  // namespace wtsim::solver
