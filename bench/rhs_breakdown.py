@@ -44,7 +44,7 @@ GROUPS = [
     ("  contacts, two wheels (kinematics, normal + tangential solve)", "incl", ["WheelRailCoupling::evaluate("]),
     ("  contact forces into the wheelset and rail rows", "incl", ["CoupledModel::wheelset_rows_from_contacts("]),
     ("J y (IMEX: f_I; ERK: part of the full right-hand side)", "incl", ["RhsAdapter::apply_implicit_operator("]),
-    ("linear solves with I - gamma J (block KLU)", "incl", ["block_klu_solver", "wtsim::solver::detail::(anonymous namespace)::solve(SUNLinearSolver"]),
+    ("linear solves with I - gamma J (block KLU, set-ups included)", "incl", ["SUNLinSolSolve", "SUNLinSolSetup"]),
     ("integrator vector operations", "self", VECTOR_OPS),
     ("event functions (contact loss)", "incl", ["CoupledModel::event_functions("]),
 ]
