@@ -189,6 +189,7 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.tangential = c.text("contact.tangential") == "fastsim";
   contact.lateral_potential_force = c.boolean("contact.lateral_potential_force");
   contact.reference = contact::parse_contact_reference(c.text("contact.reference"));
+  contact.strip_law_energy = c.text("contact.normal_energy") == "strip_law";
   contact.probe_grid_step = c.real("contact.probe_grid_step");
   contact.solver.youngs_modulus = c.real("contact.youngs_modulus");
   contact.solver.poisson_ratio = c.real("contact.poisson_ratio");
@@ -196,7 +197,8 @@ std::unique_ptr<system::CoupledModel> build_coupled_model(const CaseParameters& 
   contact.solver.cells_per_strip = int(c.integer("contact.cells_per_strip"));
   contact.solver.virtual_penetration_factor = c.real("contact.virtual_penetration_factor");
   contact.friction_coefficient = c.real("contact.friction_coefficient");
-  contact.imposed_longitudinal_creepage = c.real("contact.longitudinal_creepage");
+  contact.drive_torque = c.real("wheelset.drive_torque");
+  contact.prescribed_longitudinal_creepage = c.real("contact.longitudinal_creepage");
   contact.axle_load = c.real("wheelset.axle_load");
   contact.roughness_extent.width = c.real("excitation.lateral_width");
   contact.roughness_extent.centre = c.real("excitation.lateral_centre");

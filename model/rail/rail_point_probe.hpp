@@ -45,7 +45,7 @@ class RailPointProbe {
   /// Batched forms for up to max_batch probes of the same basis at the same x: one pass over the
   /// modal coordinates (and one cos/sin recurrence) serves every probe. Each probe's sums are
   /// formed in the same order as by the single-probe call, so the results are bitwise the same.
-  static constexpr int max_batch = 4;
+  static constexpr int max_batch = 5;
   /// out[i] = probes[i]->displacement(x, q)
   static void displacements(std::span<const RailPointProbe* const> probes, double x, std::span<const double> q,
                             std::span<Eigen::Vector3d> out);

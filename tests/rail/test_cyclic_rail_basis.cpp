@@ -253,9 +253,10 @@ TEST_CASE("point probe batches: displacements, material velocities and point for
   // bad batches: empty, too many, wrong output size, probes of another basis
   std::vector<Eigen::Vector3d> out(1);
   CHECK_THROWS_AS(rail::RailPointProbe::displacements({}, 0.0, q, out), std::invalid_argument);
-  std::vector<const rail::RailPointProbe*> five(5, &probes[0]);
-  std::vector<Eigen::Vector3d> out5(5);
-  CHECK_THROWS_AS(rail::RailPointProbe::displacements(five, 0.0, q, out5), std::invalid_argument);
+  const std::size_t too_many = rail::RailPointProbe::max_batch + 1;
+  std::vector<const rail::RailPointProbe*> many(too_many, &probes[0]);
+  std::vector<Eigen::Vector3d> out_many(too_many);
+  CHECK_THROWS_AS(rail::RailPointProbe::displacements(many, 0.0, q, out_many), std::invalid_argument);
   const rail::RailPointProbe* two[2] = {&probes[0], &probes[1]};
   CHECK_THROWS_AS(rail::RailPointProbe::displacements(two, 0.0, q, out), std::invalid_argument);
   rail::CyclicRailOptions other = o;
