@@ -181,6 +181,19 @@ class WheelRailCoupling {
   [[nodiscard]] double approach_for_normal_load(double normal_force);
 
  private:
+  // point forces on this wheel's rail, gathered so that one pass over the rail modes adds them
+  // all (in the order they were gathered)
+  struct RailForces {
+    const rail::RailPointProbe* probes[rail::RailPointProbe::max_batch];
+    Eigen::Vector3d forces[rail::RailPointProbe::max_batch];
+    std::size_t count = 0;
+    void add(const rail::RailPointProbe& probe, const Eigen::Vector3d& force) {
+      probes[count] = &probe;
+      forces[count++] = force;
+    }
+  };
+  /// wheel part of add_normal_moment into qddot (the wheelset rows), rail part into rail_forces
+  void add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const;
   void kinematics(double t, const double* y);
   /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
   [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
@@ -189,6 +202,10 @@ class WheelRailCoupling {
   /// Normal and tangential problem at the last kinematics()' geometry, FASTSIM's spin pole at the
   /// reference of the last evaluate().
   const contact::ContactPatchField& solve_patch(double approach, const contact::Creepages& creepages);
+  /// The tangential problem on `field`, the solver's normal solution of the last solve_normal().
+  /// (with the strip law, its pressure is first scaled to the strip law's N at `approach`, m).
+  const contact::ContactPatchField& solve_tangential_after_normal(const contact::ContactPatchField& field, double approach,
+                                                                  const contact::Creepages& creepages);
   /// Contact force on the wheel in track axes from a solved patch (creep forces dropped if !tangential).
   [[nodiscard]] Eigen::Vector3d track_force(const contact::ContactPatchField& field) const;
   struct WheelBracket {
@@ -197,6 +214,8 @@ class WheelRailCoupling {
     bool inside;        // false when wheel_y was clamped to the grid
   };
   WheelBracket interpolate_wheel_point(double wheel_y);
+  /// the grid neighbours of wheel_y only (no interpolation of the wheel point)
+  [[nodiscard]] WheelBracket wheel_bracket(double wheel_y) const;
   void place_reference(const contact::ContactReferencePoint& ref, const double* y);
 
   WheelRailCouplingSettings settings_;
