@@ -177,14 +177,14 @@ void CoupledModel::initial_wheelset_guess(double t0, std::vector<double>& y) {
     weight[i] = 1.0 + std::max(k, 0.0) / 1e4;  // (2π·16 Hz)²: rigid and softest modes are cheap
   }
   // least squares P q ≈ target with a small stiffness-weighted regularisation (a rigid wheelset
-  // has fewer coordinates than the 6 conditions; a flexible one many more):
-  // min |P q − t|² + μ qᵀ W q, i.e. (PᵀP + μW) q = Pᵀ t, solved through the 6 × 6 system
-  // q = W⁻¹Pᵀ (μI + P W⁻¹Pᵀ)⁻¹ t (push-through identity; a QR of the (6 + nw) × nw stacked
-  // problem was 1.7e8 instructions for the flexible wheelset)
+  // has fewer coordinates than the 6 conditions; a flexible one many more)
   const double mu = 1e-8;
-  const Eigen::MatrixXd PWinv = P * weight.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd S = mu * Eigen::MatrixXd::Identity(6, 6) + PWinv * P.transpose();
-  const Eigen::VectorXd q = PWinv.transpose() * S.ldlt().solve(target);
+  Eigen::MatrixXd A(6 + nw, nw);
+  A.topRows(6) = P;
+  A.bottomRows(nw) = (mu * weight).cwiseSqrt().asDiagonal();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6 + nw);
+  rhs.head(6) = target;
+  const Eigen::VectorXd q = A.colPivHouseholderQr().solve(rhs);
   for (int i = 0; i < nw; ++i) y[wheelset_q_offset() + std::size_t(i)] = q[i];
 }
 
