@@ -27,6 +27,12 @@ option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(WTSIM_SANITIZE)
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's shared libubsan, loaded next to libasan, ignores log_path (its reports went only to
+    # stderr, so one in a wtsim process a test starts was lost); linked statically, both runtimes
+    # write their reports to the job's files (checked by tests/sanitize/canary.cpp).
+    add_link_options(-static-libasan -static-libubsan)
+  endif()
   option(WTSIM_SANITIZE_UNITY "Unity build of the sanitizer tree (cold build time)" ON)
   set(WTSIM_SANITIZE_UNITY_BATCH 16 CACHE STRING "Sources per unity batch in the sanitizer tree")
   if(WTSIM_SANITIZE_UNITY)

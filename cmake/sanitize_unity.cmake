@@ -5,10 +5,23 @@
 # unit. They are compiled on their own as in the normal build. A new source whose local names
 # clash with another's breaks only this tree's build, with "redefinition of …" naming both: add
 # it here.
-# The test binary is not a unity build at all: most test files open `using namespace wtsim::…`
-# at file scope and define local constants (E, nu, mu, test, pi, …) that then become ambiguous
-# in the next file of a batch (checked with -fsyntax-only on the batches: dozens of clashes).
-set_target_properties(wtsim_tests PROPERTIES UNITY_BUILD OFF)
+# The test binary is a unity build too: every test file puts its body (its `using namespace`,
+# local constants and helpers) into a namespace named after the file (`namespace test_hertz {`),
+# so nothing leaks into the next file of a batch. A test file without that namespace, and the two
+# that cannot have one (test_main.cpp implements doctest's main; test_contact_allocation.cpp
+# replaces the global operator new), are compiled on their own.
+get_target_property(test_sources wtsim_tests SOURCES)
+foreach(source ${test_sources})
+  get_filename_component(stem ${source} NAME_WE)
+  file(STRINGS ${source} own_scope REGEX "^namespace ${stem} {")
+  if(NOT own_scope)
+    set_source_files_properties(${source} TARGET_DIRECTORY wtsim_tests PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${source})
+    if(NOT rel MATCHES "^tests/(test_main|contact/test_contact_allocation)\\.cpp$")
+      message(STATUS "sanitizer tree: ${rel} has no `namespace ${stem} {`, so it is compiled outside the unity batches")
+    endif()
+  endif()
+endforeach()
 set(wtsim_unity_skipped
   model/contact/halfspace_normal.cpp model/contact/kalker_coefficients.cpp
   model/geometry/polygon_properties.cpp model/geometry/wheelset_section.cpp

@@ -1,6 +1,7 @@
 find_package(doctest REQUIRED)
 include(doctest)
 file(GLOB_RECURSE WTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER WTSIM_TEST_SOURCES EXCLUDE REGEX "/tests/sanitize/")  # the sanitizer job's canary, below
 add_executable(wtsim_tests ${WTSIM_TEST_SOURCES})
 target_link_libraries(wtsim_tests PRIVATE wtsim_runner wtsim_io wtsim_solver wtsim_model doctest::doctest wtsim_warnings)
 target_compile_definitions(wtsim_tests PRIVATE
@@ -91,13 +92,18 @@ add_test(NAME bad_input_corpus
 # AddressSanitizer + UBSan tree that scripts/setup.sh builds next to this one (rebuilt first if
 # stale); any report fails it. Skipped (77) where there is no such tree. The paper cases' large
 # modal bases are built first by this (Release) wtsim, the same keys the instrumented runs then
-# read. COST: it is the longest test, so ctest -j2 starts it first and runs the rest in the other slot.
-if(NOT WTSIM_SANITIZE)
+# read. It is the longest test: COST puts it first, alone (RUN_SERIAL), then the rest run two at a time.
+if(WTSIM_SANITIZE)
+  # deliberate errors the job must detect before it may report "zero reports" (tests/sanitize/run.sh)
+  add_executable(sanitize_canary ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/canary.cpp)
+else()
   set(WTSIM_SANITIZE_BUILD_DIR "${CMAKE_SOURCE_DIR}/build-asan" CACHE PATH
       "Sanitizer build tree (-DWTSIM_SANITIZE=ON) run by the ctest test 'sanitize'")
   add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild --warm-cache $<TARGET_FILE:wtsim>
                                 ${WTSIM_SANITIZE_BUILD_DIR})
-  set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 3600 COST 100000)
+  # RUN_SERIAL: the job runs its own two processes; beside another test it would starve that
+  # test's TIMEOUT. TIMEOUT: ~10 min on two idle cores (bench/sanitizer_job.sh), 3x margin.
+  set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON COST 100000)
 endif()
 
 # Linear growth model vs the time-domain loop (docs/growth.md "Linear growth model"): two tones

@@ -15,6 +15,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 using Result = wtsim::test::CommandResult;
 Result run(const std::string& args) { return wtsim::test::run_wtsim(args); }
@@ -99,3 +101,5 @@ TEST_CASE("SIGTERM stops a run cleanly: file flagged interrupted, non-zero exit"
   CHECK(nc.attribute("", "run_status") == "interrupted");
   CHECK(nc.dimension_length("time") > 0);
 }
+
+}  // namespace test_cli

@@ -11,6 +11,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_contact {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 using wtsim::test::run_wtsim;
 std::string out_path(const std::string& name) {
@@ -121,3 +123,5 @@ TEST_CASE("wtsim contact --json: lateral_force_track / vertical_force_track, bot
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("--reference") != std::string::npos);
 }
+
+}  // namespace test_cli_contact

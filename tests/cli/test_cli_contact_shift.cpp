@@ -16,6 +16,8 @@
 #include "model/system/coupled_model.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_contact_shift {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 using wtsim::test::run_wtsim;
 
@@ -148,3 +150,5 @@ reference = "point"
     }
   }
 }
+
+}  // namespace test_cli_contact_shift

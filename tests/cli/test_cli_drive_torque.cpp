@@ -21,6 +21,8 @@
 #include "tests/cli/run_wtsim.hpp"
 #include "tests/cli/small_growth_case.hpp"
 
+namespace test_cli_drive_torque {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -144,3 +146,5 @@ TEST_CASE("prescribed longitudinal creepage: the rolling start solves the torque
     CHECK(r.output.find(key) != std::string::npos);
   }
 }
+
+}  // namespace test_cli_drive_torque

@@ -17,6 +17,8 @@
 #include "tests/cli/run_wtsim.hpp"
 #include "tests/cli/small_growth_case.hpp"
 
+namespace test_cli_grow {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -167,3 +169,5 @@ TEST_CASE("wtsim grow --slurm: writes the driver job (the loop with --passages-o
   const auto both = wtsim::test::run_wtsim("grow " + c + " -o " + out + " --slurm --passages-on-slurm");
   CHECK(both.exit_code == 2);
 }
+
+}  // namespace test_cli_grow

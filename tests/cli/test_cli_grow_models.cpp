@@ -18,6 +18,8 @@
 #include "tests/cli/run_wtsim.hpp"
 #include "tests/cli/small_growth_case.hpp"
 
+namespace test_cli_grow_models {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -115,3 +117,5 @@ TEST_CASE("wtsim grow: traction on the flexible wheelset (traffic torque, prescr
   CHECK(driven > free_rolling);
   CHECK(slipping > free_rolling);
 }
+
+}  // namespace test_cli_grow_models

@@ -14,6 +14,8 @@
 #include "tests/cli/run_wtsim.hpp"
 #include "tests/cli/small_growth_case.hpp"
 
+namespace test_cli_grow_rails {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -99,3 +101,5 @@ TEST_CASE("wtsim grow: each rail carries its own roughness, fed by its own wheel
   CHECK(worst_left < 0.05 * rms(line0));
   CHECK(worst_right < 0.05 * rms(other0));
 }
+
+}  // namespace test_cli_grow_rails

@@ -10,6 +10,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_modes {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 int run_wtsim(const std::string& args, std::string& out) {
   const auto r = wtsim::test::run_wtsim(args);
@@ -60,3 +62,5 @@ TEST_CASE("wtsim mesh rail --export writes an Abaqus deck with C3D15 elements an
   CHECK(text.find("*NSET, NSET=END_XL") != std::string::npos);
   CHECK(run_wtsim("mesh rail --axial-elements 0 --export " + inp, out) == 2);
 }
+
+}  // namespace test_cli_modes

@@ -14,6 +14,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_paths {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 namespace fs = std::filesystem;
 using wtsim::test::run_wtsim;
@@ -132,3 +134,5 @@ TEST_CASE("the first-run case compiled into wtsim is cases/quickstart.toml") {
   CHECK(c.text("contact.normal") == "ekp");
   CHECK(c.text("contact.tangential") == "fastsim");
 }
+
+}  // namespace test_cli_paths

@@ -11,6 +11,8 @@
 #include "io/netcdf_writer.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_spectrum {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 std::string run_cmd(const std::string& args, int& code) {
   const auto r = wtsim::test::run_wtsim(args);
@@ -56,3 +58,5 @@ TEST_CASE("wtsim spectrum: a 1 kHz tone of 100 N amplitude gives 10 log10(100²/
   run_cmd("spectrum " + path + " --var normal_contact_force --select wheel=middle", bad);
   CHECK(bad == 2);
 }
+
+}  // namespace test_cli_spectrum

@@ -11,6 +11,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_sweep {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 using wtsim::test::run_wtsim;
 
@@ -193,3 +195,5 @@ TEST_CASE("wtsim sweep: bad input exits 2 and runs nothing") {
     CHECK(r.output.find("120000 members, more than 100000; pass --force") != std::string::npos);
   }
 }
+
+}  // namespace test_cli_sweep

@@ -9,6 +9,8 @@
 #include "io/netcdf_reader.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_cli_track_wheelset {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using wtsim::test::run_wtsim;
 
 namespace {
@@ -100,3 +102,5 @@ TEST_CASE("wtsim run: contact-patch snapshots of the coupled model at chosen tim
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("output.patch_snapshot_times") != std::string::npos);
 }
+
+}  // namespace test_cli_track_wheelset

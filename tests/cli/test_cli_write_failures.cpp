@@ -19,6 +19,8 @@
 
 #include "io/netcdf_reader.hpp"
 
+namespace test_cli_write_failures {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 namespace fs = std::filesystem;
 
@@ -179,3 +181,5 @@ TEST_CASE("the modal cache is an optimisation: unwritable directory warns, corru
   CHECK(none.output.find("\"from_cache\":false") != std::string::npos);
   CHECK(none.output.find("\"cache_file\":\"\"") != std::string::npos);
 }
+
+}  // namespace test_cli_write_failures

@@ -15,6 +15,8 @@
 #include "model/geometry/uic60_rail.hpp"
 #include "contact_test_gaps.hpp"
 
+namespace test_contact_reference {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using namespace wtsim::contact;
 
@@ -31,7 +33,7 @@ ContactPatchField solve(const ContactGapView& gap, double approach) {
 }  // namespace
 
 TEST_CASE("contact reference: exact on synthetic interfaces (flat, tilted, constant curvature, two patches)") {
-  auto g = test::quadratic_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3));
+  auto g = contact::test::quadratic_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3));
   std::vector<double> slope(g.s.size(), 0.0);
   auto view = g.view();
   view.contact_angle = 0.05;
@@ -56,7 +58,7 @@ TEST_CASE("contact reference: exact on synthetic interfaces (flat, tilted, const
   const auto curved = contact_reference(ContactReference::patch, view, f);
   CHECK(std::abs(curved.angle_offset) < 1e-15);
   // two patches with different interface tilts: the resultant of their loads
-  auto two = test::two_minima_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3), 12e-3, 10e-6);
+  auto two = contact::test::two_minima_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3), 12e-3, 10e-6);
   std::vector<double> slope2(two.s.size());
   for (std::size_t j = 0; j < two.s.size(); ++j) slope2[j] = two.s[j] > 6e-3 ? 0.5 : 0.0;
   auto v2 = two.view();
@@ -75,7 +77,7 @@ TEST_CASE("contact reference: exact on synthetic interfaces (flat, tilted, const
 TEST_CASE("contact reference: FASTSIM's spin pole at s_p is a longitudinal creepage sigma phi s_p L1/L3") {
   // Traction slope along x: ξ/L1 − φ y/L3 with y = σ (s − s_p): moving the pole by s_p is the
   // longitudinal creepage σ φ s_p L1/L3 at the gap origin (same tractions, so same forces).
-  auto g = test::quadratic_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3));
+  auto g = contact::test::quadratic_gap(1.0 / (2 * 0.46), 1.0 / (2 * 0.3));
   const auto view = g.view();
   ContactPatchField a(4, 19, 20), b(4, 19, 20);
   const EkpNormalSolver ekp(EkpSettings{E, nu, 0.5});
@@ -129,3 +131,5 @@ TEST_CASE("contact reference: S1002/UIC60 1:40, 60 kN, patch resultant within 10
     if (shifts[i] == 0.0 || shifts[i] == 0.3) CHECK(std::abs(point / fy_over_fz[i] - 1) > 0.25);
   }
 }
+
+}  // namespace test_contact_reference

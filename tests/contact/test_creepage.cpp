@@ -5,6 +5,8 @@
 
 #include "model/contact/creepage.hpp"
 
+namespace test_creepage {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 
 TEST_CASE("Contact frame: right-handed, normal from rail into wheel, lateral toward +Y") {
@@ -56,3 +58,5 @@ TEST_CASE("Creepages: bad kinematics throw") {
   k.relative_velocity.x() = NAN;
   CHECK_THROWS_AS(creepages(k), std::invalid_argument);
 }
+
+}  // namespace test_creepage

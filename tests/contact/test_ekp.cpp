@@ -13,6 +13,8 @@
 #include "model/contact/fastsim.hpp"
 #include "model/contact/hertz.hpp"
 
+namespace test_ekp {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 using wtsim::contact::test::quadratic_gap;
 constexpr double pi = std::numbers::pi;
@@ -300,3 +302,5 @@ TEST_CASE("Exact 1/r integral over rectangles") {
     CHECK(rectangle_inverse_distance_integral(r.x1, r.x2, r.s1, r.s2) == doctest::Approx(ref).epsilon(1e-9));
   }
 }
+
+}  // namespace test_ekp

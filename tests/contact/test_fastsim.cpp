@@ -11,6 +11,8 @@
 #include "model/contact/kalker_coefficients.hpp"
 #include "model/contact/strip_study.hpp"
 
+namespace test_fastsim {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 constexpr double pi = std::numbers::pi;
 constexpr double E = 2.1e11, nu = 0.28, G = E / (2 * (1 + nu)), mu = 0.3;
@@ -217,3 +219,5 @@ TEST_CASE("Strip study: wear number per unit area plateaus from about 15 strips 
   for (std::size_t i = 0; i < rail.strips.size(); ++i)
     if (rail.strips[i] >= 15) CHECK(std::abs(rail.wear_number_per_area[i] / rail.wear_number_per_area.back() - 1) < 0.01);
 }
+
+}  // namespace test_fastsim

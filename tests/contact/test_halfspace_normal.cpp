@@ -11,6 +11,8 @@
 #include "model/contact/halfspace_normal.hpp"
 #include "model/contact/hertz.hpp"
 
+namespace test_halfspace_normal {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 
 TEST_CASE("half-space normal contact on a quadratic gap converges to Hertz") {
@@ -59,3 +61,5 @@ TEST_CASE("half-space normal contact on a quadratic gap converges to Hertz") {
     CHECK(std::abs(err_delta[1]) < std::abs(err_delta[0]));
   }
 }
+
+}  // namespace test_halfspace_normal

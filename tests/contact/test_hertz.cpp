@@ -7,6 +7,8 @@
 
 #include "model/contact/hertz.hpp"
 
+namespace test_hertz {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 constexpr double pi = std::numbers::pi;
 
@@ -91,3 +93,5 @@ TEST_CASE("Hertz: no contact gives zeros, load round-trips, bad input throws") {
   CHECK_THROWS(HertzContact(0.0, 1.0, 2.1e11, 0.3));
   CHECK_THROWS((void)hz.from_load(-1.0));
 }
+
+}  // namespace test_hertz

@@ -6,6 +6,8 @@
 
 #include "model/contact/kalker_coefficients.hpp"
 
+namespace test_kalker {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::contact;
 
 TEST_CASE("Kalker coefficients reproduce Table E.3 entries exactly") {
@@ -82,3 +84,5 @@ TEST_CASE("Kalker coefficients: bad inputs throw") {
   CHECK_THROWS_AS(kalker_c33(0.05, 0.25), std::invalid_argument);
   CHECK_THROWS_AS(fastsim_flexibilities(-1e-3, 1e-3, 8e10, 0.28), std::invalid_argument);
 }
+
+}  // namespace test_kalker

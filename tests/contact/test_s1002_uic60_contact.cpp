@@ -14,6 +14,8 @@
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 
+namespace test_s1002_uic60_contact {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -104,3 +106,5 @@ TEST_CASE("S1002 / UIC60 1:40, 10 kN, zero shift: EKP against CONTACT's KPEC ref
   CHECK(f.area == doctest::Approx(41.3e-6).epsilon(0.15));
   CHECK(pmax == doctest::Approx(381.9e6).epsilon(0.15));
 }
+
+}  // namespace test_s1002_uic60_contact

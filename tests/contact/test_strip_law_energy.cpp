@@ -14,6 +14,8 @@
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 
+namespace test_strip_law_energy {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -99,3 +101,5 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
     CHECK(std::abs(offset_strip - offset_ekp) < 0.03 * std::abs(offset_ekp) + 1e-4);
   }
 }
+
+}  // namespace test_strip_law_energy

@@ -8,6 +8,8 @@
 
 #include "model/core/fork_join.hpp"
 
+namespace test_fork_join {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using wtsim::core::ForkJoin;
 
 TEST_CASE("fork-join: both parts run once per fork, with one and with two threads") {
@@ -56,3 +58,5 @@ TEST_CASE("fork-join: exceptions reach the caller after both parts finished, the
   CHECK_THROWS_AS(ForkJoin(0), std::invalid_argument);
   CHECK(ForkJoin::available_threads() >= 1);
 }
+
+}  // namespace test_fork_join

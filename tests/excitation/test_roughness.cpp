@@ -8,6 +8,8 @@
 #include "model/excitation/band_spectrum_roughness.hpp"
 #include "model/spectrum/spectrum.hpp"
 
+namespace test_roughness {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("ISO 3095 realisation: band mean squares exact, deterministic by seed, accurate table") {
@@ -86,3 +88,5 @@ TEST_CASE("ISO 3095 beyond its 0.4 m band: flat, none or the last slope continue
   const excitation::BandSpectrumRoughness r(excitation::iso3095_limit_spectrum(Iso3095Extrapolation::none), o);
   CHECK(r.bands().size() == 17);
 }
+
+}  // namespace test_roughness

@@ -5,6 +5,8 @@
 #include "model/fe/polygon_mesher.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_polygon_mesher {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::fe;
 
 namespace {
@@ -104,3 +106,5 @@ TEST_CASE("mesh point location: inside, projected from just outside, refused whe
   CHECK(out.distance == doctest::Approx(1e-4).epsilon(1e-6));
   CHECK_THROWS_AS((void)m.locate(0.04, 0.03, 1e-3), std::invalid_argument);
 }
+
+}  // namespace test_polygon_mesher

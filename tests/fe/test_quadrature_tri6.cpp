@@ -5,6 +5,8 @@
 #include "model/fe/quadrature.hpp"
 #include "model/fe/tri6.hpp"
 
+namespace test_quadrature_tri6 {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::fe;
 
 namespace {
@@ -71,3 +73,5 @@ TEST_CASE("tri6 shape functions: Kronecker property, partition of unity, quadrat
   for (auto& p : x) p.x() = -p.x();  // mirror image: clockwise → inverted
   CHECK_THROWS_AS(tri6_point(x, 0.2, 0.2), std::invalid_argument);
 }
+
+}  // namespace test_quadrature_tri6

@@ -12,6 +12,8 @@
 #include "model/fe/tri6.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_safe_matrices {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::fe;
 
 namespace {
@@ -136,3 +138,5 @@ TEST_CASE("SAFE K(k) and M equal the averaged 3D strain and kinetic energy of a 
   CHECK((Eigen::SparseMatrix<double>(s.k1.transpose()) - s.k1).norm() < 1e-12 * s.k1.norm());
   CHECK((Eigen::SparseMatrix<double>(s.k0.transpose()) - s.k0).norm() < 1e-12 * s.k0.norm());
 }
+
+}  // namespace test_safe_matrices

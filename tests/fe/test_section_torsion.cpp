@@ -8,6 +8,8 @@
 #include "model/rail/safe_section.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_section_torsion {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("St Venant torsion constant: rectangle vs exact series, converging from above") {
@@ -44,3 +46,5 @@ TEST_CASE("St Venant torsion constant of the rail-like section equals the SAFE l
   const double j_safe = std::pow(m.omega(2) / k, 2) * mat.density * (p.i_yy + p.i_zz) / mat.shear_modulus();
   CHECK(j_safe == doctest::Approx(j).epsilon(1e-4));
 }
+
+}  // namespace test_section_torsion

@@ -11,6 +11,8 @@
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 
+namespace test_contact_table {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using contact::ContactGeometryTable;
 using contact::WheelSide;
@@ -395,3 +397,5 @@ TEST_CASE("Contact table from the benchmark profile files agrees with the analyt
   CHECK(n > 200);
   CHECK(dr < 5e-6);
 }
+
+}  // namespace test_contact_table

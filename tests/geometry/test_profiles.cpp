@@ -12,6 +12,8 @@
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 
+namespace test_profiles {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::geometry;
 
 namespace {
@@ -305,3 +307,5 @@ TEST_CASE("Profile files: bad input names the file, the line and the problem") {
     CHECK(msg.find(c.what) != std::string::npos);
   }
 }
+
+}  // namespace test_profiles

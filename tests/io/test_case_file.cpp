@@ -11,6 +11,8 @@
 #include "io/input_error.hpp"
 #include "io/model_factory.hpp"
 
+namespace test_case_file {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::io;
 namespace fs = std::filesystem;
 
@@ -124,3 +126,5 @@ TEST_CASE("the corrugation as amplitude or as peak to peak: the one not given fo
                                   {"excitation.sinusoid.peak_to_peak=50e-6"}),
                   InputError);
 }
+
+}  // namespace test_case_file

@@ -12,6 +12,8 @@
 #include "model/geometry/s1002_wheel.hpp"
 #include "model/geometry/uic60_rail.hpp"
 
+namespace test_contact_table_cache {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -138,3 +140,5 @@ TEST_CASE("contact table cache: every input of the table is in the key") {
   CHECK(key != io::contact_table_cache_key(wheel, worn, setup, options));
   CHECK(key != io::contact_table_cache_key(rail, wheel, setup, options));
 }
+
+}  // namespace test_contact_table_cache

@@ -15,6 +15,8 @@
 #include "io/growth_output.hpp"
 #include "io/netcdf_reader.hpp"
 
+namespace test_growth_output_kill {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -122,3 +124,5 @@ TEST_CASE("growth file: readable with every complete generation intact after a S
   }
   CHECK(killed_with_generations > 0);  // the delays reached the generation writes
 }
+
+}  // namespace test_growth_output_kill

@@ -13,6 +13,8 @@
 #include "io/rail_section_factory.hpp"
 #include "io/wheelset_factory.hpp"
 
+namespace test_modal_cache_storage {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -83,3 +85,5 @@ TEST_CASE("modal cache: rail shapes stored plain, read back bitwise; a deflated 
   CHECK((old_entry.basis->pair_shapes() - built.basis->pair_shapes()).cwiseAbs().maxCoeff() == 0.0);
   CHECK_FALSE(io::NetcdfReader(built.cache_file).deflated("pair_shape"));
 }
+
+}  // namespace test_modal_cache_storage

@@ -10,6 +10,8 @@
 #include "io/netcdf_reader.hpp"
 #include "io/netcdf_writer.hpp"
 
+namespace test_netcdf {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -105,3 +107,5 @@ TEST_CASE("NetCDF writer killed with SIGKILL: readable up to the last sync") {
   }
   CHECK(r.attribute("", "run_status") == "running");  // honest: the run never finished
 }
+
+}  // namespace test_netcdf

@@ -15,6 +15,8 @@
 #include "io/output_comparison.hpp"
 #include "tests/cli/run_wtsim.hpp"
 
+namespace test_output_comparison {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -173,3 +175,5 @@ TEST_CASE("compare: incompatible files are input errors and `wtsim compare` exit
   CHECK(wtsim::test::run_wtsim("compare " + a + " " + temp_file("missing")).exit_code == 2);
   CHECK(wtsim::test::run_wtsim("compare " + a + " " + b + " --fmin 2000 --fmax 100").exit_code == 2);
 }
+
+}  // namespace test_output_comparison

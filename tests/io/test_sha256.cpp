@@ -4,6 +4,8 @@
 
 #include "io/sha256.hpp"
 
+namespace test_sha256 {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 TEST_CASE("sha256 matches the FIPS 180-4 example vectors") {
   using wtsim::io::sha256_hex;
   CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
@@ -13,3 +15,5 @@ TEST_CASE("sha256 matches the FIPS 180-4 example vectors") {
   CHECK(sha256_hex(std::string(1000000, 'a')) ==
         "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
+
+}  // namespace test_sha256

@@ -17,6 +17,8 @@
 #include "tests/rail/uic60_beam_properties.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_cyclic_rail_basis {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -312,3 +314,5 @@ TEST_CASE("rail-like SAFE section: the mode count below f_max is non-increasing 
     prev = c;
   }
 }
+
+}  // namespace test_cyclic_rail_basis

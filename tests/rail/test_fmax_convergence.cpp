@@ -34,6 +34,8 @@
 #include "model/rail/timoshenko_section.hpp"
 #include "tests/rail/uic60_beam_properties.hpp"
 
+namespace test_fmax_convergence {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -146,3 +148,5 @@ TEST_CASE("f_max convergence: residual flexibility of the truncated Timoshenko r
     CHECK(p_l <= 1 + d_l);
   }
 }
+
+}  // namespace test_fmax_convergence

@@ -18,6 +18,8 @@
 #include "tests/support/support_test_setup.hpp"
 #include "tests/support/track_steady_state.hpp"
 
+namespace test_rail_cant {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -229,3 +231,5 @@ TEST_CASE("rail cant: the contact normal of the 1:40 contact table agrees with t
   CHECK(worst_canted < 1e-6);
   CHECK(worst_upright == doctest::Approx(kCant).epsilon(0.05));
 }
+
+}  // namespace test_rail_cant

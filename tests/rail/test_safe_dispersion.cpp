@@ -8,6 +8,8 @@
 #include "model/rail/safe_section.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_safe_dispersion {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -82,3 +84,5 @@ TEST_CASE("SAFE rectangle: St Venant torsion constant converges under mesh refin
   CHECK(err[1] > 0);
   CHECK(err[0] / err[1] > 8.0);
 }
+
+}  // namespace test_safe_dispersion

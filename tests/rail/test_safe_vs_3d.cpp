@@ -16,6 +16,8 @@
 #include "model/rail/safe_section.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_safe_vs_3d {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -158,3 +160,5 @@ TEST_CASE("SAFE section modes at k = 2πn/L match a full 3D periodic FE model, w
   // quadratic axial elements: eigenvalue error O(h⁴) ⇒ ratio → 16 when h is halved
   CHECK(max_err[0] / max_err[1] > 10.0);
 }
+
+}  // namespace test_safe_vs_3d

@@ -11,6 +11,8 @@
 #include "tests/rail/uic60_beam_properties.hpp"
 #include "tests/fe/test_shapes.hpp"
 
+namespace test_timoshenko_section {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -101,3 +103,5 @@ TEST_CASE("free rail-like section: SAFE bending dispersion matches Timoshenko at
     CHECK(std::abs(e_lat) < 4e-3 * (k / 0.5) * (k / 0.5));
   }
 }
+
+}  // namespace test_timoshenko_section

@@ -13,6 +13,8 @@
 #include "model/rail/safe_section.hpp"
 #include "model/rail/timoshenko_section.hpp"
 
+namespace test_uic60_section {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("UIC60 mesh: area, mass per metre and second moments match the 60E1 data within 1 %") {
@@ -74,3 +76,5 @@ TEST_CASE("modal cache: the second build is read back, identical, and keyed by e
   CHECK(damped.from_cache);
   CHECK(damped.basis->modal_damping(10) == doctest::Approx(first.basis->modal_damping(10) * 0.05 / 0.012));
 }
+
+}  // namespace test_uic60_section

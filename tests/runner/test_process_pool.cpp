@@ -11,6 +11,8 @@
 
 #include "runner/process_pool.hpp"
 
+namespace test_process_pool {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 using namespace wtsim::runner;
 
@@ -80,3 +82,5 @@ TEST_CASE("process pool: a stop request terminates running tasks and starts no n
   CHECK(out[3].message == "not started (stopped)");
   fs::remove_all(dir);
 }
+
+}  // namespace test_process_pool

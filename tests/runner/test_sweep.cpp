@@ -17,6 +17,8 @@
 #include "runner/sweep_file.hpp"
 #include "runner/sweep_manifest.hpp"
 
+namespace test_sweep {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace fs = std::filesystem;
 using namespace wtsim;
 using namespace wtsim::runner;
@@ -279,3 +281,5 @@ TEST_CASE("collect: contact-loss counts from the event_counts attribute") {
   CHECK(count_events("contact loss: 2; contact regain: 2", "contact loss") == 2);
   CHECK(count_events("none", "contact loss") == 0);
 }
+
+}  // namespace test_sweep

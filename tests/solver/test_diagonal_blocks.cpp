@@ -4,6 +4,8 @@
 #include "model/system/csc_matrix.hpp"
 #include "solver/diagonal_blocks.hpp"
 
+namespace test_diagonal_blocks {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -44,3 +46,5 @@ TEST_CASE("diagonal blocks: contiguous ranges that no entry crosses, dealt to tw
   CHECK(d.side[0].size() + d.side[1].size() == 5);
   CHECK(d.side[0].size() == 3);
 }
+
+}  // namespace test_diagonal_blocks

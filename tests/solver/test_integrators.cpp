@@ -10,6 +10,8 @@
 #include "solver/integrator.hpp"
 #include "tests/solver/linear_test_system.hpp"
 
+namespace test_integrators {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using wtsim::test::LinearTestSystem;
 using wtsim::test::oscillator;
@@ -153,3 +155,5 @@ TEST_CASE("invalid integrator options are rejected with a clear message") {
                        std::invalid_argument);
   CHECK_THROWS_AS(solver::parse_method("rk4"), std::invalid_argument);
 }
+
+}  // namespace test_integrators

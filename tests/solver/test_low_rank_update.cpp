@@ -14,6 +14,8 @@
 #include "solver/sundials_handles.hpp"
 #include "tests/solver/linear_test_system.hpp"
 
+namespace test_low_rank_update {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 namespace {
 
 using wtsim::system::LowRankOperator;
@@ -189,3 +191,5 @@ TEST_CASE("implicit linearised explicit part: a step 6× beyond the explicit sta
   CHECK(std::abs(a[0] - exact[0]) <= 1e-5 * 1e-3);
   CHECK(std::abs(b[0] - exact[0]) <= 1e-5 * 1e-3);
 }
+
+}  // namespace test_low_rank_update

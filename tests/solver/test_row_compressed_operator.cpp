@@ -9,6 +9,8 @@
 #include "model/system/csc_matrix.hpp"
 #include "solver/row_compressed_operator.hpp"
 
+namespace test_row_compressed_operator {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("row-compressed J: y -> J y bitwise equal to the column-wise product, per block of rows") {
@@ -40,3 +42,5 @@ TEST_CASE("row-compressed J: y -> J y bitwise equal to the column-wise product, 
     CHECK(by_rows[17] == (zero_first ? 0.0 : start[17]));
   }
 }
+
+}  // namespace test_row_compressed_operator

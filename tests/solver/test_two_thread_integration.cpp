@@ -11,6 +11,8 @@
 #include "model/system/first_order_system.hpp"
 #include "solver/integrator.hpp"
 
+namespace test_two_thread_integration {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -111,3 +113,5 @@ TEST_CASE("two-thread integration is bitwise the one-thread integration, and rig
     CHECK(identical);
   }
 }
+
+}  // namespace test_two_thread_integration

@@ -7,6 +7,8 @@
 
 #include "model/spectrum/harmonic_amplitude.hpp"
 
+namespace test_harmonic_amplitude {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::spectrum;
 
 TEST_CASE("harmonic_amplitude: exact amplitudes of a record of whole periods, static part ignored") {
@@ -25,3 +27,5 @@ TEST_CASE("harmonic_amplitude: exact amplitudes of a record of whole periods, st
   CHECK(p.amplitude == doctest::Approx(0.5).epsilon(1e-9));
   CHECK_THROWS(harmonic_amplitude(x, fs, 6000.0));  // above Nyquist
 }
+
+}  // namespace test_harmonic_amplitude

@@ -8,6 +8,8 @@
 
 #include "model/spectrum/spectrum.hpp"
 
+namespace test_spectrum {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::spectrum;
 
 TEST_CASE("IEC 61260 base-10 bands: nominal labels, exact centres and edges") {
@@ -82,3 +84,5 @@ TEST_CASE("spectrum inputs are validated") {
   CHECK_THROWS_AS(standard_bands(BandType::octave, 0.0, 10.0), std::invalid_argument);
   CHECK_THROWS_AS(parse_band_type("narrowish"), std::invalid_argument);
 }
+
+}  // namespace test_spectrum

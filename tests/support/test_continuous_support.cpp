@@ -11,6 +11,8 @@
 #include "tests/support/support_test_setup.hpp"
 #include "tests/support/track_steady_state.hpp"
 
+namespace test_continuous_support {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("continuous support: static deflection equals the beam on a two-layer foundation, harmonic by harmonic") {
@@ -101,3 +103,5 @@ TEST_CASE("continuous support: constant moving load gives a time-independent res
   MESSAGE("static (V = 0) " << w0 << " m vs moving " << ws << " m");
   CHECK(std::abs(ws - w0) > 1e-6 * std::abs(w0));
 }
+
+}  // namespace test_continuous_support

@@ -10,6 +10,8 @@
 #include "model/system/track_system.hpp"
 #include "tests/support/support_test_setup.hpp"
 
+namespace test_discrete_pads {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -236,3 +238,5 @@ TEST_CASE("track system: state names and layout") {
   CHECK(track.sleeper_x(0, 0, 0.01) == doctest::Approx(6.0 - 0.833));
   CHECK(track.sleeper_x(0, 3, 6.0 / 83.3) == doctest::Approx(1.8).epsilon(1e-9));
 }
+
+}  // namespace test_discrete_pads

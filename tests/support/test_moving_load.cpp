@@ -9,6 +9,8 @@
 #include "solver/integrator.hpp"
 #include "tests/support/support_test_setup.hpp"
 
+namespace test_moving_load {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("track system: support force under a constant moving load is periodic at V/d") {
@@ -70,3 +72,5 @@ TEST_CASE("track system: support force under a constant moving load is periodic 
   CHECK(dw < 0.02 * (wmax - wmin));
   CHECK(dr < 1e-3 * rmax);
 }
+
+}  // namespace test_moving_load

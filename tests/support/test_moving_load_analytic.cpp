@@ -26,6 +26,8 @@
 #include "tests/support/support_test_setup.hpp"
 #include "tests/support/track_steady_state.hpp"
 
+namespace test_moving_load_analytic {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -469,3 +471,5 @@ TEST_CASE("moving load analytic: time integration from the static state decays t
   // … and at 0.2 s it is the direct steady state to the integrator's tolerance (rtol · |w|)
   CHECK(history.back() < 10.0 * opt.relative_tolerance * std::abs(w_ss));
 }
+
+}  // namespace test_moving_load_analytic

@@ -12,6 +12,8 @@
 #include "model/support/rotated_pad_blocks.hpp"
 #include "model/support/sleeper_dft.hpp"
 
+namespace test_pad_kernels {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("pad kernels: sleeper DFT equals the direct sums (even and odd sleeper counts)") {
@@ -80,3 +82,5 @@ TEST_CASE("pad kernels: rotated pad blocks equal dense products (all tile sizes,
     CHECK(err < 1e-13);
   }
 }
+
+}  // namespace test_pad_kernels

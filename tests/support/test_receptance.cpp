@@ -11,6 +11,8 @@
 #include "model/system/receptance.hpp"
 #include "tests/support/support_test_setup.hpp"
 
+namespace test_receptance {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -213,3 +215,5 @@ TEST_CASE("receptance: pinned-pinned of the SAFE UIC60 section (real 60E1 outlin
   CHECK(f_pp <= 1150.0);
   CHECK(std::abs(rm.values[k]) / std::abs(rs.values[k]) > 3.0);
 }
+
+}  // namespace test_receptance

@@ -11,6 +11,8 @@
 #include "model/system/receptance.hpp"
 #include "tests/support/support_test_setup.hpp"
 
+namespace test_receptance_direct {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -113,3 +115,5 @@ TEST_CASE("receptance: modal superposition matches the direct untruncated-sectio
     CHECK(c6.rms_rel[p] < 3.0 * c6.static_rel[p]);
   }
 }
+
+}  // namespace test_receptance_direct

@@ -8,6 +8,8 @@
 
 #include "model/support/static_decay.hpp"
 
+namespace test_static_decay {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::support;
 
 TEST_CASE("static decay: beta of a Winkler foundation, image sum below the bound, inverse bound") {
@@ -32,3 +34,5 @@ TEST_CASE("static decay: beta of a Winkler foundation, image sum below the bound
     CHECK(periodic_image_error(beta, minimum_window_length(beta, tol)) == doctest::Approx(tol).epsilon(1e-12));
   CHECK_THROWS_AS(static_decay_wavenumber(0.0, 8e7, bay, E, I), std::invalid_argument);
 }
+
+}  // namespace test_static_decay

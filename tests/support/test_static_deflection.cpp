@@ -12,6 +12,8 @@
 #include "model/support/discrete_pad_force.hpp"
 #include "tests/support/support_test_setup.hpp"
 
+namespace test_static_deflection {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -179,3 +181,5 @@ TEST_CASE("supports: static deflection under 60 kN equals an FE beam on discrete
   // above a sleeper the rail is stiffer than at mid-span
   CHECK(std::abs(modal_static(*b, par, 0.0).deflection) < std::abs(modal_static(*b, par, 0.3).deflection));
 }
+
+}  // namespace test_static_deflection

@@ -22,6 +22,8 @@
 #include "model/wheelset/rigid_wheelset.hpp"
 #include "solver/integrator.hpp"
 
+namespace test_coupled_model {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -788,3 +790,5 @@ TEST_CASE("coupled model: the spin moment's generalized force on the rigid wheel
     CHECK(std::abs(s.spin_moment) > 0.0);  // the geometric spin −σ sin γ / r loads the couple
   }
 }
+
+}  // namespace test_coupled_model

@@ -12,6 +12,8 @@
 #include "model/system/coupled_model.hpp"
 #include "solver/integrator.hpp"
 
+namespace test_coupled_threads {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -128,3 +130,5 @@ TEST_CASE("coupled model with adaptive explicit Dormand-Prince (the paper cases'
                               "solver.step_control=\"adaptive\"", "solver.relative_tolerance=1e-3",
                               "solver.absolute_tolerance=1e-8"});
 }
+
+}  // namespace test_coupled_threads

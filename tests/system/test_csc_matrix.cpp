@@ -2,6 +2,8 @@
 
 #include "model/system/csc_matrix.hpp"
 
+namespace test_csc_matrix {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::system;
 
 TEST_CASE("CSC from triplets sums duplicates, stores the diagonal and multiplies") {
@@ -19,3 +21,5 @@ TEST_CASE("CSC from triplets sums duplicates, stores the diagonal and multiplies
   CHECK(y[2] == 11.0);
   CHECK_THROWS(csc_from_triplets(2, 2, {{2, 0, 1.0}}, false));
 }
+
+}  // namespace test_csc_matrix

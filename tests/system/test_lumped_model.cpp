@@ -12,6 +12,8 @@
 #include "model/system/lumped_vertical_model.hpp"
 #include "solver/integrator.hpp"
 
+namespace test_lumped_model {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using cd = std::complex<double>;
 
@@ -133,3 +135,5 @@ TEST_CASE("lumped model: large roughness makes the wheel lose contact with zero 
     if (i > 0) CHECK(events[i].time > events[i - 1].time);
   }
 }
+
+}  // namespace test_lumped_model

@@ -16,6 +16,8 @@
 #include "model/system/coupled_model.hpp"
 #include "model/wheelset/rigid_wheelset.hpp"
 
+namespace test_static_start_combinations {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -155,3 +157,5 @@ TEST_CASE("Hertz patch reference: the rolling radius is continuous as the centre
                           << " m); largest |r_patch - r_point| = " << largest_dr << " m (was up to 5e-9 m)");
   CHECK(nonzero_offsets > 0);  // the scan does exercise the rounding-level offsets
 }
+
+}  // namespace test_static_start_combinations

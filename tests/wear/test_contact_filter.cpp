@@ -19,6 +19,8 @@
 #include "model/wear/wear_grid.hpp"
 #include "runner/run_driver.hpp"
 
+namespace test_contact_filter {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -129,3 +131,5 @@ TEST_CASE("contact filter: wear deposited on the grid = patch wear distribution 
     CHECK(std::abs(measured - analytic) < tolerance);
   }
 }
+
+}  // namespace test_contact_filter

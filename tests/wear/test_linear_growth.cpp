@@ -10,6 +10,8 @@
 
 #include "model/wear/linear_growth.hpp"
 
+namespace test_linear_growth {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -84,3 +86,5 @@ TEST_CASE("linear growth model: bay mean and bad input") {
   const auto no_wear = uniform_patch(5e-3, 0.0, 1.0);
   CHECK_THROWS(wear::lateral_weights(no_wear));
 }
+
+}  // namespace test_linear_growth

@@ -8,6 +8,8 @@
 #include "model/wear/roughness_update.hpp"
 #include "model/wear/wear_grid.hpp"
 
+namespace test_wear_grid {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using namespace wtsim::wear;
 
@@ -135,3 +137,5 @@ TEST_CASE("roughness update: mean removed per column, adaptive scale, weighted c
   const auto fixed = apply_generation_wear(r, wear, false, 0.0);
   CHECK(fixed.scale == 1.0);
 }
+
+}  // namespace test_wear_grid

@@ -6,6 +6,8 @@
 
 #include "model/wear/wear_law.hpp"
 
+namespace test_wear_law {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim::wear;
 
 namespace {
@@ -87,3 +89,5 @@ TEST_CASE("wear law coefficients: negative, NaN and inconsistent values are reje
   bad.density = 0.0;
   CHECK_THROWS_AS(validate(bad), std::invalid_argument);
 }
+
+}  // namespace test_wear_law

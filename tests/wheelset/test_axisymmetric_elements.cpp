@@ -15,6 +15,8 @@
 #include "model/geometry/wheelset_section.hpp"
 #include "tests/wheelset/rectangle_section.hpp"
 
+namespace test_axisymmetric_elements {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -343,3 +345,5 @@ TEST_CASE("axisymmetric: free annular disc out-of-plane modes vs Kirchhoff plate
     }
   }
 }
+
+}  // namespace test_axisymmetric_elements

@@ -18,6 +18,8 @@
 #include "tests/wheelset/rectangle_section.hpp"
 #include "tests/wheelset/solid_shapes.hpp"
 
+namespace test_axisymmetric_vs_3d {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -156,3 +158,5 @@ TEST_CASE("axisymmetric vs 3D: revolved hex20 model of a thick tube has the harm
   last_node += ", ";
   CHECK(text.find(last_node) != std::string::npos);
 }
+
+}  // namespace test_axisymmetric_vs_3d

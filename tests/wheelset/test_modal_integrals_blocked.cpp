@@ -12,6 +12,8 @@
 #include "model/wheelset/flexible_wheelset.hpp"
 #include "model/wheelset/modal_basis.hpp"
 
+namespace test_modal_integrals_blocked {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("flexible wheelset: blocked modal integrals equal the point-by-point sums to round-off") {
@@ -67,3 +69,5 @@ TEST_CASE("flexible wheelset: blocked modal integrals equal the point-by-point s
   CHECK((ws.convective() - A).cwiseAbs().maxCoeff() <= 1e-12 * A.cwiseAbs().maxCoeff());
   CHECK((ws.centrifugal_load() - f).cwiseAbs().maxCoeff() <= 1e-12 * std::max(f.cwiseAbs().maxCoeff(), 1e-300));
 }
+
+}  // namespace test_modal_integrals_blocked

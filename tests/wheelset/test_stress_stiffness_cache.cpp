@@ -10,6 +10,8 @@
 #include "model/wheelset/flexible_wheelset.hpp"
 #include "model/wheelset/stress_stiffening.hpp"
 
+namespace test_stress_stiffness_cache {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("modal cache: the wheelset stress stiffening is cached with the basis and equals the computed K_sigma") {
@@ -43,3 +45,5 @@ TEST_CASE("modal cache: the wheelset stress stiffening is cached with the basis 
                                       cache);
   CHECK(off.basis->stress_stiffness.size() == 0);
 }
+
+}  // namespace test_stress_stiffness_cache

@@ -25,6 +25,8 @@
 #include "model/wheelset/modes_listing.hpp"
 #include "model/wheelset/rigid_wheelset.hpp"
 
+namespace test_wheelset_models {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using namespace wtsim::wheelset;
 using cd = std::complex<double>;
@@ -472,3 +474,5 @@ TEST_CASE("wheelset with a hollow axle: bore, mass fit, journal loads and spring
                        }()),
                        doctest::Contains("axle bore radius"), std::invalid_argument);
 }
+
+}  // namespace test_wheelset_models

@@ -15,6 +15,8 @@
 #include "model/wheelset/revolved_mesh.hpp"
 #include "tests/wheelset/solid_shapes.hpp"
 
+namespace test_wheelset_section {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 using geometry::WheelsetSectionParameters;
 
@@ -206,3 +208,5 @@ TEST_CASE("wheelset section: revolved export of the whole wheelset (C3D20 + C3D1
                           "*SOLID SECTION, ELSET=BRAKE_DISC"})
     CHECK(text.find(key) != std::string::npos);
 }
+
+}  // namespace test_wheelset_section
