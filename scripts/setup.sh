@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Set up wtsim on a Debian 12 machine: install the Debian packages that are missing
 # (apt-get update only when something must be installed), configure and build (Release).
-# Usage: scripts/setup.sh [--no-build | --sanitize]
-#   (no option): the Release build in BUILD_DIR (default build). With WTSIM_SANITIZE_BUILD=1 also
-#               the sanitizer tree ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined
-#               at -O1 -g, only the two targets its job runs (wtsim, wtsim_tests); the ctest test
-#               `sanitize` of the Release build then runs tests/sanitize/run.sh in it (label
-#               sanitize). Without the tree that test reports "skipped". Opt-in until the job has
-#               been timed to completion on an idle machine (bench/sanitizer_job.sh).
+# Usage: scripts/setup.sh [--no-build | --no-sanitize | --sanitize]
+#   (no option): the Release build in BUILD_DIR (default build), then the sanitizer tree
+#               ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined at -O1 -g1, a
+#               unity build of only the targets its job runs (wtsim, wtsim_tests, sanitize_canary).
+#               The ctest test `sanitize` of the Release build runs tests/sanitize/run.sh in it
+#               (label sanitize; about 10 min on two cores, docs/troubleshooting.md).
+#   --no-sanitize (or WTSIM_SANITIZE_BUILD=0): the Release build only; the ctest test `sanitize`
+#               then reports "skipped".
 #   --sanitize: only the sanitizer tree, then run tests/sanitize/run.sh in it (unit tests and a
 #               short run of every cases/paper case; fails on any report), with the modal cache
 #               warmed by BUILD_DIR/wtsim where that exists.
-# Environment: BUILD_DIR, ASAN_BUILD_DIR, JOBS (default: nproc), WTSIM_SANITIZE_BUILD.
+# Environment: BUILD_DIR, ASAN_BUILD_DIR, JOBS (default: nproc), WTSIM_SANITIZE_BUILD (default 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -44,7 +45,7 @@ jobs=${JOBS:-$(nproc)}
 asan_dir=${ASAN_BUILD_DIR:-build-asan}
 build_sanitizer_tree() {
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Debug -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$asan_dir" -j "$jobs" --target wtsim wtsim_tests
+  cmake --build "$asan_dir" -j "$jobs" --target wtsim wtsim_tests sanitize_canary
 }
 build_dir=${BUILD_DIR:-build}
 if [ "${1:-}" = "--sanitize" ]; then
@@ -54,6 +55,10 @@ if [ "${1:-}" = "--sanitize" ]; then
   if [ -x "$build_dir/wtsim" ]; then warm=(--warm-cache "$build_dir/wtsim"); fi
   exec tests/sanitize/run.sh "${warm[@]}" "$asan_dir"
 fi
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$(realpath -m "$asan_dir")" >/dev/null
+sanitize_tree=$(realpath -m "$asan_dir")
+# opted out: no tree for the ctest test `sanitize` (it then reports "skipped", even where an old
+# build-asan exists)
+if [ "${1:-}" = "--no-sanitize" ] || [ "${WTSIM_SANITIZE_BUILD:-1}" = 0 ]; then sanitize_tree=""; fi
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$sanitize_tree" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
-if [ "${WTSIM_SANITIZE_BUILD:-0}" = 1 ]; then build_sanitizer_tree; fi
+if [ -n "$sanitize_tree" ]; then build_sanitizer_tree; fi

@@ -100,7 +100,7 @@ else()
   set(WTSIM_SANITIZE_BUILD_DIR "${CMAKE_SOURCE_DIR}/build-asan" CACHE PATH
       "Sanitizer build tree (-DWTSIM_SANITIZE=ON) run by the ctest test 'sanitize'")
   add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild --warm-cache $<TARGET_FILE:wtsim>
-                                ${WTSIM_SANITIZE_BUILD_DIR})
+                                "${WTSIM_SANITIZE_BUILD_DIR}")
   # RUN_SERIAL: the job runs its own two processes; beside another test it would starve that
   # test's TIMEOUT. TIMEOUT: ~10 min on two idle cores (bench/sanitizer_job.sh), 3x margin.
   set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON COST 100000)

@@ -17,7 +17,7 @@
 #              most of the job. The unit tests still build their own small bases instrumented, so
 #              the basis builders are checked too.
 # Environment: SANITIZE_JOBS (default 2) processes at a time, JOBS (build, default nproc).
-# Exit: 0 clean, 1 a failure or a report, 77 (skipped) when BUILD_DIR is not a sanitizer tree.
+# Exit: 0 clean, 1 a failure or a report, 77 (skipped) when BUILD_DIR is empty or not a sanitizer tree.
 set -euo pipefail
 rebuild=0
 warm_wtsim=""
@@ -29,7 +29,11 @@ while [ $# -gt 1 ]; do
   esac
 done
 src=$(cd "$(dirname "$0")/../.." && pwd)
-build_arg=${1:?usage: run.sh [--rebuild] [--warm-cache WTSIM] BUILD_DIR}
+build_arg=${1-}
+if [ -z "$build_arg" ]; then
+  echo "sanitize: no sanitizer tree configured (scripts/setup.sh --no-sanitize or WTSIM_SANITIZE_BUILD=0): skipped"
+  exit 77
+fi
 if ! grep -qs '^WTSIM_SANITIZE:BOOL=ON' "$build_arg/CMakeCache.txt"; then
   echo "sanitize: $build_arg is not a tree configured with -DWTSIM_SANITIZE=ON (scripts/setup.sh builds one): skipped"
   exit 77
@@ -43,7 +47,7 @@ fi
 log_dir="$build/sanitize_logs"
 times_file="$build/sanitize_times.txt"  # seconds per item of the last run: the next run starts the longest first
 rm -rf "$log_dir" "$build/sanitize_canary"
-mkdir -p "$log_dir" "$build/case_runs" "$build/sanitize_canary"
+mkdir -p "$log_dir" "$build/case_runs" "$build/sanitize_canary" "$build/modal_cache"
 supp="$src/tests/sanitize/lsan.supp"
 sanitizer_options() {  # $1: directory of the report files
   # log_path: reports go to $1/asan.<pid> / ubsan.<pid>, whichever process they come from
@@ -80,7 +84,7 @@ if [ -n "$warm_wtsim" ]; then
   done
   echo "sanitize: modal cache warmed with $warm_wtsim in $((SECONDS - start)) s ($(ls "$WTSIM_CACHE_DIR" | wc -l) entries)"
 fi
-entries_before=$(ls "$WTSIM_CACHE_DIR" 2>/dev/null | wc -l)
+entries_before=$(ls "$WTSIM_CACHE_DIR" | wc -l)
 
 # Unit tests, without the few listed in tests/sanitize/excluded_tests.txt (each with its reason).
 # (grep finds no line when the list is empty: `|| true`, or pipefail + set -e end the job silently)
