@@ -6,7 +6,7 @@
 #               ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined at -O1 -g1, a
 #               unity build of only the targets its job runs (wtsim, wtsim_tests, sanitize_canary).
 #               The ctest test `sanitize` of the Release build runs tests/sanitize/run.sh in it
-#               (label sanitize; about 10 min on two cores, docs/troubleshooting.md).
+#               (label sanitize; the longest test, run alone; docs/troubleshooting.md).
 #   --no-sanitize (or WTSIM_SANITIZE_BUILD=0): the Release build only; the ctest test `sanitize`
 #               then reports "skipped".
 #   --sanitize: only the sanitizer tree, then run tests/sanitize/run.sh in it (unit tests and a
