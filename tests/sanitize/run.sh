@@ -105,9 +105,12 @@ if [ -s "$times_file" ]; then
   mapfile -t items < <(printf '%s\n' "${items[@]}" | awk 'NR == FNR { t[$2] = $1; next } { print (($0 in t) ? t[$0] : 1e9), FNR, $0 }' \
                          "$times_file" - | sort -k1,1gr -k2,2n | cut -d' ' -f3-)
 fi
+item_log() {  # unit:cli/test_cli.cpp -> $log_dir/unit_cli_test_cli.log, case:ID -> $log_dir/case_ID.log
+  echo "$log_dir/${1%%:*}_$(echo "${1#*:}" | tr '/' '_' | sed 's/\.cpp$//').log"
+}
 run_item() {  # $1 = unit:FILE or case:ID; appends "seconds item exit_code" to $log_dir/status.txt
   local item=$1 start=$SECONDS rc=0 log
-  log="$log_dir/${item%%:*}_$(echo "${item#*:}" | tr '/' '_' | sed 's/\.cpp$//').log"
+  log=$(item_log "$item")
   if [ "${item%%:*}" = unit ]; then
     # --duration: each test case's time in the log, to keep the exclusion list honest
     (cd "$build" && exec ./tests/wtsim_tests "${filter[@]}" --source-file="*tests/${item#*:}" --duration=true) >"$log" 2>&1 || rc=$?
@@ -133,7 +136,7 @@ awk '{print $1, $2}' "$log_dir/status.txt" >"$times_file"
 
 status=0
 while read -r seconds item rc; do
-  log="$log_dir/${item%%:*}_$(echo "${item#*:}" | tr '/' '_' | sed 's/\.cpp$//').log"
+  log=$(item_log "$item")
   if [ "$rc" != 0 ]; then
     echo "sanitize: $item FAILED (exit $rc, $seconds s; $log)"
     grep -B2 -A12 -E 'ERROR|FAILED|runtime error' "$log" | head -60 || tail -20 "$log"
