@@ -102,8 +102,9 @@ else()
   add_test(NAME sanitize COMMAND ${CMAKE_SOURCE_DIR}/tests/sanitize/run.sh --rebuild --warm-cache $<TARGET_FILE:wtsim>
                                 "${WTSIM_SANITIZE_BUILD_DIR}")
   # RUN_SERIAL: the job runs its own two processes; beside another test it would starve that
-  # test's TIMEOUT. TIMEOUT: ~10 min on two idle cores (bench/sanitizer_job.sh), 3x margin.
-  set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON COST 100000)
+  # test's TIMEOUT. TIMEOUT: the job (bench/sanitizer_job.sh times it) plus an incremental
+  # --rebuild of the instrumented tree after a source change, with a margin for a loaded machine.
+  set_tests_properties(sanitize PROPERTIES LABELS sanitize SKIP_RETURN_CODE 77 TIMEOUT 2400 RUN_SERIAL ON COST 100000)
 endif()
 
 # Linear growth model vs the time-domain loop (docs/growth.md "Linear growth model"): two tones
