@@ -6,15 +6,17 @@
 # their CPU total, the job's wall seconds and the job's own summary.
 # On a loaded machine wall times mean little: compare the build's user + sys CPU seconds.
 # usage: bench/sanitizer_job.sh [RELEASE_WTSIM]    (env: JOBS, default nproc; TREE, default a new
-#        build-asan-timing.XXXX in the source tree, removed at the end unless KEEP_TREE=1)
+#        build-asan-timing.XXXX in the source tree, removed at the end unless KEEP_TREE=1;
+#        EXTRA_CMAKE_ARGS, more -D options for the instrumented tree)
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 tree=${TREE:-$(mktemp -d "$src/build-asan-timing.XXXX")}
 jobs=${JOBS:-$(nproc)}
 warm=()
 if [ -n "${1:-}" ]; then warm=(--warm-cache "$(realpath "$1")"); fi
+# EXTRA_CMAKE_ARGS: e.g. "-DWTSIM_SANITIZE_UNITY_TESTS=OFF" to time the other build layout
 cmake -S "$src" -B "$tree" -DCMAKE_BUILD_TYPE=Debug -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF \
-  -DCMAKE_CXX_COMPILER_LAUNCHER= >/dev/null
+  -DCMAKE_CXX_COMPILER_LAUNCHER= ${EXTRA_CMAKE_ARGS:-} >/dev/null
 # two steps, so that the CPU time of the libraries + wtsim and of the unit tests are told apart
 /usr/bin/time -f "sanitizer build, libraries + wtsim: wall %e s, user %U s, sys %S s, max RSS %M KB" \
   -o "$tree/build_time.txt" cmake --build "$tree" -j "$jobs" --target wtsim >"$tree/build.log" 2>&1 ||

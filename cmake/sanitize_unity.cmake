@@ -10,6 +10,10 @@
 # so nothing leaks into the next file of a batch. A test file without that namespace, and the two
 # that cannot have one (test_main.cpp implements doctest's main; test_contact_allocation.cpp
 # replaces the global operator new), are compiled on their own.
+# (WTSIM_SANITIZE_UNITY_TESTS=OFF compiles every test file on its own, for comparing build times.)
+if(NOT WTSIM_SANITIZE_UNITY_TESTS)
+  set_target_properties(wtsim_tests PROPERTIES UNITY_BUILD OFF)
+endif()
 get_target_property(test_sources wtsim_tests SOURCES)
 foreach(source ${test_sources})
   get_filename_component(stem ${source} NAME_WE)
