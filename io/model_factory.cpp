@@ -115,6 +115,10 @@ solver::IntegratorOptions integrator_options(const CaseParameters& c) {
   o.step = o.fixed_step ? c.real("solver.fixed_step") : c.real("solver.initial_step");
   o.relative_tolerance = c.real("solver.relative_tolerance");
   o.absolute_tolerance = c.real("solver.absolute_tolerance");
+  o.absolute_tolerance_rate = c.real("solver.absolute_tolerance_rate");
+  o.dense_output =
+      c.text("solver.dense_output") == "lagrange" ? solver::DenseOutput::lagrange : solver::DenseOutput::hermite;
+  o.dense_output_degree = int(c.integer("solver.dense_output_degree"));
   o.max_step = c.real("solver.max_step");
   o.max_steps_per_output = c.integer("solver.max_steps_per_output");
   o.implicit_linearisation = c.boolean("solver.implicit_contact");

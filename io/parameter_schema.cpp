@@ -360,7 +360,22 @@ std::vector<ParameterSpec> build_schema() {
       real("solver.max_step", "s", 0.0, at_least(0.0), at_most(1.0), "Largest step (0: unlimited)"),
       real("solver.relative_tolerance", "1", 1e-6, above(0.0), below(1.0), "Relative tolerance of adaptive steps"),
       real("solver.absolute_tolerance", "1", 1e-10, above(0.0), at_most(1.0),
-           "Absolute tolerance on every state component (m for displacements, m s-1 for velocities)"),
+           "Absolute tolerance of adaptive steps on the displacement-type states (m, rad, modal coordinates "
+           "m kg^0.5) and, unless solver.absolute_tolerance_rate > 0, also on their rates"),
+      real("solver.absolute_tolerance_rate", "1", 0.0, at_least(0.0), at_most(1.0),
+           "Absolute tolerance of adaptive steps on the rate-type states (m s-1, rad s-1, modal m kg^0.5 s-1: "
+           "modal rates, sleeper velocities, wheelset rates); 0: solver.absolute_tolerance. The rates are larger "
+           "than the displacements by the frequency of the motion, so one scalar on both controls the "
+           "displacements far more loosely (docs/performance.md, \"Integrator of the cases\")"),
+      choice("solver.dense_output", "hermite", {"hermite", "lagrange"},
+             "Adaptive ARKODE steps: interpolant that gives the state at the output times. hermite = from y and "
+             "f at both ends of the step (degree 4 evaluates the right-hand side twice more for every output "
+             "time; the degree is capped at the method's order - 1); lagrange = polynomial through the last "
+             "degree + 1 step ends (no right-hand side evaluations, less accurate over unequal steps). Fixed "
+             "steps land on the output times; CVODE uses its own history"),
+      integer("solver.dense_output_degree", 3, at_least(0), at_most(5),
+              "Polynomial degree of solver.dense_output (Hermite 3: no extra right-hand side evaluations; its "
+              "interpolation error stays far below the integration error of the cases, docs/performance.md)"),
       integer("solver.max_steps_per_output", 100000, at_least(1), {}, "Most internal steps between two outputs"),
       real("solver.end_time", "s", 0.05, above(0.0), at_most(1e4), "Simulated time written to the output"),
       choice("solver.start", "rolling", {"rolling", "static"},

@@ -186,9 +186,14 @@ class ArkImexIntegrator final : public Integrator {
       c_.check(ARKStepSetFixedStep(m, o.step), "ARKStepSetFixedStep");
       return;
     }
-    // Dense output between steps: Hermite interpolant of the highest degree.
-    c_.check(ARKStepSetInterpolantDegree(m, ARK_INTERP_MAX_DEGREE), "ARKStepSetInterpolantDegree");
-    c_.check(ARKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ARKStepSStolerances");
+    // Dense output between steps (IntegratorOptions::dense_output says what each choice costs).
+    if (o.dense_output == DenseOutput::lagrange)
+      c_.check(ARKStepSetInterpolantType(m, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType");
+    c_.check(ARKStepSetInterpolantDegree(m, o.dense_output_degree), "ARKStepSetInterpolantDegree");
+    if (const VectorPtr atol = c_.absolute_tolerance_vector(o))
+      c_.check(ARKStepSVtolerances(m, o.relative_tolerance, atol.get()), "ARKStepSVtolerances");  // copied
+    else
+      c_.check(ARKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ARKStepSStolerances");
     // Controller set explicitly (PID with its standard parameters, safety 0.96, keep h when
     // the proposed growth is in [1, 1.5]) so results do not change with SUNDIALS' defaults.
     c_.check(ARKStepSetAdaptivityMethod(m, 0, 1, 0, nullptr), "ARKStepSetAdaptivityMethod");
@@ -224,8 +229,13 @@ class ErkIntegrator final : public Integrator {
       fixed_step_ = o.step;
       c_.check(ERKStepSetFixedStep(m, o.step), "ERKStepSetFixedStep");
     } else {
-      c_.check(ERKStepSetInterpolantDegree(m, ARK_INTERP_MAX_DEGREE), "ERKStepSetInterpolantDegree");
-      c_.check(ERKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ERKStepSStolerances");
+      if (o.dense_output == DenseOutput::lagrange)
+        c_.check(ERKStepSetInterpolantType(m, ARK_INTERP_LAGRANGE), "ERKStepSetInterpolantType");
+      c_.check(ERKStepSetInterpolantDegree(m, o.dense_output_degree), "ERKStepSetInterpolantDegree");
+      if (const VectorPtr atol = c_.absolute_tolerance_vector(o))
+        c_.check(ERKStepSVtolerances(m, o.relative_tolerance, atol.get()), "ERKStepSVtolerances");  // copied
+      else
+        c_.check(ERKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ERKStepSStolerances");
       c_.check(ERKStepSetAdaptivityMethod(m, 0, 1, 0, nullptr), "ERKStepSetAdaptivityMethod");
       c_.check(ERKStepSetSafetyFactor(m, 0.96), "ERKStepSetSafetyFactor");
       c_.check(ERKStepSetFixedStepBounds(m, 1.0, 1.5), "ERKStepSetFixedStepBounds");

@@ -26,7 +26,10 @@ class CvodeIntegrator final : public Integrator {
     c_.check(CVodeInit(m, full_rhs, t0, c_.state.get()), "CVodeInit");
     c_.check(CVodeSetUserData(m, &c_.adapter), "CVodeSetUserData");
     c_.check(CVodeSetErrHandlerFn(m, keep_solver_message, &c_.adapter), "CVodeSetErrHandlerFn");
-    c_.check(CVodeSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "CVodeSStolerances");
+    if (const VectorPtr atol = c_.absolute_tolerance_vector(o))
+      c_.check(CVodeSVtolerances(m, o.relative_tolerance, atol.get()), "CVodeSVtolerances");  // copied
+    else
+      c_.check(CVodeSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "CVodeSStolerances");
     c_.check(CVodeSetMaxNumSteps(m, o.max_steps_per_output), "CVodeSetMaxNumSteps");
     if (sys.event_count() > 0) c_.check(CVodeRootInit(m, sys.event_count(), event_functions), "CVodeRootInit");
     if (o.step > 0.0) c_.check(CVodeSetInitStep(m, o.step), "CVodeSetInitStep");

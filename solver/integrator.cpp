@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/absolute_tolerances.hpp"
 #include "solver/block_klu_solver.hpp"
 #include "solver/parallel_vector_ops.hpp"
 #include "solver/integrator_impl.hpp"
@@ -47,6 +48,10 @@ std::unique_ptr<Integrator> make_integrator(system::FirstOrderSystem& system, co
     throw std::invalid_argument("fixed-step integration needs a step > 0 s");
   if (!options.fixed_step && !(options.relative_tolerance > 0.0 && options.absolute_tolerance > 0.0))
     throw std::invalid_argument("adaptive integration needs tolerances > 0");
+  if (!(options.absolute_tolerance_rate >= 0.0))
+    throw std::invalid_argument("the absolute tolerance of the rates must be >= 0 (0: the displacements' one)");
+  if (options.dense_output_degree < 0 || options.dense_output_degree > 5)
+    throw std::invalid_argument("the dense output degree must be 0 ... 5");
   switch (options.method) {
     case Method::imex_ark: return detail::make_arkode_imex(system, options, t0, y0);
     case Method::erk: return detail::make_arkode_erk(system, options, t0, y0);
@@ -85,6 +90,16 @@ void SundialsCommon::make_sparse_linear_solver() {
   // One KLU factorisation per independent block of J (rails, wheelset), solved on both threads.
   linear_solver.reset(make_block_klu_solver(context.get(), adapter.system->fork_join()));
   if (!jacobian || !linear_solver) throw std::runtime_error("could not create the sparse KLU linear solver");
+}
+
+VectorPtr SundialsCommon::absolute_tolerance_vector(const IntegratorOptions& o) {
+  if (o.absolute_tolerance_rate == 0.0) return {};
+  const std::vector<double> atol =
+      absolute_tolerances(*adapter.system, o.absolute_tolerance, o.absolute_tolerance_rate);
+  VectorPtr v(N_VClone(state.get()));
+  if (!v) throw std::runtime_error("could not allocate the absolute tolerance vector");
+  std::memcpy(N_VGetArrayPointer(v.get()), atol.data(), atol.size() * sizeof(double));
+  return v;
 }
 
 void SundialsCommon::record_events(std::vector<Event>* events) const {

@@ -19,6 +19,14 @@ namespace wtsim::solver {
 
 enum class Method { imex_ark, erk, cvode_bdf, cvode_adams };
 
+/// How ARKODE's adaptive steps produce the state at an output time between two steps.
+/// Hermite: from y and f at both ends of the step; degree 4 adds f evaluations at interior points
+/// of the step for every output time (2 with SUNDIALS 6.4, measured; ARKODE caps the degree at the
+/// method's order − 1, so 5 is 4 for Dormand–Prince), degree ≤ 3 none (f at the step's end is
+/// the FSAL stage or the next step's first stage). Lagrange: a polynomial through the last
+/// degree + 1 step ends, no f evaluations (less accurate over unequal steps).
+enum class DenseOutput { hermite, lagrange };
+
 struct IntegratorOptions {
   Method method = Method::imex_ark;
   /// imex-ark: ARK2, ARK324L2SA, ARK436L2SA, ARK437L2SA, ARK548L2SA, ARK548L2SAb;
@@ -28,7 +36,14 @@ struct IntegratorOptions {
   bool fixed_step = false;
   double step = 1e-5;          ///< s, fixed step (fixed_step) or initial step (0 = estimate)
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-10;
+  double absolute_tolerance = 1e-10;         ///< on displacement-type states (m, rad, modal m kg^0.5)
+  /// on rate-type states (m s-1, rad s-1, modal m kg^0.5 s-1: q̇ of modes, sleeper velocities,
+  /// wheelset rates; solver/absolute_tolerances.hpp); 0 = absolute_tolerance
+  double absolute_tolerance_rate = 0.0;
+  /// adaptive ARKODE steps only (fixed steps land on the output times; CVODE interpolates its
+  /// own Nordsieck history)
+  DenseOutput dense_output = DenseOutput::hermite;
+  int dense_output_degree = 3;  ///< 0 … 5
   double max_step = 0.0;       ///< s, 0 = unlimited
   long max_steps_per_output = 100000;
   /// imex-ark: integrate the system's linearised explicit part (the contact stiffness and creep

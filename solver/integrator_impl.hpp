@@ -18,6 +18,9 @@ struct SundialsCommon {
 
   SundialsCommon(system::FirstOrderSystem& system, double t0, std::span<const double> y0);
   void make_sparse_linear_solver();
+  /// The per-component absolute tolerances of o (solver/absolute_tolerances.hpp) as a vector,
+  /// or null when one scalar applies to every component (o.absolute_tolerance_rate = 0).
+  [[nodiscard]] VectorPtr absolute_tolerance_vector(const IntegratorOptions& o);
   /// Turns a SUNDIALS return flag into an exception (rethrowing a stored callback error first).
   void check(int flag, const char* call);
   /// After a root return: appends the crossings reported in roots_found (+1 rising, −1 falling).
