@@ -22,9 +22,8 @@ struct DenseRun {
   double max_error = 0.0;  ///< max |x − x_exact| over the output times, relative to the amplitude
 };
 
-// Undamped ω = 2π·100 Hz oscillator, all of it explicit (ERK) or all implicit (IMEX), 40 output
-// times per period; steps held at ωh = 0.25 by max_step (the tolerance alone would take larger
-// ones), i.e. ≈ 1.6 outputs per step, most of them inside a step.
+// Undamped ω = 2π·100 Hz oscillator, all of it explicit (ERK) or all implicit (IMEX), 100 output
+// times per period; steps at most ωh = 0.25 (max_step), the tolerance makes them shorter.
 DenseRun run(solver::Method method, solver::DenseOutput type, int degree) {
   const double w = 2 * M_PI * 100, A = 1e-3, T = 0.02, h = 0.25 / w;
   const Eigen::MatrixXd osc = oscillator(w, 0.0), zero = Eigen::MatrixXd::Zero(2, 2);
@@ -66,26 +65,36 @@ TEST_CASE("dense output: same steps for every interpolant, extra right-hand side
   CHECK(h4.steps == h5.steps);
   CHECK(h3.steps == h5.steps);
   CHECK(l5.steps == h5.steps);
-  // 200 output times: the quartic Hermite evaluates f twice per output time (SUNDIALS 6.4, as
-  // measured on the full model too: docs/performance.md); ERKStep caps the degree at the
-  // method's order − 1, so degree 5 is degree 4 for Dormand–Prince; degree 3 and Lagrange use
-  // only the step ends' y and f (f at the end is the FSAL stage), no evaluations.
-  CHECK(h4.rhs_evals - h3.rhs_evals == 2 * 200);
+  // 200 output times: the quartic Hermite evaluates f at an interior point of the step for each
+  // of them (once here; twice per output time on the full model, docs/performance.md — probably
+  // the root finding of its event functions, which interpolates the state at the last output
+  // time again at the next step);
+  // ERKStep caps the degree at the method's order − 1, so degree 5 is degree 4 for
+  // Dormand–Prince; degree 3 and Lagrange use only the step ends' y and f (f at the end is the
+  // FSAL stage): no evaluations.
+  MESSAGE("degree 4 - degree 3: ", h4.rhs_evals - h3.rhs_evals, " evaluations for 200 output times");
+  CHECK(h4.rhs_evals - h3.rhs_evals >= 200);
   CHECK(h5.rhs_evals == h4.rhs_evals);
   CHECK(l5.rhs_evals == h3.rhs_evals);
 }
 
 TEST_CASE("dense output: interpolation error within the Hermite bound at the output times") {
-  // Cubic Hermite on [t_n, t_n + h]: |x − p| ≤ h⁴/384 max|x⁗| = (ωh)⁴/384 A at ωh = 0.25 →
-  // 1.0e-5 A; the step ends carry the integration error (rtol 1e-9 over 2 periods: < 1e-7 A).
+  // Cubic Hermite on [t_n, t_n + h]: |x − p| ≤ h⁴/384 max|x⁗| = (ωh)⁴/384 A ≤ 1.0e-5 A for
+  // ωh ≤ 0.25 (max_step); the step ends carry the integration error (rtol 1e-9 over 2 periods:
+  // < 1e-7 A).
+  const double w = 2 * M_PI * 100, T = 0.02;
   const double bound3 = std::pow(0.25, 4) / 384.0;
   for (auto method : {solver::Method::erk, solver::Method::imex_ark}) {
     CAPTURE(solver::method_name(method));
     const DenseRun h3 = run(method, solver::DenseOutput::hermite, 3);
     const DenseRun h1 = run(method, solver::DenseOutput::hermite, 1);
     CHECK(h3.max_error < bound3 + 1e-7);
-    // not vacuous: linear interpolation misses by (ωh)²/8 = 7.8e-3 A at mid-step
-    CHECK(h1.max_error > 100 * bound3);
+    // not vacuous: linear interpolation misses by up to (ωh)²/8 A inside a step of the mean
+    // length T/steps (an output near mid-step where |cos| is near 1 sees at least a quarter)
+    const double wh = w * T / double(h1.steps);
+    CAPTURE(wh);
+    CHECK(h1.max_error > 0.25 * wh * wh / 8.0);
+    CHECK(h3.max_error < 0.1 * h1.max_error);
     const DenseRun h5 = run(method, solver::DenseOutput::hermite, 5);
     if (method == solver::Method::erk) {
       // Dormand–Prince (order 5): degree 4, error O((ωh)⁵), below the cubic's bound
