@@ -101,7 +101,9 @@ def main():
         ref = runs[ref_label][0]
         base_label = settings[1][0]
         base_nfe, base_cpu = nfe(runs[base_label][3]), runs[base_label][1]
-        lines += [f"Reference: {ref_label} ({runs[ref_label][3]}, {runs[ref_label][1]:.0f} s CPU). Errors of the "
+        ref_cpu = runs[ref_label][1]
+        ref_cost = "CPU time not recorded" if ref_cpu != ref_cpu else f"{ref_cpu:.0f} s CPU"  # NaN: registered without
+        lines += [f"Reference: {ref_label} ({runs[ref_label][3]}, {ref_cost}). Errors of the "
                   "left wheel's contact forces relative to the reference's dynamic rms; ratios against "
                   f"\"{base_label}\".", "",
                   "| setting | vertical rms / max | lateral rms / max | longitudinal rms / max | nfe | nfe ratio | CPU (s) | CPU ratio | statistics |",
