@@ -19,15 +19,13 @@ later call asks for the same case and overrides (a settings file next to each ru
 also gives the right-hand side evaluations (nfe) and CPU time of each run relative to the second
 setting (the cases' integrator before the change), the expected gain of the Table 2 row."""
 import argparse
-import json
 import os
 import sys
 import tempfile
 
-from work_precision import compare, parse_variant, run_case, solver_stats
+from work_precision import compare, parse_variant, run_or_reuse, solver_stats
 from wtsim_runs import report, update_section
 
-CHANNELS = "vertical_force,lateral_force,longitudinal_force"
 DEFAULT_SETTINGS = [
     "reference: ERK rtol 1e-6 / atol 1e-10=solver.method=\"erk\";solver.erk_table=\"DORMAND_PRINCE_7_4_5\";"
     "solver.step_control=\"adaptive\";solver.relative_tolerance=1e-6;solver.absolute_tolerance=1e-10;"
@@ -39,33 +37,19 @@ def nfe(stats):
     return int(next(x for x in stats.split() if x.startswith("nfe=")).split("=")[1])
 
 
-def run_or_reuse(a, case, label, sets, work):
+def run_or_reuse_setting(a, case, label, sets, work):
+    """One setting's run in WORK, reused when made before with the same case and overrides (by
+    any build: name every key a setting depends on, e.g. solver.dense_output_degree)."""
     out = os.path.join(work, label.split(":")[0].replace(" ", "_").replace("/", "-") + ".nc")
-    key = json.dumps({"case": os.path.abspath(case), "sets": sets})
-    key_file, cost_file = out + ".settings.json", out + ".cost.json"
-    if os.path.exists(out) and os.path.exists(key_file) and open(key_file).read() == key:
-        cpu, wall = json.loads(open(cost_file).read())
-        print(f"{label}: reusing {out}", file=sys.stderr)
-        return out, cpu, wall
-    status, err, cpu, wall = run_case(a.wtsim, case, out, sets)
+    status, err, cpu, wall = run_or_reuse(a, case, out, sets, reuse=True, key_binary=False)
     if status != 0:
         raise SystemExit(f"{label}: run failed ({status}): {err}")
-    with open(key_file, "w") as f:
-        f.write(key)
-    with open(cost_file, "w") as f:
-        f.write(json.dumps([cpu, wall]))
     print(f"{label}: {cpu:.1f} s CPU, {wall:.1f} s wall", file=sys.stderr)
     return out, cpu, wall
 
 
 def errors(wtsim, run_file, reference):
-    import subprocess
-    r = subprocess.run([wtsim, "compare", run_file, reference, "--json", "--vars", CHANNELS], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"wtsim compare {run_file} {reference} failed ({r.returncode}): {r.stderr}")
-    by = {c["channel"]: c for c in json.loads(r.stdout)["channels"]}
-    return {k: (by[f"{k}_force[wheel=left]"]["rms_relative"], by[f"{k}_force[wheel=left]"]["max_relative"])
-            for k in ("vertical", "lateral", "longitudinal")}
+    return compare(wtsim, run_file, reference, [(k, f"{k}_force[wheel=left]") for k in ("vertical", "lateral", "longitudinal")])
 
 
 def main():
@@ -94,7 +78,7 @@ def main():
         os.makedirs(work, exist_ok=True)
         runs = {}
         for label, over in settings:
-            out, cpu, wall = run_or_reuse(a, a.case, label, ["solver.threads=1", *sets, *over], work)
+            out, cpu, wall = run_or_reuse_setting(a, a.case, label, ["solver.threads=1", *sets, *over], work)
             stats, _ = solver_stats(out)
             runs[label] = (out, cpu, wall, stats)
         ref_label = settings[0][0]

@@ -107,10 +107,13 @@ def run_case(wtsim, case, out, sets):
     return r.returncode, r.stderr, cpu, wall
 
 
-def run_or_reuse(a, case, out, sets, reuse):
-    """run_case, or with reuse the earlier run of the same case, overrides and binary kept next to
-    `out` (a settings and a cost file)."""
-    key = json.dumps({"case": os.path.abspath(case), "sets": sets, "wtsim": os.path.abspath(a.wtsim)})
+def run_or_reuse(a, case, out, sets, reuse, key_binary=True):
+    """run_case, or with reuse the earlier run of the same case, overrides and (key_binary) binary
+    kept next to `out` (a settings and a cost file)."""
+    key = {"case": os.path.abspath(case), "sets": sets}
+    if key_binary:
+        key["wtsim"] = os.path.abspath(a.wtsim)
+    key = json.dumps(key)
     key_file, cost_file = out + ".settings.json", out + ".cost.json"
     if reuse and os.path.exists(out) and os.path.exists(key_file) and open(key_file).read() == key:
         cpu, wall = json.loads(open(cost_file).read())
@@ -125,13 +128,15 @@ def run_or_reuse(a, case, out, sets, reuse):
     return status, err, cpu, wall
 
 
-def compare(wtsim, run_file, reference):
-    r = subprocess.run([wtsim, "compare", run_file, reference, "--json", "--vars", "vertical_force,lateral_force"],
-                       capture_output=True, text=True)
+def compare(wtsim, run_file, reference, channels=None):
+    """{label: (rms, max) relative to the reference's dynamic rms} for channels [(label, name[wheel=left])]."""
+    channels = channels or CHANNELS
+    names = ",".join(sorted({name.split("[")[0] for _, name in channels}))
+    r = subprocess.run([wtsim, "compare", run_file, reference, "--json", "--vars", names], capture_output=True, text=True)
     if r.returncode != 0:
         raise SystemExit(f"wtsim compare {run_file} {reference} failed ({r.returncode}): {r.stderr}")
     by_name = {c["channel"]: c for c in json.loads(r.stdout)["channels"]}
-    return {label: (by_name[name]["rms_relative"], by_name[name]["max_relative"]) for label, name in CHANNELS}
+    return {label: (by_name[name]["rms_relative"], by_name[name]["max_relative"]) for label, name in channels}
 
 
 def solver_stats(nc_file):
