@@ -364,13 +364,13 @@ std::vector<ParameterSpec> build_schema() {
            "m kg^0.5) and, unless solver.absolute_tolerance_rate > 0, also on their rates"),
       real("solver.absolute_tolerance_rate", "1", 0.0, at_least(0.0), at_most(1.0),
            "Absolute tolerance of adaptive steps on the rate-type states (m s-1, rad s-1, modal m kg^0.5 s-1: "
-           "modal rates, sleeper velocities, wheelset rates); 0: solver.absolute_tolerance. The rates are larger "
-           "than the displacements by the frequency of the motion, so one scalar on both controls the "
-           "displacements far more loosely (docs/performance.md, \"Integrator of the cases\")"),
+           "modal rates, sleeper velocities, wheelset rates); 0: solver.absolute_tolerance. Measured on the full "
+           "model: the rates' tolerance sets the steps and the error (the creepages are velocities), the "
+           "displacements' barely matters (docs/performance.md, \"Dense output and tolerances\")"),
       choice("solver.dense_output", "hermite", {"hermite", "lagrange"},
              "Adaptive ARKODE steps: interpolant that gives the state at the output times. hermite = from y and "
-             "f at both ends of the step (degree 4 evaluates the right-hand side twice more for every output "
-             "time; the degree is capped at the method's order - 1); lagrange = polynomial through the last "
+             "f at both ends of the step (degree 4 evaluates the right-hand side once or twice more for every "
+             "output time, twice on the coupled model; the degree is capped at the method's order - 1); lagrange = polynomial through the last "
              "degree + 1 step ends (no right-hand side evaluations, less accurate over unequal steps). Fixed "
              "steps land on the output times; CVODE uses its own history"),
       integer("solver.dense_output_degree", 3, at_least(0), at_most(5),
