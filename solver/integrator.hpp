@@ -20,11 +20,12 @@ namespace wtsim::solver {
 enum class Method { imex_ark, erk, cvode_bdf, cvode_adams };
 
 /// How ARKODE's adaptive steps produce the state at an output time between two steps.
-/// Hermite: from y and f at both ends of the step; degree 4 and 5 add f evaluations at interior
-/// points per output time (SUNDIALS 6.4 arkode_interp.c: 1 for degree 4, 4 for degree 5, whose
-/// bootstrap re-evaluates the degree-4 point), degree ≤ 3 none (f at the step's end is the FSAL
-/// stage of Dormand–Prince or the next step's first stage). Lagrange: a polynomial through the
-/// last degree+1 step endpoints, no f evaluations.
+/// Hermite: from y and f at both ends of the step; degree 4 adds f evaluations at interior points
+/// of the step for every output time (SUNDIALS 6.4, measured: 1 per output time on a system
+/// without event functions, 2 on the coupled model; ARKODE caps the degree at the method's
+/// order − 1, so 5 is 4 for Dormand–Prince), degree ≤ 3 none (f at the step's end is the FSAL
+/// stage or the next step's first stage). Lagrange: a polynomial through the last degree + 1 step
+/// ends, no f evaluations (less accurate over unequal steps).
 enum class DenseOutput { hermite, lagrange };
 
 struct IntegratorOptions {
