@@ -56,7 +56,7 @@ DenseRun run(solver::Method method, solver::DenseOutput type, int degree) {
 
 }  // namespace
 
-TEST_CASE("dense output: same steps for every interpolant, extra right-hand sides only for Hermite degree 4 and 5") {
+TEST_CASE("dense output: same steps for every interpolant, extra right-hand sides only for Hermite degree 4 (and 5)") {
   const DenseRun h5 = run(solver::Method::erk, solver::DenseOutput::hermite, 5);
   const DenseRun h4 = run(solver::Method::erk, solver::DenseOutput::hermite, 4);
   const DenseRun h3 = run(solver::Method::erk, solver::DenseOutput::hermite, 3);
