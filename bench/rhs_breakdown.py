@@ -6,8 +6,8 @@ integrator's advance_to (so the model build, the static start and the output fil
 left out), reads the inclusive / exclusive counts per function with callgrind_annotate, groups
 them into the components of the coupled right-hand side and divides by the number of
 evaluations the solver reports (nfe: one f_E + one f_I for IMEX, one full f for ERK; with
-adaptive steps nfe includes the two evaluations per output time of the degree-5 Hermite dense
-output). The vector operations row counts their own instructions only (wherever called from).
+adaptive steps and solver.dense_output_degree 4 or 5 nfe includes the two evaluations per output
+time of that Hermite dense output, the default cubic one needs none). The vector operations row counts their own instructions only (wherever called from).
 Instruction counts are deterministic and independent of the machine load, unlike timings.
 
   /usr/bin/python3 bench/rhs_breakdown.py CASE [--wtsim build/wtsim] [--baseline OTHER_WTSIM]
