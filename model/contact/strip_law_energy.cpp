@@ -39,26 +39,39 @@ double strip_law_bed_constant(const ContactGapView& gap, double approach, double
   return normal_force / unit;
 }
 
-double strip_law_approach_for_load(const ContactGapView& gap, double normal_force, double bed_constant,
-                                   double virtual_penetration_factor) {
-  const auto force = [&](double d) {
-    return strip_law_energy(gap, d, bed_constant, virtual_penetration_factor).normal_force;
-  };
+namespace {
+
+// δ (m) at which the increasing normal_force(δ) reaches `load`: bisection on ln δ to 1e-13.
+template <class Force>
+double approach_for_force(const Force& normal_force, double load) {
   double hi = 1e-3;
-  if (!(force(hi) >= normal_force))
-    throw std::runtime_error("strip-law contact: " + std::to_string(normal_force) + " N is not reached below 1 mm approach");
+  if (!(normal_force(hi) >= load))
+    throw std::runtime_error("strip-law contact: " + std::to_string(load) + " N is not reached below 1 mm approach");
   double lo = hi;
-  while (force(lo) >= normal_force && lo > 1e-15) lo *= 0.5;
+  while (normal_force(lo) >= load && lo > 1e-15) lo *= 0.5;
   while (hi / lo - 1.0 > 1e-13) {
     const double mid = std::sqrt(lo * hi);
-    (force(mid) < normal_force ? lo : hi) = mid;
+    (normal_force(mid) < load ? lo : hi) = mid;
   }
   return std::sqrt(lo * hi);
 }
 
+}  // namespace
+
+double strip_law_approach_for_load(const ContactGapView& gap, double normal_force, double bed_constant,
+                                   double virtual_penetration_factor) {
+  return approach_for_force(
+      [&](double d) { return strip_law_energy(gap, d, bed_constant, virtual_penetration_factor).normal_force; },
+      normal_force);
+}
+
+double StripLawEnergyField::approach_for_load(double normal_force, double dy) const {
+  return approach_for_force([&](double d) { return evaluate(d, dy).normal_force; }, normal_force);
+}
+
 StripLawEnergyField::StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
-                                         double virtual_penetration_factor)
-    : table_(table), side_(side), bed_constant_(bed_constant), epsilon_(virtual_penetration_factor) {
+                                         double virtual_penetration_factor, double calibration_load)
+    : table_(table), side_(side), epsilon_(virtual_penetration_factor) {
   const auto& c = table.side(side);
   const auto roll = table.roll();
   const std::size_t n = table.rows();
@@ -69,6 +82,43 @@ StripLawEnergyField::StripLawEnergyField(const ContactGeometryTable& table, Whee
     const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(i + 1, n - 1);
     const double roll_slope = (roll[b] - roll[a]) / (table.dy()[b] - table.dy()[a]);
     slide_[i] = sigma * (1.0 + r0 * roll_slope) / std::cos(c.contact_angle[i]);
+  }
+  bed_constant_.assign(n, bed_constant);
+  if (!(calibration_load > 0.0)) return;
+  // Row bed constants k_i (see the header): marching out from the row of Δy = 0 (k = the given
+  // bed constant), the linear continuations of the two rows of an interval, U_i + D_i Δ and
+  // U_{i+1} − D_{i+1} (h − Δ), meet at its midpoint at the approach δ_c that carries the
+  // calibration load on the inner row. Off a jump that is the consistency of the Hermite piece,
+  // ½(D_i + D_{i+1}) = (U_{i+1} − U_i)/h (midpoint derivative = the rows' mean slope, no
+  // ripple between rows); across a flagged jump it makes U continuous at the jump at δ_c.
+  const double h = table.options().dy_step;
+  const std::size_t centre =
+      std::size_t(std::clamp(std::lround(-table.dy().front() / h), 0L, long(n - 1)));
+  const auto gap_of_row = [&](std::size_t i) {
+    ContactGapView g;
+    const std::size_t ns = table.s_grid().size();
+    g.s = table.s_grid();
+    g.separation = std::span<const double>(c.separation.data() + i * ns, ns);
+    g.longitudinal_curvature = std::span<const double>(c.longitudinal_curvature_s.data() + i * ns, ns);
+    return g;
+  };
+  const auto march = [&](std::size_t from, std::size_t to) {
+    const double k = bed_constant_[from];
+    const double delta = strip_law_approach_for_load(gap_of_row(from), calibration_load, k, epsilon_);
+    const auto inner = row_terms(from, delta), outer = row_terms(to, delta);  // per unit k of each row
+    const double sign = to > from ? 1.0 : -1.0;  // outward along Δy
+    const double inner_end = inner.energy + sign * 0.5 * h * inner.slope;
+    const double outer_end = outer.energy - sign * 0.5 * h * outer.slope;
+    // both rows were evaluated with k_from: k_to makes the ends meet
+    if (outer_end > 0.0 && inner_end > 0.0) bed_constant_[to] = k * inner_end / outer_end;
+  };
+  for (std::size_t i = centre; i + 1 < n; ++i) {
+    bed_constant_[i + 1] = bed_constant_[i];
+    march(i, i + 1);
+  }
+  for (std::size_t i = centre; i > 0; --i) {
+    bed_constant_[i - 1] = bed_constant_[i];
+    march(i, i - 1);
   }
 }
 
@@ -93,7 +143,7 @@ StripLawEnergyField::RowTerms StripLawEnergyField::row_terms(std::size_t i, doub
     sum_c_sin += w * cj * sin_theta;
     sum_sin += w * sin_theta;
   }
-  const double a = std::numbers::pi / std::numbers::sqrt2 * bed_constant_;  // (π/√2) k
+  const double a = std::numbers::pi / std::numbers::sqrt2 * bed_constant_[i];  // (π/√2) k_i
   t.energy = 0.5 * a / epsilon_ * sum_c2;
   t.normal_force = a * sum_c;
   t.slope = slide_[i] * a * sum_c_sin;

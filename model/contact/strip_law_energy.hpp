@@ -15,8 +15,9 @@
 /// any rigid motion is ∫ p ∂h/∂(motion) dA (no stiffness factor that moves with the contact point):
 /// the lateral resultant −∂U/∂Δy is the pressure-weighted slope of the patch, as in the exact
 /// half-space theory (envelope theorem on the complementary-energy minimum), while U remains a
-/// potential. The bed constant k (Pa/√m) is one number per contact, calibrated so that N equals
-/// the chosen normal model (EKP or Hertz) at the calibration load on the centred row.
+/// potential. The bed constant k (Pa/√m) is calibrated so that N equals the chosen normal model
+/// (EKP or Hertz) at the calibration load on the centred row; StripLawEnergyField carries it to
+/// the other rows (below).
 #include <vector>
 
 #include "model/contact/contact_gap.hpp"
@@ -40,19 +41,30 @@ double strip_law_bed_constant(const ContactGapView& gap, double approach, double
                               double virtual_penetration_factor);
 
 /// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel: a
-/// cubic Hermite in Δy between the table's rows, whose row values are U_i(δ) on row i's own gap
-/// and whose row slopes are the exact lateral derivative there,
-///     ∂U/∂Δy|_δ = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
+/// cubic Hermite in Δy between the table's rows, whose row values are U_i(δ) = k_i Ũ_i(δ) on row
+/// i's own gap and whose row slopes are the pressure-weighted lateral derivative there,
+///     D_i = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
 /// P the strip loads: moving Δy at fixed δ slides the wheel along the tangent plane by
-/// (1 + r0 φ_g')/cos γ per m (rigid_contact_path.hpp), and the energy's derivative along a rigid
-/// slide is the pressure-weighted slope of the interface (envelope theorem; the energy of a
-/// translated gap is unchanged, so the wheel's and the mid-surface's weighted slopes agree).
+/// (1 + r0 φ_g')/cos γ per m (rigid_contact_path.hpp), and the derivative of an elastic energy
+/// along a rigid slide is the pressure-weighted slope of the interface (envelope theorem; the
+/// exact half-space resultant, docs/verification.md).
+/// Why a bed constant per row: the strip law's pressure depends on ε δ − h, so the δ-derivative of
+/// U sees ε dδ and a slide sees the whole dh — for one constant k the rows' energies change with Δy
+/// at (1/ε ≈ 2) × D (issue #15: measured 2.01–2.16 on S1002/UIC60). A Hermite piece with slopes D
+/// between such values has a midpoint derivative 1.5 ΔU/h − ¼ΣD ≈ 2.5 D̄: at 60 kN the lateral
+/// force rippled by ±1 kN with the 0.1 mm row period, a washboard potential on which the starts
+/// cycled between wells. The consistency ½(D_i + D_{i+1}) = (U_{i+1} − U_i)/h (what a potential
+/// with gradient D needs, Betti) fixes k_{i+1}/k_i; so N(δ, Δy) follows from the lateral
+/// resultant instead of from one calibration: k(Δy) is inside U, conservation stays exact.
+/// The k_i make it exact at the calibration load; at other loads the ripple is what the ratio's
+/// load dependence leaves (tests/contact/test_strip_law_energy.cpp).
 /// Interpolating the rows' *gaps* instead (ContactGeometryTable::lookup blends two rows' gaps at
 /// fixed s while the contact point moves along s) lifts the blended gap's minimum between rows
 /// and makes ∂U/∂Δy of any energy on it wrong by up to ~1 kN at 60 kN (docs/verification.md).
 /// N = ∂U/∂δ and ∂U/∂Δy are the analytic derivatives of this one function (exactly
 /// conservative); across a flagged contact jump the nearer row is used, as in the table lookup,
-/// continued linearly along its slope D (U jumps at the interval's midpoint).
+/// continued linearly along its slope D; k of the outer row makes the two continuations meet at
+/// the interval's midpoint at the calibration load (at other loads U steps there).
 class StripLawEnergyField {
  public:
   struct Value {
@@ -60,10 +72,17 @@ class StripLawEnergyField {
     double normal_force = 0.0;    ///< ∂U/∂δ, N
     double lateral_slope = 0.0;   ///< ∂U/∂Δy at fixed δ, N
   };
+  /// `bed_constant` (Pa/√m) on the row of Δy = 0; calibration_load > 0 (N): the other rows' bed
+  /// constants by the consistency march described above (≤ 0: one constant for every row).
   StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
-                      double virtual_penetration_factor);
+                      double virtual_penetration_factor, double calibration_load);
+  /// Bed constant k_i of row i, Pa/√m.
+  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_[i]; }
   /// Δy inside the table range (m), δ (m); δ ≤ 0: zero.
   [[nodiscard]] Value evaluate(double approach, double dy) const;
+  /// Approach δ (m) at which evaluate(δ, Δy) gives `normal_force` (N > 0), to 1e-13 relative.
+  /// Throws std::runtime_error if no δ up to 1 mm reaches it.
+  [[nodiscard]] double approach_for_load(double normal_force, double dy) const;
   /// Row i alone: U_i, N_i and the row slope D_i (N) at δ.
   [[nodiscard]] Value row(std::size_t i, double approach) const;
 
@@ -75,7 +94,8 @@ class StripLawEnergyField {
 
   const ContactGeometryTable& table_;
   WheelSide side_;
-  double bed_constant_, epsilon_;
+  double epsilon_;
+  std::vector<double> bed_constant_;  // k_i per row, Pa/√m
   std::vector<double> slide_;  // σ (1 + r0 φ_g')/cos γ per row, 1
 };
 

@@ -110,7 +110,7 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
     const double k = contact::strip_law_bed_constant(sample_.gap, approach0, load,
                                                      settings.solver.virtual_penetration_factor);
     strip_law_ = std::make_unique<contact::StripLawEnergyField>(*table_, settings.side, k,
-                                                                settings.solver.virtual_penetration_factor);
+                                                                settings.solver.virtual_penetration_factor, load);
   }
 }
 

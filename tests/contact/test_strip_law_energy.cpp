@@ -49,7 +49,7 @@ TEST_CASE("strip-law energy: N = dU/dδ exactly, and N ∝ δ^{3/2} on a parabol
 TEST_CASE("strip-law energy field: N and the lateral slope are the gradient of U in (δ, Δy), across rows and jumps") {
   const auto& t = table();
   const auto side = contact::WheelSide::right;
-  const contact::StripLawEnergyField f(t, side, 1e12, 0.5);
+  const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
   const double d = 5e-5;
   int checked = 0;
   // mid-row, at a row, near the ends of a piece, and in both halves of flagged jump intervals
@@ -80,7 +80,7 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
   // strip shape (constant vs √κ pressure scale): within 3 % of the angle offset.
   const auto& t = table();
   const auto side = contact::WheelSide::right;
-  const contact::StripLawEnergyField f(t, side, 1e12, 0.5);
+  const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
   auto ws = t.make_workspace();
   contact::ContactSample sample;
   contact::EkpNormalSolver ekp({2.1e11, 0.28, 0.5});

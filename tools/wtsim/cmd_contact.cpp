@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "io/contact_patch_output.hpp"
@@ -203,7 +204,8 @@ int run_contact(const Args& a) {
   // the load (the coupled model calibrates at the static wheel load); the normal model at that
   // approach supplies the patch shape for the reference and FASTSIM, scaled to the strip law's N.
   const double epsilon = cs.virtual_penetration_factor;
-  double bed_constant = 0.0, strip_approach = a.approach;
+  double strip_approach = a.approach;
+  std::optional<contact::StripLawEnergyField> strip_field;
   if (!a.strip_study && strip_law) {
     auto ws0 = table->make_workspace();
     contact::ContactSample centred;
@@ -219,16 +221,17 @@ int run_contact(const Args& a) {
                                : solver.solve_normal_ekp(centred.gap, a.approach, 0.0, side).normal_force;
     require(calibration_load > 0.0, "--approach " + num(a.approach) +
                                         ": error: no contact on the centred row to calibrate the strip law");
-    bed_constant = contact::strip_law_bed_constant(centred.gap, model_approach(calibration_load), calibration_load, epsilon);
+    const double bed_constant =
+        contact::strip_law_bed_constant(centred.gap, model_approach(calibration_load), calibration_load, epsilon);
+    strip_field.emplace(*table, side, bed_constant, epsilon, calibration_load);  // as the coupled model's
     const double n_z = std::cos(sample.gap.contact_angle);  // frictionless: Fz = N n_z at the geometric point
     if (by_load || by_vertical)
-      strip_approach = contact::strip_law_approach_for_load(sample.gap, by_load ? a.load : a.vertical_load / n_z,
-                                                            bed_constant, epsilon);
+      strip_approach = strip_field->approach_for_load(by_load ? a.load : a.vertical_load / n_z, dy);
   }
   const auto solve_once = [&]() -> const contact::ContactPatchField& {
     const bool load_given = by_load || by_vertical;
     if (strip_law) {
-      const double n = contact::strip_law_energy(sample.gap, strip_approach, bed_constant, epsilon).normal_force;
+      const double n = strip_field->evaluate(strip_approach, dy).normal_force;
       const auto& shape = hertz ? solver.solve_normal_hertz(hertz->from_approach(strip_approach), side)
                                 : solver.solve_normal_ekp(sample.gap, strip_approach, a.yaw, side);
       if (shape.n_patches == 0) return shape;
@@ -310,8 +313,7 @@ int run_contact(const Args& a) {
   if (touching && !halfspace) {  // the half-space reference has no table energy U(δ, Δy): 0
     system::ContactPotentialGradient gradient(*table, side, cs);
     if (strip_law) {
-      const contact::StripLawEnergyField field(*table, side, bed_constant, epsilon);
-      const auto v = field.evaluate(f.approach, dy);
+      const auto v = strip_field->evaluate(f.approach, dy);
       energy = v.energy;
       potential = -v.lateral_slope;
     } else {
