@@ -18,6 +18,7 @@
 /// potential. The bed constant k (Pa/√m) is calibrated so that N equals the chosen normal model
 /// (EKP or Hertz) at the calibration load on the centred row; StripLawEnergyField carries it to
 /// the other rows (below).
+#include <cmath>
 #include <vector>
 
 #include "model/contact/contact_gap.hpp"
@@ -40,30 +41,34 @@ StripLawEnergy strip_law_energy(const ContactGapView& gap, double approach, doub
 double strip_law_bed_constant(const ContactGapView& gap, double approach, double normal_force,
                               double virtual_penetration_factor);
 
-/// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel: a
-/// cubic Hermite in Δy between the table's rows, whose row values are U_i(δ) = k_i Ũ_i(δ) on row
-/// i's own gap and whose row slopes are the pressure-weighted lateral derivative there,
+/// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel:
+///     U(δ, Δy) = k(Δy)/k0 · Ũ(δ, Δy),
+/// Ũ the cubic Hermite in Δy of the rows' own energies Ũ_i(δ) (bed constant k0, on row i's own
+/// gap) with central-difference tangents of those row values (one-sided next to a flagged jump or
+/// a table end), and k(Δy) = k0 exp λ(Δy) a C¹ Hermite of λ_i, λ'_i. The rows' target lateral
+/// derivative is the pressure-weighted slope
 ///     D_i = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
 /// P the strip loads: moving Δy at fixed δ slides the wheel along the tangent plane by
 /// (1 + r0 φ_g')/cos γ per m (rigid_contact_path.hpp), and the derivative of an elastic energy
 /// along a rigid slide is the pressure-weighted slope of the interface (envelope theorem; the
 /// exact half-space resultant, docs/verification.md).
-/// Why a bed constant per row: the strip law's pressure depends on ε δ − h, so the δ-derivative of
-/// U sees ε dδ and a slide sees the whole dh — for one constant k the rows' energies change with Δy
-/// at (1/ε ≈ 2) × D (issue #15: measured 2.01–2.16 on S1002/UIC60). A Hermite piece with slopes D
-/// between such values has a midpoint derivative 1.5 ΔU/h − ¼ΣD ≈ 2.5 D̄: at 60 kN the lateral
-/// force rippled by ±1 kN with the 0.1 mm row period, a washboard potential on which the starts
-/// cycled between wells. The consistency ½(D_i + D_{i+1}) = (U_{i+1} − U_i)/h (what a potential
-/// with gradient D needs, Betti) fixes k_{i+1}/k_i; so N(δ, Δy) follows from the lateral
-/// resultant instead of from one calibration: k(Δy) is inside U, conservation stays exact.
-/// The k_i make it exact at the calibration load; at other loads the ripple is what the ratio's
-/// load dependence leaves (tests/contact/test_strip_law_energy.cpp).
+/// Why k depends on Δy: the strip law's pressure depends on ε δ − h, so U's δ-derivative sees
+/// ε dδ while a slide sees the whole dh; with one constant k the rows' energies change with Δy at
+/// (1/ε ≈ 2) × D (measured 2.01–2.16 on S1002/UIC60), i.e. the resultant of a true potential on
+/// one k is about twice the weighted slope off the normal. (The first version used D as Hermite
+/// slopes between such row values: the midpoint slope 1.5 ΔU/h − ¼ΣD ≈ 2.5 D̄ made the lateral
+/// force ripple by ±1 kN at 60 kN with the 0.1 mm row period — a washboard potential on which the
+/// static and rolling starts cycled, issue #15.) So λ' = (D − ∂Ũ/∂Δy)/Ũ at the approach δ_c that
+/// carries the calibration load on the row: ∂U/∂Δy = k (λ' Ũ + ∂Ũ/∂Δy) = D there, while U stays
+/// one smooth function of (δ, Δy) at every load (N(δ, Δy) then follows from the lateral
+/// resultant, as in the exact theory, instead of from one calibration; at other loads ∂U/∂Δy
+/// departs from D by the load dependence of that ratio, docs/verification.md's load check).
 /// Interpolating the rows' *gaps* instead (ContactGeometryTable::lookup blends two rows' gaps at
 /// fixed s while the contact point moves along s) lifts the blended gap's minimum between rows
 /// and makes ∂U/∂Δy of any energy on it wrong by up to ~1 kN at 60 kN (docs/verification.md).
 /// N = ∂U/∂δ and ∂U/∂Δy are the analytic derivatives of this one function (exactly
 /// conservative); across a flagged contact jump the nearer row is used, as in the table lookup,
-/// continued linearly along its slope D; k of the outer row makes the two continuations meet at
+/// continued linearly along its tangent, and the outer row's λ makes the two continuations meet at
 /// the interval's midpoint at the calibration load (at other loads U steps there).
 class StripLawEnergyField {
  public:
@@ -76,14 +81,14 @@ class StripLawEnergyField {
   /// constants by the consistency march described above (≤ 0: one constant for every row).
   StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
                       double virtual_penetration_factor, double calibration_load);
-  /// Bed constant k_i of row i, Pa/√m.
-  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_[i]; }
+  /// Bed constant k at row i, Pa/√m.
+  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_ * std::exp(lambda_[i]); }
   /// Δy inside the table range (m), δ (m); δ ≤ 0: zero.
   [[nodiscard]] Value evaluate(double approach, double dy) const;
   /// Approach δ (m) at which evaluate(δ, Δy) gives `normal_force` (N > 0), to 1e-13 relative.
   /// Throws std::runtime_error if no δ up to 1 mm reaches it.
   [[nodiscard]] double approach_for_load(double normal_force, double dy) const;
-  /// Row i alone: U_i, N_i and the row slope D_i (N) at δ.
+  /// Row i alone, with the bed constant k0: U_i, N_i and the pressure-weighted slope D_i (N) at δ.
   [[nodiscard]] Value row(std::size_t i, double approach) const;
 
  private:
@@ -94,8 +99,14 @@ class StripLawEnergyField {
 
   const ContactGeometryTable& table_;
   WheelSide side_;
-  double epsilon_;
-  std::vector<double> bed_constant_;  // k_i per row, Pa/√m
+  struct Tangent {
+    double wm, w0, wp;  // weights of rows i − 1, i, i + 1 in the tangent per unit u at row i
+  };
+  [[nodiscard]] Tangent tangent_weights(std::size_t i) const;
+
+  double bed_constant_, epsilon_;       // k0 (Pa/√m, the row of Δy = 0), ε
+  std::vector<double> lambda_;          // ln(k/k0) at the rows
+  std::vector<double> lambda_slope_;    // dλ/dΔy at the rows, 1/m
   std::vector<double> slide_;  // σ (1 + r0 φ_g')/cos γ per row, 1
 };
 

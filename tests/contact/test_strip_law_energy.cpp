@@ -77,10 +77,12 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
   // N n(γ) − ∂U/∂Δy e_Y over N n_z must equal tan(γ + θ̄) to first order in θ̄ (θ̄ the
   // strip-load-weighted interface slope, as contact_reference's patch angle), for the strip law's
   // own strip loads: compare with EKP's patch angle on the same gap, which differs only by the
-  // strip shape (constant vs √κ pressure scale): within 3 % of the angle offset.
+  // strip shape (constant vs √κ pressure scale): within 3 % of the angle offset. At the calibration
+  // load, where the bed constant's Δy dependence makes ∂U/∂Δy the weighted slope exactly.
   const auto& t = table();
   const auto side = contact::WheelSide::right;
-  const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
+  const double load = 60e3;
+  const contact::StripLawEnergyField f(t, side, 1e12, 0.5, load);
   auto ws = t.make_workspace();
   contact::ContactSample sample;
   contact::EkpNormalSolver ekp({2.1e11, 0.28, 0.5});
@@ -88,7 +90,7 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
   const double sigma = contact::lateral_sign(side);
   for (double y : {-1e-3, 0.0, 1e-3}) {
     t.lookup(side, y, ws, sample);  // y on a row
-    const double d = 5e-5;
+    const double d = f.approach_for_load(load, y);
     const auto v = f.evaluate(d, y);
     const double g = sample.gap.contact_angle;
     const double fy = -sigma * v.normal_force * std::sin(g) - v.lateral_slope, fz = v.normal_force * std::cos(g);
@@ -97,5 +99,42 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
     const double offset_strip = std::atan(-sigma * fy / fz) - g, offset_ekp = ref.contact_angle - g;
     INFO("dy = " << y * 1e3 << " mm: angle offset strip law " << offset_strip << ", EKP patch " << offset_ekp);
     CHECK(std::abs(offset_strip - offset_ekp) < 0.03 * std::abs(offset_ekp) + 1e-4);
+  }
+}
+
+// The row ripple that made the starts cycle (issue #15): with one bed constant the rows' energies
+// changed with Δy at ≈ 1/ε = 2× their pressure-weighted slopes D, so the Hermite pieces' lateral
+// slope swung from D at the rows to ≈ 2.5 D̄ between them (at 60 kN: −640 N at the rows, −1640 N
+// mid-row, a washboard with the 0.1 mm row period). With the row bed constants the pieces are
+// interpolated from the row values themselves (central-difference tangents) and the bed constant
+// k(Δy) is a smooth factor, so what is left between rows at any load is the interpolation error of
+// smooth data, O(h² ∂³U/∂Δy³): measured at most 0.4 / 1.5 / 1.9 % of N at 30 / 60 / 90 kN over
+// |Δy| ≤ 2 mm (the larger two beyond the contact jump, at the gauge-side contact); bound 3 % of N
+// (the row-wise constants tried first: 3.6 % at 60 kN and 4.3 % at 90 kN there).
+TEST_CASE("strip-law energy field: no lateral ripple between table rows at the calibration load and near it") {
+  const auto& t = table();
+  const double load = 60e3;
+  for (const auto side : {contact::WheelSide::left, contact::WheelSide::right}) {
+    const contact::StripLawEnergyField f(t, side, 1e12, 0.5, load);
+    const auto& c = t.side(side);
+    const double h = t.options().dy_step;
+    double worst[3] = {0.0, 0.0, 0.0}, where[3] = {0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i + 1 < t.rows(); ++i) {
+      const double y0 = t.dy()[i];
+      if (std::abs(y0) > 2e-3 || c.contact_jump[i + 1]) continue;  // tread contact, no jump in the interval
+      int l = 0;
+      for (double q : {0.5, 1.0, 1.5}) {
+        const double d = f.approach_for_load(q * load, y0);
+        const double a = f.evaluate(d, y0).lateral_slope, b = f.evaluate(d, y0 + h).lateral_slope;
+        const double mid = f.evaluate(d, y0 + 0.5 * h).lateral_slope;
+        const double r = std::abs(mid - 0.5 * (a + b)) / (q * load);
+        if (r > worst[l]) worst[l] = r, where[l] = y0;
+        ++l;
+      }
+    }
+    MESSAGE("side " << int(side) << ": largest |mid-row slope - mean of the rows'| / N at 30 / 60 / 90 kN: "
+                    << worst[0] << " / " << worst[1] << " / " << worst[2] << " at dy " << where[0] * 1e3 << " / "
+                    << where[1] * 1e3 << " / " << where[2] * 1e3 << " mm");
+    for (double w : worst) CHECK(w < 0.03);
   }
 }
