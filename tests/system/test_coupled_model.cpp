@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -307,6 +308,29 @@ std::vector<std::string> undamped() {
           "contact.reference=point", "contact.lateral_potential_force=true"};
 }
 
+struct EnergyDrift {
+  double worst = 0.0;      ///< max |H − H0|/E over the outputs
+  std::string statistics;  ///< the integrator's summary
+};
+
+/// Integrates y from t = 0 to steps·dt with options `o`, and returns the largest |H(t_k) − H0|/E
+/// over the outputs t_k = k dt, E the kinetic energy of y at the start (the energy tests'
+/// measure). `each_output(t_k, y)` sees every output state.
+EnergyDrift max_energy_drift(system::CoupledModel& m, const EnergyForm& H, const solver::IntegratorOptions& o,
+                             std::vector<double>& y, double dt, int steps,
+                             const std::function<void(double, const std::vector<double>&)>& each_output = {}) {
+  const double E = H.kinetic(y), H0 = H(0.0, y);
+  auto integ = solver::make_integrator(m, o, 0.0, y);
+  EnergyDrift d;
+  for (int k = 1; k <= steps; ++k) {
+    integ->advance_to(k * dt, y);
+    d.worst = std::max(d.worst, std::abs(H(k * dt, y) - H0) / E);
+    if (each_output) each_output(k * dt, y);
+  }
+  d.statistics = integ->statistics().summary();
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("coupled model: J is a conservative operator and the wheel side of the contact is a potential force") {
@@ -417,19 +441,17 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
     y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += v0;
     const double E = H.kinetic(y);
     const double H0 = H(0.0, y);
-    auto integ = solver::make_integrator(*b.m, o, 0.0, y);
-    double worst = 0.0, rise = 0.0, prev = H0;
-    for (int k = 1; k <= n; ++k) {
-      integ->advance_to(k * dt, y);
-      const double h = H(k * dt, y);
-      worst = std::max(worst, std::abs(h - H0) / E);
+    double rise = 0.0, prev = H0;
+    const auto drift = max_energy_drift(*b.m, H, o, y, dt, n, [&](double t, const std::vector<double>& yk) {
+      const double h = H(t, yk);
       rise = std::max(rise, (h - prev) / E);
       prev = h;
-    }
+    });
+    const double worst = drift.worst;
     const std::string label = std::string(pass >= 2 ? "erk, " : "imex-ark, ") + (damped ? "rail loss factor 0.012" : "undamped");
     MESSAGE(label << ": E = " << E << " J, H0 - H_static = "
             << H0 - H_static << " J, max |H - H0|/E = " << worst << ", largest increase of H per " << dt * 1e3
-            << " ms " << rise << " E over " << n * dt * 1e3 << " ms (" << integ->statistics().summary() << ", "
+            << " ms " << rise << " E over " << n * dt * 1e3 << " ms (" << drift.statistics << ", "
             << seconds_since(t0) << " s)");
     if (!damped)
       CHECK(worst < 1e-5);
@@ -468,16 +490,10 @@ TEST_CASE("coupled model: energy is conserved with the strip-law normal energy a
     solver::IntegratorOptions o;
     o.relative_tolerance = 1e-8;
     o.absolute_tolerance = 1e-13;
-    const double E = H.kinetic(y), H0 = H(0.0, y);
-    auto integ = solver::make_integrator(*b.m, o, 0.0, y);
-    double worst = 0.0;
-    for (int k = 1; k <= 10; ++k) {
-      integ->advance_to(k * 2e-4, y);
-      worst = std::max(worst, std::abs(H(k * 2e-4, y) - H0) / E);
-    }
-    MESSAGE("strip law, " << std::string(normal) << ", patch reference: max |H - H0|/E over 2 ms = " << worst << " ("
-                          << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
-    CHECK(worst < 1e-5);
+    const auto drift = max_energy_drift(*b.m, H, o, y, 2e-4, 10);
+    MESSAGE("strip law, " << std::string(normal) << ", patch reference: max |H - H0|/E over 2 ms = " << drift.worst
+                          << " (" << drift.statistics << ", " << seconds_since(t0) << " s)");
+    CHECK(drift.worst < 1e-5);
   }
 }
 
@@ -499,13 +515,7 @@ TEST_CASE("coupled model: without the lateral potential force (the paper's coupl
     CHECK(std::abs(s.force_track.z() - wheel_load) < 0.031);  // the static-start bound of the first test
   }
   y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
-  const double E = H.kinetic(y), H0 = H(0.0, y);
-  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
-  double worst = 0.0;
-  for (int k = 1; k <= 10; ++k) {
-    integ->advance_to(k * 2e-4, y);
-    worst = std::max(worst, std::abs(H(k * 2e-4, y) - H0) / E);
-  }
+  const double worst = max_energy_drift(*b.m, H, o, y, 2e-4, 10).worst;
   MESSAGE("paper coupling: max |H - H0|/E over 2 ms = " << worst);
   CHECK(worst > 1e-3);
 }
@@ -594,22 +604,21 @@ TEST_CASE("coupled model: energy stays constant over a wheel revolution with the
   auto y = b.m->static_equilibrium(0.0);
   y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::vertical] += 0.02;
   y[b.m->wheelset_v_offset() + wheelset::RigidWheelset::lateral] += 0.005;
-  const double E = H.kinetic(y), H0 = H(0.0, y);
-  auto integ = solver::make_integrator(*b.m, o, 0.0, y);
+  const double E = H.kinetic(y);
   const int per_revolution = 20;
   const double dt = revolution / per_revolution;
-  double worst = 0.0, dy_min = HUGE_VAL, dy_max = -HUGE_VAL;
-  for (int k = 1; k <= revolutions * per_revolution; ++k) {
-    integ->advance_to(k * dt, y);
-    worst = std::max(worst, std::abs(H(k * dt, y) - H0) / E);
-    const double dy = b.m->contact_state(0, k * dt, y.data()).lateral_shift;
-    dy_min = std::min(dy_min, dy), dy_max = std::max(dy_max, dy);
-  }
+  double dy_min = HUGE_VAL, dy_max = -HUGE_VAL;
+  const auto drift = max_energy_drift(*b.m, H, o, y, dt, revolutions * per_revolution,
+                                      [&](double t, const std::vector<double>& yk) {
+                                        const double dy = b.m->contact_state(0, t, yk.data()).lateral_shift;
+                                        dy_min = std::min(dy_min, dy), dy_max = std::max(dy_max, dy);
+                                      });
+  const double worst = drift.worst;
   const double row = contact::ContactTableOptions{}.dy_step;  // the case builds the default table rows
   REQUIRE(std::floor(dy_min / row) != std::floor(dy_max / row));  // a row boundary was crossed
   MESSAGE("undamped, " << revolutions << " wheel revolutions (" << revolutions * revolution * 1e3 << " ms): E = " << E
           << " J, max |H - H0|/E = " << worst << ", left dy in [" << dy_min * 1e6 << ", " << dy_max * 1e6 << "] um ("
-          << integ->statistics().summary() << ", " << seconds_since(t0) << " s)");
+          << drift.statistics << ", " << seconds_since(t0) << " s)");
   CHECK(worst < 1e-5);
 }
 
