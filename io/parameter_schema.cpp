@@ -175,12 +175,14 @@ std::vector<ParameterSpec> build_schema() {
       choice("contact.normal_energy", "model", {"model", "strip_law"},
              "Flexible track: where the normal force comes from. model: the normal model's N (EKP or Hertz), the "
              "lateral potential force per contact.lateral_potential_force. strip_law: one stored energy U(approach, "
-             "lateral shift) on the tabulated gaps (Kik-Piotrowski strip pressure law, bed constant calibrated to the "
-             "normal model at half the axle load at zero shift), whose derivatives are the normal force (along the "
-             "geometric normal, at the geometric point) and the lateral potential force (always applied): exactly "
-             "conservative and within 2 % rms of the 3D half-space reference; the normal model supplies the patch "
-             "shape (scaled) for contact.reference and FASTSIM (docs/contact.md). Experimental: the static and "
-             "rolling starts do not converge with it yet on the small Timoshenko test model with FASTSIM"),
+             "lateral shift) on the tabulated gaps (Kik-Piotrowski strip pressure law; bed constant calibrated to the "
+             "normal model at half the axle load at zero shift and carried along the shift so that the lateral "
+             "resultant is the pressure-weighted slope at that load), whose derivatives are the normal force (along "
+             "the geometric normal, at the geometric point) and the lateral potential force (always applied): "
+             "exactly conservative and within 3.4 % rms of the 3D half-space reference; the normal model supplies "
+             "the patch shape (scaled) for contact.reference and FASTSIM (docs/contact.md). Experimental: 8 of the "
+             "64 start combinations do not converge yet (flexible wheelset + EKP + point reference, rolling start; "
+             "solid rails + Hertz + patch reference, static start: tests/system/test_static_start_combinations.cpp)"),
       choice("contact.reference", "patch", {"point", "patch"},
              "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
              "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "
