@@ -84,32 +84,6 @@ SectionModes sorted_modes(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& 
 SafeSection::SafeSection(fe::SectionMesh mesh, const fe::IsotropicMaterial& material, SafeSectionOptions options)
     : mesh_(std::move(mesh)), material_(material), options_(options) {
   if (mesh_.element_count() == 0) throw std::invalid_argument("SAFE section: the cross-section mesh has no elements");
-  mats_ = fe::assemble_safe_matrices(mesh_, material_);
-  const auto same = [](const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
-    return a.nonZeros() == b.nonZeros() &&
-           std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
-  };
-  if (!same(mats_.k0, mats_.k1) || !same(mats_.k0, mats_.k2) || !same(mats_.k0, mats_.m))
-    throw std::logic_error("SAFE section: matrices do not share one sparsity pattern");
-  {
-    // fill-reducing order from the common pattern, once
-    Eigen::AMDOrdering<int> amd;
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
-    amd(mats_.k0, pinv);
-    perm_ = pinv.inverse();
-    const auto twist = [&](const Eigen::SparseMatrix<double>& a) {
-      Eigen::SparseMatrix<double> b = perm_ * a * perm_.transpose();
-      b.makeCompressed();
-      return b;
-    };
-    permuted_ = {twist(mats_.k0), twist(mats_.k1), twist(mats_.k2), twist(mats_.m)};
-    if (!same(permuted_.k0, permuted_.k1) || !same(permuted_.k0, permuted_.k2) || !same(permuted_.k0, permuted_.m))
-      throw std::logic_error("SAFE section: permuted matrices do not share one sparsity pattern");
-    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> mllt(permuted_.m);
-    if (mllt.info() != Eigen::Success) throw std::runtime_error("SAFE section: mass matrix is not positive definite");
-    mass_factor_ = mllt.matrixL();
-  }
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const auto x = mesh_.element_nodes(e);
     for (const auto& gp : fe::triangle_rule(4)) {
@@ -117,6 +91,42 @@ SafeSection::SafeSection(fe::SectionMesh mesh, const fe::IsotropicMaterial& mate
       gauss_.push_back({e, gp.weight * tp.det_j, tp.n, tp.dn_dy, tp.dn_dz});
     }
   }
+}
+
+const SafeSection::Solver& SafeSection::solver() const {
+  std::call_once(lazy_->once, [&] { lazy_->solver = std::make_unique<const Solver>(build_solver()); });
+  return *lazy_->solver;
+}
+
+SafeSection::Solver SafeSection::build_solver() const {
+  Solver sv;
+  sv.mats = fe::assemble_safe_matrices(mesh_, material_);
+  const auto same = [](const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
+    return a.nonZeros() == b.nonZeros() &&
+           std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+  };
+  const auto& mats = sv.mats;
+  if (!same(mats.k0, mats.k1) || !same(mats.k0, mats.k2) || !same(mats.k0, mats.m))
+    throw std::logic_error("SAFE section: matrices do not share one sparsity pattern");
+  // fill-reducing order from the common pattern, once
+  Eigen::AMDOrdering<int> amd;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+  amd(mats.k0, pinv);
+  sv.perm = pinv.inverse();
+  const auto twist = [&](const Eigen::SparseMatrix<double>& a) {
+    Eigen::SparseMatrix<double> b = sv.perm * a * sv.perm.transpose();
+    b.makeCompressed();
+    return b;
+  };
+  sv.permuted = {twist(mats.k0), twist(mats.k1), twist(mats.k2), twist(mats.m)};
+  const auto& permuted = sv.permuted;
+  if (!same(permuted.k0, permuted.k1) || !same(permuted.k0, permuted.k2) || !same(permuted.k0, permuted.m))
+    throw std::logic_error("SAFE section: permuted matrices do not share one sparsity pattern");
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> mllt(permuted.m);
+  if (mllt.info() != Eigen::Success) throw std::runtime_error("SAFE section: mass matrix is not positive definite");
+  sv.mass_factor = mllt.matrixL();
+  return sv;
 }
 
 double SafeSection::rayleigh_quotient(double k, const Eigen::Ref<const Eigen::VectorXd>& u) const {
@@ -139,11 +149,11 @@ double SafeSection::rayleigh_quotient(double k, const Eigen::Ref<const Eigen::Ve
     const double tr = exx + eyy + ezz;
     energy += g.weight * (lam * tr * tr + 2 * mu * (exx * exx + eyy * eyy + ezz * ezz) + mu * (gyz * gyz + gxz * gxz + gxy * gxy));
   }
-  return energy / u.dot(mats_.m * u);
+  return energy / u.dot(solver().mats.m * u);
 }
 
 Eigen::SparseMatrix<double> SafeSection::shifted(double k, double sigma, bool permuted) const {
-  const fe::SafeMatrices& src = permuted ? permuted_ : mats_;
+  const fe::SafeMatrices& src = permuted ? solver().permuted : solver().mats;
   Eigen::SparseMatrix<double> a = src.k0;
   double* v = a.valuePtr();
   const double* v1 = src.k1.valuePtr();
@@ -169,16 +179,17 @@ SectionModes SafeSection::solve(double k, double omega_max) const {
   const int n = dof_count();
   if (wanted == 0) return {Eigen::VectorXd(0), Eigen::MatrixXd(n, 0)};
   if (n <= options_.dense_limit || 3 * wanted >= n) {
-    const Eigen::MatrixXd kd(stiffness_matrix(k)), md(mats_.m);
+    const fe::SafeMatrices& mats = solver().mats;
+    const Eigen::MatrixXd kd(stiffness_matrix(k)), md(mats.m);
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(kd, md);
     if (es.info() != Eigen::Success) throw std::runtime_error("SAFE section: dense eigen-solve failed at k = " + std::to_string(k));
-    return refined(k, sorted_modes(es.eigenvalues(), es.eigenvectors(), mats_.m, omega_max, wanted));
+    return refined(k, sorted_modes(es.eigenvalues(), es.eigenvectors(), mats.m, omega_max, wanted));
   }
   // σ below the spectrum keeps K − σM positive definite (rigid modes at k = 0 included)
   const double sigma = -1e-2 * omega_max * omega_max;
   Ldlt ldlt(shifted(k, sigma, true));
   if (ldlt.info() != Eigen::Success) throw std::runtime_error("SAFE section: LDL^T for shift-invert failed at k = " + std::to_string(k));
-  StandardShiftInvert op(ldlt, mass_factor_);
+  StandardShiftInvert op(ldlt, solver().mass_factor);
   const int ncv = std::min(n, std::max(2 * wanted + 1, wanted + 24));
   Spectra::SymEigsSolver<StandardShiftInvert> eig(op, wanted, ncv);
   eig.init();
@@ -189,9 +200,9 @@ SectionModes SafeSection::solve(double k, double omega_max) const {
   }
   // ν = 1/(λ − σ); eigenvectors z = L⁻ᵀ w, then back to the mesh DOF order
   const Eigen::VectorXd lambda = (1.0 / eig.eigenvalues().array() + sigma).matrix();
-  const Eigen::MatrixXd z = mass_factor_.transpose().triangularView<Eigen::Upper>().solve(eig.eigenvectors());
-  const Eigen::MatrixXd vectors = perm_.transpose() * z;
-  return refined(k, sorted_modes(lambda, vectors, mats_.m, omega_max, wanted));
+  const Eigen::MatrixXd z = solver().mass_factor.transpose().triangularView<Eigen::Upper>().solve(eig.eigenvectors());
+  const Eigen::MatrixXd vectors = solver().perm.transpose() * z;
+  return refined(k, sorted_modes(lambda, vectors, solver().mats.m, omega_max, wanted));
 }
 SectionModes SafeSection::refined(double k, SectionModes modes) const {
   // eigenvalues from the global factorisation carry an absolute error ≈ ε·λ_max; the

@@ -5,6 +5,8 @@
 /// wanted modes comes first from Sylvester's inertia of K(k) − ω_max² M (count of negative
 /// pivots of its LDLᵀ). Small sections (≤ dense_limit DOFs) are solved densely.
 #include <array>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "model/fe/elasticity.hpp"
@@ -27,14 +29,14 @@ class SafeSection final : public SectionModel {
   [[nodiscard]] int count_modes_below(double k, double omega_max) const override;
   [[nodiscard]] SectionModes solve(double k, double omega_max) const override;
   [[nodiscard]] PointInterpolation interpolate(double y, double z) const override;
-  [[nodiscard]] Eigen::SparseMatrix<double> mass_matrix() const override { return mats_.m; }
+  [[nodiscard]] Eigen::SparseMatrix<double> mass_matrix() const override { return solver().mats.m; }
   [[nodiscard]] Eigen::SparseMatrix<double> stiffness_matrix(double k) const override;
   [[nodiscard]] bool is_axial_phase_dof(int dof) const override { return dof % 3 == 0; }
   [[nodiscard]] std::string description() const override;
 
   [[nodiscard]] const fe::SectionMesh& mesh() const { return mesh_; }
   [[nodiscard]] const fe::IsotropicMaterial& material() const { return material_; }
-  [[nodiscard]] const fe::SafeMatrices& matrices() const { return mats_; }
+  [[nodiscard]] const fe::SafeMatrices& matrices() const { return solver().mats; }
 
   /// Rayleigh quotient Uᵀ K(k) U / Uᵀ M U (rad²/s²) with the strain energy summed element by
   /// element from strains (no cancellation): accurate even for the near-rigid low-k bending
@@ -50,10 +52,22 @@ class SafeSection final : public SectionModel {
   fe::SectionMesh mesh_;
   fe::IsotropicMaterial material_;
   SafeSectionOptions options_;
-  fe::SafeMatrices mats_;
-  fe::SafeMatrices permuted_;  // P·(K0, K1, K2, M)·Pᵀ
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm_;
-  Eigen::SparseMatrix<double> mass_factor_;  // L with P M Pᵀ = L Lᵀ (standard-form transformation)
+  // The FE matrices and their factorisation data are built on first use: a run whose rail basis
+  // comes from the modal cache needs only the mesh (probes, foot line), not the ≈ 0.35e9
+  // instructions of assembly, ordering and mass factorisation. Shared by copies; thread-safe.
+  struct Solver {
+    fe::SafeMatrices mats;
+    fe::SafeMatrices permuted;  // P·(K0, K1, K2, M)·Pᵀ
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+    Eigen::SparseMatrix<double> mass_factor;  // L with P M Pᵀ = L Lᵀ (standard-form transformation)
+  };
+  struct LazySolver {
+    std::once_flag once;
+    std::unique_ptr<const Solver> solver;
+  };
+  [[nodiscard]] const Solver& solver() const;
+  [[nodiscard]] Solver build_solver() const;
+  std::shared_ptr<LazySolver> lazy_ = std::make_shared<LazySolver>();
   struct GaussPoint {
     int element;
     double weight;  // quadrature weight × det J, m²

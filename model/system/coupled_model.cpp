@@ -1,6 +1,7 @@
 #include "model/system/coupled_model.hpp"
 
 #include "model/system/contact_linearisation.hpp"
+#include "model/system/static_start_preconditioner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -177,14 +178,19 @@ void CoupledModel::initial_wheelset_guess(double t0, std::vector<double>& y) {
     weight[i] = 1.0 + std::max(k, 0.0) / 1e4;  // (2π·16 Hz)²: rigid and softest modes are cheap
   }
   // least squares P q ≈ target with a small stiffness-weighted regularisation (a rigid wheelset
-  // has fewer coordinates than the 6 conditions; a flexible one many more)
+  // has fewer coordinates than the 6 conditions; a flexible one many more):
+  //   min ‖P q − t‖² + μ ‖diag(√w) q‖²,  i.e. with u = diag(√w) q and B = P diag(1/√w),
+  //   u = Σ_k v_k σ_k / (σ_k² + μ) (u_kᵀ t)  over the (≤ 6) singular triplets of B.
+  // The SVD of the 6 × nw matrix B is stable for a rank-deficient B (rigid wheelset: σ = 0
+  // gives 0) and costs O(36 nw), where a QR of the stacked (6 + nw) × nw problem costs O(nw³).
   const double mu = 1e-8;
-  Eigen::MatrixXd A(6 + nw, nw);
-  A.topRows(6) = P;
-  A.bottomRows(nw) = (mu * weight).cwiseSqrt().asDiagonal();
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6 + nw);
-  rhs.head(6) = target;
-  const Eigen::VectorXd q = A.colPivHouseholderQr().solve(rhs);
+  const Eigen::VectorXd inv_sqrt_weight = weight.cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd B = P * inv_sqrt_weight.asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sigma = svd.singularValues();
+  const Eigen::VectorXd filtered =
+      (sigma.array() / (sigma.array().square() + mu)).matrix().cwiseProduct(svd.matrixU().transpose() * target);
+  const Eigen::VectorXd q = inv_sqrt_weight.cwiseProduct(svd.matrixV() * filtered);
   for (int i = 0; i < nw; ++i) y[wheelset_q_offset() + std::size_t(i)] = q[i];
 }
 
@@ -335,7 +341,7 @@ std::vector<double> CoupledModel::start_state(double t0, bool rolling) {
     pairs.push_back({v, v});
     diag.push_back(-operator_.coeff(int(v), int(v)) - (pert[v] - base[v]) / dv);
   }
-  static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
+  static_report_ = solve_static(t0, pairs, diag, y);
   const int held = int(all_pairs.size() + (spin_rate ? 1 : 0) - pairs.size());
   if (spin_rate && contact_.prescribed_longitudinal_creepage != 0.0 && static_report_.converged) {
     pairs.pop_back(), diag.pop_back();  // the spin rate is set, not solved, from here on
@@ -344,6 +350,17 @@ std::vector<double> CoupledModel::start_state(double t0, bool rolling) {
   static_report_.held_coordinates = held;
   rolling_spin_rate_ = spin_rate ? y[wheelset_v_offset() + std::size_t(spin)] : 0.0;
   return y;
+}
+
+StaticSolveReport CoupledModel::solve_static(double t0, const std::vector<PositionVelocityPair>& pairs,
+                                             const std::vector<double>& diag, std::vector<double>& y) {
+  // the linear track and wheelset exactly, the contacts linearised (static_start_preconditioner.hpp);
+  // without a block structure (non-uniform pads) the solver's diagonal preconditioner
+  const auto preconditioner = CoupledStaticPreconditioner::make(
+      *track_, operator_, pairs, diag, t0, [this](double t, const double* state, LowRankOperator& L) {
+        linearise_explicit_part(t, state, L);
+      });
+  return solve_static_equilibrium(*this, t0, pairs, diag, y, {}, preconditioner.get());
 }
 
 double CoupledModel::mean_longitudinal_creepage(double t, const std::vector<double>& y) {
@@ -372,7 +389,7 @@ void CoupledModel::hold_prescribed_creepage(double t0, std::vector<PositionVeloc
     if (!(slope != 0.0) || !std::isfinite(slope)) break;
     y[v] += (xi0 - xi) / slope;
     const long before = static_report_.residual_evaluations;
-    static_report_ = solve_static_equilibrium(*this, t0, pairs, diag, y);
+    static_report_ = solve_static(t0, pairs, diag, y);
     static_report_.residual_evaluations += before;
     xi = mean_longitudinal_creepage(t0, y);
   }

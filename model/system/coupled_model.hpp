@@ -133,6 +133,9 @@ class CoupledModel final : public SimulationModel {
   /// and the torque solved; sets static_report_ and drive_torque_
   void hold_prescribed_creepage(double t0, std::vector<PositionVelocityPair> pairs, std::vector<double> diag,
                                 std::vector<double>& y);
+  /// solve_static_equilibrium of `pairs` from y, preconditioned by CoupledStaticPreconditioner
+  StaticSolveReport solve_static(double t0, const std::vector<PositionVelocityPair>& pairs, const std::vector<double>& diag,
+                                 std::vector<double>& y);
   /// mean longitudinal creepage of the two wheels at (t, y)
   double mean_longitudinal_creepage(double t, const std::vector<double>& y);
 

@@ -18,9 +18,13 @@ class Residual {
  public:
   Residual(FirstOrderSystem& s, double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y)
       : s_(s), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()), fe_(y.size()) {}
+  /// y ← the state with the unknowns x
+  void set(const Vector& x) {
+    for (std::size_t i = 0; i < pairs_.size(); ++i) y_[pairs_[i].position] = x[Eigen::Index(i)];
+  }
   /// R(x): accelerations at positions x, velocities zero.
   Vector operator()(const Vector& x) {
-    for (std::size_t i = 0; i < pairs_.size(); ++i) y_[pairs_[i].position] = x[Eigen::Index(i)];
+    set(x);
     std::fill(ydot_.begin(), ydot_.end(), 0.0);
     s_.implicit_operator().multiply_add(y_.data(), ydot_.data());
     std::fill(fe_.begin(), fe_.end(), 0.0);
@@ -109,7 +113,7 @@ std::string StaticSolveReport::summary() const {
 
 StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, const std::vector<PositionVelocityPair>& pairs,
                                            const std::vector<double>& stiffness_diagonal, std::vector<double>& y,
-                                           const StaticSolveOptions& options) {
+                                           const StaticSolveOptions& options, StaticPreconditioner* preconditioner) {
   if (stiffness_diagonal.size() != pairs.size())
     throw std::invalid_argument("static equilibrium: one diagonal entry per position is needed");
   const Eigen::Index n = Eigen::Index(pairs.size());
@@ -139,20 +143,38 @@ StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, 
       break;
     }
     report.newton_iterations = it + 1;
-    // J_R (D⁻¹ z) ≈ (R(x + h D⁻¹ z) − R(x)) / h;  solve J_R Δx = −R.
+    if (preconditioner) {
+      R.set(x);
+      preconditioner->update(t0, y);
+    }
+    // Δx = P z with P = D⁻¹ (diagonal) or the caller's approximate inverse of J_R
+    auto precondition = [&](const Vector& z) {
+      if (!preconditioner) return Vector(z.cwiseProduct(inv_diag));
+      Vector dx(n);
+      preconditioner->solve(z.data(), dx.data());
+      return dx;
+    };
+    // J_R (P z) ≈ (R(x + h P z) − R(x)) / h;  solve (J_R + λ D) Δx = −R.
     const double x_scale = std::max(x.lpNorm<Eigen::Infinity>(), 1e-6);
     auto apply = [&](const Vector& z) {
-      const Vector dx = z.cwiseProduct(inv_diag);
+      const Vector dx = precondition(z);
       const double dn = dx.lpNorm<Eigen::Infinity>();
       if (dn == 0.0) return Vector(Vector::Zero(n));
       const double h = 1e-7 * x_scale / dn;
-      // + λ z (Levenberg–Marquardt): bounds the step along directions the forces do not fix
-      // (e.g. a longitudinal drift rate and a spin rate of a free wheelset act alike)
-      return Vector((R(x + h * dx) - r) / h + options.regularisation * z);
+      // + λ D Δx (Levenberg–Marquardt; = λ z with the diagonal P): bounds the step along
+      // directions the forces do not fix (e.g. a longitudinal drift rate and a spin rate of a
+      // free wheelset act alike)
+      const Vector shift = preconditioner ? Vector(dx.cwiseQuotient(inv_diag)) : z;
+      return Vector((R(x + h * dx) - r) / h + options.regularisation * shift);
     };
     const Vector z = gmres(apply, Vector(-r), options.krylov_dimension, options.max_krylov_iterations,
                            options.krylov_tolerance);
-    const Vector dx = z.cwiseProduct(inv_diag);
+    const Vector dx = precondition(z);
+    if (preconditioner && !dx.allFinite()) {  // a bad approximate inverse: this step again, diagonally
+      preconditioner = nullptr;
+      --it;
+      continue;
+    }
     if (std::getenv("WTSIM_DEBUG_STATIC")) {
       Eigen::Index imax;
       dx.cwiseAbs().maxCoeff(&imax);

@@ -4,7 +4,8 @@
 /// steady state when J carries convective terms). Solved by an inexact Newton method whose
 /// linear systems are solved by restarted GMRES on finite-difference Jacobian–vector products
 /// (Jacobian-free: the contact and discrete-support forces are only available as functions),
-/// right-preconditioned by the diagonal of the Jacobian, with a backtracking line search.
+/// right-preconditioned by the diagonal of the Jacobian (or by a caller's approximate inverse of
+/// the Jacobian, StaticPreconditioner), with a backtracking line search.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -43,12 +44,26 @@ struct StaticSolveReport {
   [[nodiscard]] std::string summary() const;
 };
 
+/// Optional right preconditioner of the Newton steps: an approximate inverse of the Jacobian
+/// ∂R/∂x of the residual R (the pairs' accelerations), refreshed at every Newton iterate. With
+/// it GMRES solves the same regularised Newton system (∂R/∂x + λ D) Δx = −R to the same
+/// tolerance, in fewer iterations; the convergence measure stays the diagonal one.
+class StaticPreconditioner {
+ public:
+  virtual ~StaticPreconditioner() = default;
+  /// y: the full state at the Newton iterate (the pairs' unknowns set, other velocities zero)
+  virtual void update(double t0, const std::vector<double>& y) = 0;
+  /// out ≈ (∂R/∂x)⁻¹ in; in, out: one entry per pair (may alias)
+  virtual void solve(const double* in, double* out) const = 0;
+};
+
 /// `y` holds the initial guess (velocities must be zero) and receives the solution.
 /// `stiffness_diagonal[i]` ≈ −∂(acceleration of pair i)/∂(unknown i) (1/s² for positions, 1/s for
 /// rates), signed (a negative moving-frame stiffness is allowed); entries = 0 are
 /// replaced by a floor (free or unstiffened coordinates).
 StaticSolveReport solve_static_equilibrium(FirstOrderSystem& system, double t0, const std::vector<PositionVelocityPair>& pairs,
                                            const std::vector<double>& stiffness_diagonal, std::vector<double>& y,
-                                           const StaticSolveOptions& options = {});
+                                           const StaticSolveOptions& options = {},
+                                           StaticPreconditioner* preconditioner = nullptr);
 
 }  // namespace wtsim::system
