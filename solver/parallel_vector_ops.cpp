@@ -5,6 +5,8 @@
 
 #include <nvector/nvector_serial.h>
 
+#include "model/core/simd_clones.hpp"
+
 namespace wtsim::solver::detail {
 namespace {
 
@@ -112,19 +114,43 @@ realtype dot_product(N_Vector x, N_Vector y) {
   return reduce_sum(length(x), [&](sunindextype i) { return xd[i] * yd[i]; });
 }
 
-void linear_combination_range(int nvec, const realtype* c, N_Vector* X, realtype* zd, sunindextype s, sunindextype e) {
-  constexpr sunindextype block = 256;
-  realtype acc[block];
-  for (sunindextype j0 = s; j0 < e; j0 += block) {
-    const sunindextype m = std::min(block, e - j0);
-    const realtype* x0 = data(X[0]) + j0;
-    for (sunindextype j = 0; j < m; ++j) acc[j] = c[0] * x0[j];
+// z = Σ_i c_i x_i over [s, e) for at most max_terms terms, in tiles of 16 entries whose partial
+// sums stay in registers across all the terms (the tile is read from every x_i before z is
+// written, so z may alias any x_i). Per entry the sum is c_0 x_0 + c_1 x_1 + … left to right,
+// the serial order: the AVX2 clone and the generic copy round identically. The tile is written
+// with GCC vector types (element-wise IEEE operations, 2 SSE2 or 1 AVX register each): left to
+// itself the vectoriser would vectorise across the terms with gathers instead.
+constexpr int max_terms = 32;
+// unaligned 4-double vector (GCC lets vector types alias their element type)
+using Vec4 = double __attribute__((vector_size(32), aligned(8)));
+inline const Vec4& at4(const double* p) { return *reinterpret_cast<const Vec4*>(p); }
+inline Vec4& at4(double* p) { return *reinterpret_cast<Vec4*>(p); }
+
+WTSIM_AVX2_CLONES
+void linear_combination_range(int nvec, const realtype* c, const realtype* const* x, realtype* zd, sunindextype s, sunindextype e) {
+  constexpr sunindextype tile = 16;
+  sunindextype j = s;
+  for (; j + tile <= e; j += tile) {
+    const Vec4 c0 = {c[0], c[0], c[0], c[0]};
+    const realtype* x0 = x[0] + j;
+    Vec4 a0 = c0 * at4(x0), a1 = c0 * at4(x0 + 4), a2 = c0 * at4(x0 + 8), a3 = c0 * at4(x0 + 12);
     for (int i = 1; i < nvec; ++i) {
-      const realtype ci = c[i];
-      const realtype* xi = data(X[i]) + j0;
-      for (sunindextype j = 0; j < m; ++j) acc[j] += ci * xi[j];
+      const Vec4 ci = {c[i], c[i], c[i], c[i]};
+      const realtype* xi = x[i] + j;
+      a0 += ci * at4(xi);
+      a1 += ci * at4(xi + 4);
+      a2 += ci * at4(xi + 8);
+      a3 += ci * at4(xi + 12);
     }
-    std::copy(acc, acc + m, zd + j0);
+    at4(zd + j) = a0;
+    at4(zd + j + 4) = a1;
+    at4(zd + j + 8) = a2;
+    at4(zd + j + 12) = a3;
+  }
+  for (; j < e; ++j) {
+    realtype acc = c[0] * x[0][j];
+    for (int i = 1; i < nvec; ++i) acc += c[i] * x[i][j];
+    zd[j] = acc;
   }
 }
 
@@ -148,7 +174,23 @@ int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z)
 int blocked_linear_combination(int nvec, realtype* c, N_Vector* X, N_Vector z) {
   if (nvec < 1) return -1;
   realtype* zd = data(z);
-  for_halves(length(z), [&](sunindextype s, sunindextype e) { linear_combination_range(nvec, c, X, zd, s, e); });
+  // terms in chunks of max_terms; a later chunk starts from 1·z (exact), which continues the
+  // same left-to-right sum
+  const realtype* x[max_terms];
+  realtype coef[max_terms];
+  for (int first = 0; first < nvec;) {
+    int n = 0;
+    if (first > 0) {
+      x[0] = zd;
+      coef[0] = 1.0;
+      n = 1;
+    }
+    for (; n < max_terms && first < nvec; ++n, ++first) {
+      x[n] = data(X[first]);
+      coef[n] = c[first];
+    }
+    for_halves(length(z), [&](sunindextype s, sunindextype e) { linear_combination_range(n, coef, x, zd, s, e); });
+  }
   return 0;
 }
 

@@ -6,8 +6,10 @@
 /// these operations were ~25–30 % of a run. Every operation is split at the same index (half the
 /// length) whether one or two threads run it, and reductions sum each half in a fixed order
 /// (four interleaved partial sums) before adding the halves, so results are bitwise independent
-/// of the thread count. The linear combination is cache-blocked: all terms are summed per block
-/// of 256 entries and z is written once (the serial vector's own version walks z once per term).
+/// of the thread count. The linear combination sums all terms per tile of 16 entries in registers
+/// and writes z once (the serial vector's own version walks z once per term), in the serial
+/// left-to-right order per entry; it has an AVX2 copy chosen at load time (model/core/simd_clones.hpp,
+/// bitwise equal).
 #include <sundials/sundials_nvector.h>
 
 #include "model/core/fork_join.hpp"

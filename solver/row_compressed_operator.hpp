@@ -7,6 +7,11 @@
 /// and stored once and the row's terms are summed in a register. The terms of a row are added
 /// in ascending column order, starting from d[r] (or 0), exactly as the column-wise product adds
 /// them, so both products are bitwise the same.
+///
+/// Runs of consecutive rows whose only entry is 1 at consecutive columns (the kinematic rows
+/// q̇ = v of every modal block, ~45 % of the rows of the full model) are kept as unit runs and
+/// applied as d[r] = (d[r] or 0) + y[c] — the same rounding as the general loop, since 1·y is
+/// exact — in a vectorised loop without index loads (AVX2 copy chosen at load time).
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +23,13 @@ struct RowCompressedOperator {
   std::vector<std::int64_t> row_ptr;  ///< length rows + 1
   std::vector<int> col_index;         ///< ascending within each row
   std::vector<double> values;
+  /// rows [row_begin, row_end) hold the single entry 1 at column col_begin + (r − row_begin)
+  struct UnitRun {
+    std::int64_t row_begin = 0, row_end = 0;
+    int col_begin = 0;
+  };
+  std::vector<UnitRun> unit_runs;  ///< ascending, disjoint; runs of at least min_unit_run rows
+  static constexpr std::int64_t min_unit_run = 8;
 
   /// Transposes the storage of a CSC matrix (same entries, explicit zeros included).
   static RowCompressedOperator from_csc(const system::CscMatrix& J);

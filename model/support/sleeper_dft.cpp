@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/core/simd_clones.hpp"
+
 namespace wtsim::support {
 
 SleeperDft::SleeperDft(int sleepers, int signals) : sleepers_(sleepers), residues_(sleepers / 2 + 1), signals_(signals) {
@@ -28,6 +30,7 @@ SleeperDft::SleeperDft(int sleepers, int signals) : sleepers_(sleepers), residue
 
 // X(r) = Σ_{s ≤ S/2} E_s cos(2πrs/S) − i Σ O_s sin(2πrs/S) with E_s = x_s + x_{S−s},
 // O_s = x_s − x_{S−s} (s = 0 and s = S/2 unpaired: E = x_s, O = 0).
+WTSIM_AVX2_CLONES
 void SleeperDft::forward(const double* x, double* re, double* im) {
   const auto S = static_cast<std::size_t>(sleepers_), h = static_cast<std::size_t>(residues_);
   for (std::size_t c = 0; c < static_cast<std::size_t>(signals_); ++c) {
@@ -50,6 +53,7 @@ void SleeperDft::forward(const double* x, double* re, double* im) {
 }
 
 // y_s = E_s + O_s, y_{S−s} = E_s − O_s with E_s = Σ_r Re A(r) cos(2πrs/S), O_s = −Σ_r Im A(r) sin(2πrs/S).
+WTSIM_AVX2_CLONES
 void SleeperDft::synthesise(const double* re, const double* im, double* y) {
   const auto S = static_cast<std::size_t>(sleepers_), h = static_cast<std::size_t>(residues_);
   for (std::size_t c = 0; c < static_cast<std::size_t>(signals_); ++c) {

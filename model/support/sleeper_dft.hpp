@@ -6,7 +6,8 @@
 /// Both fold the sleepers s and S − s (cos even, sin odd in s), so they work on the S/2 + 1
 /// residues and half the sleepers with one precomputed (S/2 + 1)² cos and sin table, and the
 /// inner loops accumulate independent outputs (vectorised, no serial reduction). S is small
-/// (tens to ~100); an FFT would not pay. No allocation after construction.
+/// (tens to ~100); an FFT would not pay. Both loops have an AVX2 copy chosen at load time
+/// (model/core/simd_clones.hpp, bitwise equal). No allocation after construction.
 #include <vector>
 
 namespace wtsim::support {
