@@ -120,11 +120,10 @@ realtype dot_product(N_Vector x, N_Vector y) {
 // the serial order: the AVX2 clone and the generic copy round identically. The tile is written
 // with GCC vector types (element-wise IEEE operations, 2 SSE2 or 1 AVX register each): left to
 // itself the vectoriser would vectorise across the terms with gathers instead.
+// (core::Vec4: element-wise IEEE operations on 4 doubles.)
 constexpr int max_terms = 32;
-// unaligned 4-double vector (GCC lets vector types alias their element type)
-using Vec4 = double __attribute__((vector_size(32), aligned(8)));
-inline const Vec4& at4(const double* p) { return *reinterpret_cast<const Vec4*>(p); }
-inline Vec4& at4(double* p) { return *reinterpret_cast<Vec4*>(p); }
+using core::at4;
+using core::Vec4;
 
 WTSIM_AVX2_CLONES
 void linear_combination_range(int nvec, const realtype* c, const realtype* const* x, realtype* zd, sunindextype s, sunindextype e) {

@@ -1,6 +1,7 @@
 #include "solver/row_compressed_operator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/core/simd_clones.hpp"
 
@@ -21,20 +22,35 @@ RowCompressedOperator RowCompressedOperator::from_csc(const system::CscMatrix& J
       R.col_index[slot] = c;
       R.values[slot] = J.values[static_cast<std::size_t>(k)];
     }
-  // unit runs: maximal sequences of rows with the single entry 1.0 at consecutive columns
-  auto unit_row = [&](std::int64_t r) {
-    return R.row_ptr[static_cast<std::size_t>(r) + 1] - R.row_ptr[static_cast<std::size_t>(r)] == 1 &&
-           R.values[static_cast<std::size_t>(R.row_ptr[static_cast<std::size_t>(r)])] == 1.0;
+  // unit runs: maximal sequences of rows of one kind with the entry 1.0 at consecutive columns
+  struct UnitRow {
+    bool unit = false;
+    int column = 0;
+    ZeroDiagonal diagonal = ZeroDiagonal::none;
   };
-  auto column = [&](std::int64_t r) { return R.col_index[static_cast<std::size_t>(R.row_ptr[static_cast<std::size_t>(r)])]; };
+  auto unit_row = [&](std::int64_t r) {
+    const auto b = static_cast<std::size_t>(R.row_ptr[static_cast<std::size_t>(r)]);
+    const auto count = static_cast<std::size_t>(R.row_ptr[static_cast<std::size_t>(r) + 1]) - b;
+    const int* c = R.col_index.data() + b;
+    const double* v = R.values.data() + b;
+    if (count == 1 && v[0] == 1.0) return UnitRow{true, c[0], ZeroDiagonal::none};
+    if (count == 2 && c[0] == r && v[0] == 0.0 && !std::signbit(v[0]) && v[1] == 1.0) return UnitRow{true, c[1], ZeroDiagonal::before};
+    if (count == 2 && c[1] == r && v[1] == 0.0 && !std::signbit(v[1]) && v[0] == 1.0) return UnitRow{true, c[0], ZeroDiagonal::after};
+    return UnitRow{};
+  };
   for (std::int64_t r = 0; r < J.rows;) {
-    if (!unit_row(r)) {
+    const UnitRow first = unit_row(r);
+    if (!first.unit) {
       ++r;
       continue;
     }
     std::int64_t e = r + 1;
-    while (e < J.rows && unit_row(e) && column(e) == column(e - 1) + 1) ++e;
-    if (e - r >= min_unit_run) R.unit_runs.push_back({r, e, column(r)});
+    for (;; ++e) {
+      if (e >= J.rows) break;
+      const UnitRow u = unit_row(e);
+      if (!u.unit || u.diagonal != first.diagonal || u.column != first.column + (e - r)) break;
+    }
+    if (e - r >= min_unit_run) R.unit_runs.push_back({r, e, first.column, first.diagonal});
     r = e;
   }
   return R;
@@ -50,14 +66,29 @@ void general_rows(std::int64_t r0, std::int64_t r1, const std::int64_t* ptr, con
   }
 }
 
-// d[r0 + i] = (0 or d[r0 + i]) + y[c0 + i]; 0 + y keeps the general loop's rounding of −0
+// d[r] = (0 or d[r]) [+ 0·y[r]] + y[c0 + r − r0] [+ 0·y[r]]: the general loop's operations for
+// these rows (0 + y keeps its rounding of −0; 0·y its NaN for a non-finite y)
+template <RowCompressedOperator::ZeroDiagonal Diagonal>
+void unit_rows_of(std::int64_t r0, std::int64_t r1, const double* y_unit, const double* y, double* d, bool zero_first) {
+  using Z = RowCompressedOperator::ZeroDiagonal;
+  for (std::int64_t r = r0; r < r1; ++r) {
+    double acc = zero_first ? 0.0 : d[r];
+    if constexpr (Diagonal == Z::before) acc += 0.0 * y[r];
+    acc += y_unit[r - r0];
+    if constexpr (Diagonal == Z::after) acc += 0.0 * y[r];
+    d[r] = acc;
+  }
+}
+
 WTSIM_AVX2_CLONES
-void unit_rows(std::int64_t r0, std::int64_t r1, const double* y, double* d, bool zero_first) {
-  const std::int64_t n = r1 - r0;
-  if (zero_first)
-    for (std::int64_t i = 0; i < n; ++i) d[r0 + i] = 0.0 + y[i];
-  else
-    for (std::int64_t i = 0; i < n; ++i) d[r0 + i] = d[r0 + i] + y[i];
+void unit_rows(RowCompressedOperator::ZeroDiagonal diagonal, std::int64_t r0, std::int64_t r1, const double* y_unit, const double* y,
+               double* d, bool zero_first) {
+  using Z = RowCompressedOperator::ZeroDiagonal;
+  switch (diagonal) {
+    case Z::none: unit_rows_of<Z::none>(r0, r1, y_unit, y, d, zero_first); break;
+    case Z::before: unit_rows_of<Z::before>(r0, r1, y_unit, y, d, zero_first); break;
+    case Z::after: unit_rows_of<Z::after>(r0, r1, y_unit, y, d, zero_first); break;
+  }
 }
 }  // namespace
 
@@ -74,7 +105,7 @@ void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const d
     r = general_end;
     if (r >= r1) break;
     const std::int64_t unit_end = std::min(run->row_end, r1);
-    unit_rows(r, unit_end, y + run->col_begin + (r - run->row_begin), d, zero_first);
+    unit_rows(run->diagonal, r, unit_end, y + run->col_begin + (r - run->row_begin), y, d, zero_first);
     r = unit_end;
     ++run;
   }

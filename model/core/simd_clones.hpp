@@ -10,3 +10,12 @@
 #else
 #define WTSIM_AVX2_CLONES
 #endif
+
+namespace wtsim::core {
+/// Four doubles as one GCC vector (unaligned; vector types may alias their element type):
+/// element-wise IEEE operations, one AVX or two SSE2 registers. For loops the vectoriser would
+/// otherwise vectorise along the wrong index (with gathers) or not at all.
+using Vec4 = double __attribute__((vector_size(32), aligned(8)));
+inline const Vec4& at4(const double* p) { return *reinterpret_cast<const Vec4*>(p); }
+inline Vec4& at4(double* p) { return *reinterpret_cast<Vec4*>(p); }
+}  // namespace wtsim::core

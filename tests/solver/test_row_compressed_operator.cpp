@@ -42,6 +42,8 @@ TEST_CASE("row-compressed J: y -> J y bitwise equal to the column-wise product, 
 }
 
 TEST_CASE("row-compressed J: unit runs (q' = v rows) give the general loop's results bitwise, in any row range") {
+  for (bool with_diagonal : {false, true}) {
+  CAPTURE(with_diagonal);
   // modal blocks as in the model: rows [0, m) q' = v (entry 1 at column m + i), rows [m, 2m) the
   // v rows with a few couplings; a second block shifted by 2m; a short unit stretch (below
   // min_unit_run) and a unit row at a non-consecutive column stay general
@@ -60,29 +62,40 @@ TEST_CASE("row-compressed J: unit runs (q' = v rows) give the general loop's res
   }
   for (int i = 0; i < 4; ++i) t.push_back({4 * m + i, i, 1.0});  // short stretch
   t.push_back({4 * m + 4, 3, 1.0});                                // column not consecutive
-  const system::CscMatrix J = system::csc_from_triplets(n, n, t, false);
+  // a unit run whose 1 lies left of the diagonal (the stored zero diagonal comes after it)
+  const int extra = 12;
+  for (int i = 0; i < extra; ++i) t.push_back({n + i, 6 + i, 1.0});  // not continuing row 4m + 4 (column 3)
+  const int size = n + extra;
+  // the model's form stores the diagonal (zeros where J has none)
+  const system::CscMatrix J = system::csc_from_triplets(size, size, t, with_diagonal);
   const solver::RowCompressedOperator R = solver::RowCompressedOperator::from_csc(J);
-  REQUIRE(R.unit_runs.size() == 2);
+  using Z = solver::RowCompressedOperator::ZeroDiagonal;
+  REQUIRE(R.unit_runs.size() == 3);
   CHECK(R.unit_runs[0].row_begin == 0);
   CHECK(R.unit_runs[0].row_end == m);
   CHECK(R.unit_runs[0].col_begin == m);
+  CHECK(R.unit_runs[0].diagonal == (with_diagonal ? Z::before : Z::none));
   CHECK(R.unit_runs[1].row_begin == 2 * m);
   CHECK(R.unit_runs[1].col_begin == 3 * m);
-  std::vector<double> y(n), start(n);
-  for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
+  CHECK(R.unit_runs[2].row_begin == n);
+  CHECK(R.unit_runs[2].row_end == size);
+  CHECK(R.unit_runs[2].diagonal == (with_diagonal ? Z::after : Z::none));
+  std::vector<double> y(size), start(size);
+  for (int i = 0; i < size; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
   y[m + 5] = -0.0;  // 0 + (−0) = +0 in the general loop: the unit run must do the same
   // ranges that start and end inside runs, at their edges, and the whole matrix
-  const std::vector<std::pair<int, int>> ranges = {{0, n}, {5, 20}, {0, m}, {m - 3, 2 * m + 4}, {2 * m + 10, 4 * m + 5}, {40, 41}};
+  const std::vector<std::pair<int, int>> ranges = {{0, size}, {5, 20}, {0, m}, {m - 3, 2 * m + 4}, {2 * m + 10, size - 3}, {40, 41}};
   for (bool zero_first : {true, false})
     for (auto [r0, r1] : ranges) {
       std::vector<double> by_columns = start, by_rows = start;
       if (zero_first) std::fill(by_columns.begin() + r0, by_columns.begin() + r1, 0.0);
       // the column-wise product over a row range: all columns, keeping only rows in [r0, r1)
       std::vector<double> full = by_columns;
-      J.multiply_add_columns(0, n, y.data(), full.data());
+      J.multiply_add_columns(0, size, y.data(), full.data());
       for (int r = r0; r < r1; ++r) by_columns[r] = full[r];
       R.apply_rows(r0, r1, y.data(), by_rows.data(), zero_first);
       CHECK_MESSAGE(by_rows == by_columns, "rows [" << r0 << ", " << r1 << "), zero_first " << zero_first);
       if (zero_first && r0 <= 5 && 5 < r1) CHECK_FALSE(std::signbit(by_rows[5]));
     }
+  }
 }
