@@ -6,14 +6,10 @@
 #include <string>
 #include <type_traits>
 
-#include "model/core/simd_clones.hpp"
 #include "model/rail/cyclic_rail_basis.hpp"
 #include "model/rail/rail_cant.hpp"
 
 namespace wtsim::rail {
-
-using core::at4;
-using core::Vec4;
 
 RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z, double cant_angle) {
   if (!std::isfinite(cant_angle)) throw std::invalid_argument("rail point probe: cant angle must be finite");
@@ -30,21 +26,29 @@ RailPointProbe::RailPointProbe(const CyclicRailBasis& basis, double y, double z,
     for (int c = 0; c < 3; ++c) {
       for (const auto& [dof, w] : interp.terms[static_cast<std::size_t>(c)]) a[c] += w * shapes(dof, p);
     }
+    ax_.push_back(a[0]);
     // stored in track components, so every evaluation (and its transpose) is in track axes
     const Eigen::Vector2d t = section_to_track({a[1], a[2]}, cant_angle);
-    a_.insert(a_.end(), {a[0], t.x(), t.y(), 0.0});
+    ay_.push_back(t.x());
+    az_.push_back(t.y());
   }
 }
 
 void RailPointProbe::assign_interpolated(const RailPointProbe& a, const RailPointProbe& b, double w) {
-  if (a.a_.size() != b.a_.size() || a.mode_count_ != b.mode_count_ || a.k1_ != b.k1_)
+  if (a.ax_.size() != b.ax_.size() || a.mode_count_ != b.mode_count_ || a.k1_ != b.k1_)
     throw std::invalid_argument("rail point probe: interpolation between probes of different bases");
   if (groups_.size() != a.groups_.size()) groups_ = a.groups_;
   k1_ = a.k1_;
   mode_count_ = a.mode_count_;
-  a_.resize(a.a_.size());
+  ax_.resize(a.ax_.size());
+  ay_.resize(a.ay_.size());
+  az_.resize(a.az_.size());
   const double wa = 1.0 - w;
-  for (std::size_t i = 0; i < a_.size(); ++i) a_[i] = wa * a.a_[i] + w * b.a_[i];
+  for (std::size_t i = 0; i < ax_.size(); ++i) {
+    ax_[i] = wa * a.ax_[i] + w * b.ax_[i];
+    ay_[i] = wa * a.ay_[i] + w * b.ay_[i];
+    az_[i] = wa * a.az_[i] + w * b.az_[i];
+  }
 }
 
 template <typename F>
@@ -77,10 +81,25 @@ void check_size(std::size_t size, int n, const char* what) {
 
 Eigen::Vector3d RailPointProbe::displacement(double x, std::span<const double> q) const {
   check_size(q.size(), mode_count_, "q");
-  const RailPointProbe* self = this;
-  Eigen::Vector3d u;
-  displacements_n<1>(&self, x, q.data(), &u);
-  return u;
+  double ux = 0, uy = 0, uz = 0;
+  for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
+        ux += ax_[i] * q[m];
+        uy += ay_[i] * q[m];
+        uz += az_[i] * q[m];
+      }
+      return;
+    }
+    const double* qq = q.data() + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      const double t1 = qq[j] * c + qq[j + 1] * s, t2 = qq[j] * s - qq[j + 1] * c;
+      ux += ax_[i] * t2;
+      uy += ay_[i] * t1;
+      uz += az_[i] * t1;
+    }
+  });
+  return {ux, uy, uz};
 }
 
 Eigen::Vector3d RailPointProbe::velocity(double x, std::span<const double> qdot) const { return displacement(x, qdot); }
@@ -89,19 +108,22 @@ Eigen::Vector3d RailPointProbe::slope(double x, std::span<const double> q) const
   check_size(q.size(), mode_count_, "q");
   // ∂Φ^c/∂x = −kΦ^s, ∂Φ^s/∂x = kΦ^c ⇒ ∂w/∂x = Σ k (q_s Φ^c − q_c Φ^s)
   //   = k (a_x (q_s s + q_c c), a_y (q_s c − q_c s), a_z (q_s c − q_c s))
-  Vec4 d = Vec4{};
-  const double* a = a_.data();
+  double dx = 0, dy = 0, dz = 0;
   for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) return;
     const double* qq = q.data() + g.mode_begin;
-    Vec4 sum = Vec4{};
+    double sx = 0, sy = 0, sz = 0;
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
       const double t1 = qq[j] * c + qq[j + 1] * s, t2 = qq[j + 1] * c - qq[j] * s;
-      sum += at4(a + 4 * i) * Vec4{t1, t2, t2, 0.0};
+      sx += ax_[i] * t1;
+      sy += ay_[i] * t2;
+      sz += az_[i] * t2;
     }
-    d += Vec4{g.k, g.k, g.k, g.k} * sum;
+    dx += g.k * sx;
+    dy += g.k * sy;
+    dz += g.k * sz;
   });
-  return {d[0], d[1], d[2]};
+  return {dx, dy, dz};
 }
 
 Eigen::Vector3d RailPointProbe::material_velocity(double x, std::span<const double> q, std::span<const double> qdot,
@@ -109,10 +131,28 @@ Eigen::Vector3d RailPointProbe::material_velocity(double x, std::span<const doub
   check_size(q.size(), mode_count_, "q");
   check_size(qdot.size(), mode_count_, "qdot");
   // ẇ − V∂w/∂x = Σ (q̇_c − Vk q_s) Φ^c + (q̇_s + Vk q_c) Φ^s
-  const RailPointProbe* self = this;
-  Eigen::Vector3d v;
-  material_velocities_n<1>(&self, x, q.data(), qdot.data(), speed, &v);
-  return v;
+  double vx = 0, vy = 0, vz = 0;
+  for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
+        vx += ax_[i] * qdot[m];
+        vy += ay_[i] * qdot[m];
+        vz += az_[i] * qdot[m];
+      }
+      return;
+    }
+    const double vk = speed * g.k;
+    const double* qq = q.data() + g.mode_begin;
+    const double* dd = qdot.data() + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
+      const double t1 = ec * c + es * s, t2 = ec * s - es * c;
+      vx += ax_[i] * t2;
+      vy += ay_[i] * t1;
+      vz += az_[i] * t1;
+    }
+  });
+  return {vx, vy, vz};
 }
 
 void RailPointProbe::add_modal_forces(double x, const Eigen::Vector3d& force, std::span<double> modal_forces) const {
@@ -120,13 +160,12 @@ void RailPointProbe::add_modal_forces(double x, const Eigen::Vector3d& force, st
   const double fx = force.x(), fy = force.y(), fz = force.z();
   for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
-      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m)
-        modal_forces[m] += a_[4 * i] * fx + a_[4 * i + 1] * fy + a_[4 * i + 2] * fz;
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) modal_forces[m] += ax_[i] * fx + ay_[i] * fy + az_[i] * fz;
       return;
     }
     double* ff = modal_forces.data() + g.mode_begin;
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
-      const double ex = a_[4 * i] * fx, et = a_[4 * i + 1] * fy + a_[4 * i + 2] * fz;
+      const double ex = ax_[i] * fx, et = ay_[i] * fy + az_[i] * fz;
       ff[j] += ex * s + et * c;      // Φ^c·F
       ff[j + 1] += -ex * c + et * s;  // Φ^s·F
     }
@@ -138,20 +177,19 @@ void RailPointProbe::mode_values(double x, std::span<double> out) const {
   for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
-        out[3 * m] = a_[4 * i];
-        out[3 * m + 1] = a_[4 * i + 1];
-        out[3 * m + 2] = a_[4 * i + 2];
+        out[3 * m] = ax_[i];
+        out[3 * m + 1] = ay_[i];
+        out[3 * m + 2] = az_[i];
       }
       return;
     }
     for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, m += 2) {
-      const double* a = a_.data() + 4 * i;
-      out[3 * m] = a[0] * s;
-      out[3 * m + 1] = a[1] * c;
-      out[3 * m + 2] = a[2] * c;
-      out[3 * m + 3] = -a[0] * c;
-      out[3 * m + 4] = a[1] * s;
-      out[3 * m + 5] = a[2] * s;
+      out[3 * m] = ax_[i] * s;
+      out[3 * m + 1] = ay_[i] * c;
+      out[3 * m + 2] = az_[i] * c;
+      out[3 * m + 3] = -ax_[i] * c;
+      out[3 * m + 4] = ay_[i] * s;
+      out[3 * m + 5] = az_[i] * s;
     }
   });
 }
@@ -170,43 +208,57 @@ void RailPointProbe::check_batch(std::span<const RailPointProbe* const> probes) 
 }
 
 template <int N>
-WTSIM_AVX2_CLONES void RailPointProbe::displacements_n(const RailPointProbe* const* probes, double x, const double* q,
-                                                     Eigen::Vector3d* out) {
-  const double* a[N];
-  Vec4 u[N];
+void RailPointProbe::displacements_n(const RailPointProbe* const* probes, double x, const double* q, Eigen::Vector3d* out) {
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
+  double ux[N], uy[N], uz[N];
   for (int p = 0; p < N; ++p) {
-    a[p] = probes[p]->a_.data();
-    u[p] = Vec4{};
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    ux[p] = uy[p] = uz[p] = 0.0;
   }
   probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m)
-        for (int p = 0; p < N; ++p) u[p] += at4(a[p] + 4 * i) * Vec4{q[m], q[m], q[m], q[m]};
+        for (int p = 0; p < N; ++p) {
+          ux[p] += ax[p][i] * q[m];
+          uy[p] += ay[p][i] * q[m];
+          uz[p] += az[p][i] * q[m];
+        }
       return;
     }
     const double* qq = q + g.mode_begin;
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
       const double t1 = qq[j] * c + qq[j + 1] * s, t2 = qq[j] * s - qq[j + 1] * c;
-      const Vec4 t{t2, t1, t1, 0.0};  // (u_x, u_y, u_z) terms of the pair
-      for (int p = 0; p < N; ++p) u[p] += at4(a[p] + 4 * i) * t;
+      for (int p = 0; p < N; ++p) {
+        ux[p] += ax[p][i] * t2;
+        uy[p] += ay[p][i] * t1;
+        uz[p] += az[p][i] * t1;
+      }
     }
   });
-  for (int p = 0; p < N; ++p) out[p] = {u[p][0], u[p][1], u[p][2]};
+  for (int p = 0; p < N; ++p) out[p] = {ux[p], uy[p], uz[p]};
 }
 
 template <int N>
-WTSIM_AVX2_CLONES void RailPointProbe::material_velocities_n(const RailPointProbe* const* probes, double x, const double* q,
-                                                           const double* qdot, double speed, Eigen::Vector3d* out) {
-  const double* a[N];
-  Vec4 v[N];
+void RailPointProbe::material_velocities_n(const RailPointProbe* const* probes, double x, const double* q, const double* qdot,
+                                           double speed, Eigen::Vector3d* out) {
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
+  double vx[N], vy[N], vz[N];
   for (int p = 0; p < N; ++p) {
-    a[p] = probes[p]->a_.data();
-    v[p] = Vec4{};
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    vx[p] = vy[p] = vz[p] = 0.0;
   }
   probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m)
-        for (int p = 0; p < N; ++p) v[p] += at4(a[p] + 4 * i) * Vec4{qdot[m], qdot[m], qdot[m], qdot[m]};
+        for (int p = 0; p < N; ++p) {
+          vx[p] += ax[p][i] * qdot[m];
+          vy[p] += ay[p][i] * qdot[m];
+          vz[p] += az[p][i] * qdot[m];
+        }
       return;
     }
     const double vk = speed * g.k;
@@ -215,27 +267,32 @@ WTSIM_AVX2_CLONES void RailPointProbe::material_velocities_n(const RailPointProb
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
       const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
       const double t1 = ec * c + es * s, t2 = ec * s - es * c;
-      const Vec4 t{t2, t1, t1, 0.0};
-      for (int p = 0; p < N; ++p) v[p] += at4(a[p] + 4 * i) * t;
+      for (int p = 0; p < N; ++p) {
+        vx[p] += ax[p][i] * t2;
+        vy[p] += ay[p][i] * t1;
+        vz[p] += az[p][i] * t1;
+      }
     }
   });
-  for (int p = 0; p < N; ++p) out[p] = {v[p][0], v[p][1], v[p][2]};
+  for (int p = 0; p < N; ++p) out[p] = {vx[p], vy[p], vz[p]};
 }
 
 template <int N>
 void RailPointProbe::add_modal_forces_n(const RailPointProbe* const* probes, double x, const Eigen::Vector3d* forces,
                                         double* modal_forces) {
-  const double* a[N];
+  const double* ax[N];
+  const double* ay[N];
+  const double* az[N];
   double fx[N], fy[N], fz[N];
   for (int p = 0; p < N; ++p) {
-    a[p] = probes[p]->a_.data();
+    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
     fx[p] = forces[p].x(), fy[p] = forces[p].y(), fz[p] = forces[p].z();
   }
   probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
         double f = modal_forces[m];
-        for (int p = 0; p < N; ++p) f += a[p][4 * i] * fx[p] + a[p][4 * i + 1] * fy[p] + a[p][4 * i + 2] * fz[p];
+        for (int p = 0; p < N; ++p) f += ax[p][i] * fx[p] + ay[p][i] * fy[p] + az[p][i] * fz[p];
         modal_forces[m] = f;
       }
       return;
@@ -244,7 +301,7 @@ void RailPointProbe::add_modal_forces_n(const RailPointProbe* const* probes, dou
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
       double fc = ff[j], fs = ff[j + 1];
       for (int p = 0; p < N; ++p) {
-        const double ex = a[p][4 * i] * fx[p], et = a[p][4 * i + 1] * fy[p] + a[p][4 * i + 2] * fz[p];
+        const double ex = ax[p][i] * fx[p], et = ay[p][i] * fy[p] + az[p][i] * fz[p];
         fc += ex * s + et * c;   // Φ^c·F
         fs += -ex * c + et * s;  // Φ^s·F
       }

@@ -63,7 +63,7 @@ class RailPointProbe {
   struct Group {
     int n;
     double k;        // 1/m
-    int pair_begin;  // into a_ (4 per pair)
+    int pair_begin;  // into ax_/ay_/az_
     int pair_end;
     int mode_begin;
   };
@@ -81,10 +81,7 @@ class RailPointProbe {
                                  double* modal_forces);
 
   std::vector<Group> groups_;
-  // scaled section-shape values (a_x, a_y, a_z, 0) of u_x, u_y, u_z at the point, 4 per pair:
-  // the sums over the pairs run on the three components at once (core::Vec4), each component
-  // receiving the same terms in the same order as three scalar sums
-  std::vector<double> a_;
+  std::vector<double> ax_, ay_, az_;  // scaled section-shape values of u_x, u_y, u_z at the point, per pair
   double k1_ = 0.0;  // 2π/L
   int mode_count_ = 0;
 };
