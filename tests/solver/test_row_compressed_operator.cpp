@@ -9,6 +9,8 @@
 #include "model/system/csc_matrix.hpp"
 #include "solver/row_compressed_operator.hpp"
 
+namespace test_row_compressed_operator {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 TEST_CASE("row-compressed J: y -> J y bitwise equal to the column-wise product, per block of rows") {
@@ -99,3 +101,5 @@ TEST_CASE("row-compressed J: unit runs (q' = v rows) give the general loop's res
     }
   }
 }
+
+}  // namespace test_row_compressed_operator

@@ -16,6 +16,8 @@
 #include "solver/sundials_compat.hpp"
 #include "solver/sundials_handles.hpp"
 
+namespace test_vector_ops {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
 using namespace wtsim;
 
 namespace {
@@ -66,3 +68,5 @@ TEST_CASE("vector ops: linear combination is bitwise the serial sum (all term co
     }
   }
 }
+
+}  // namespace test_vector_ops
