@@ -12,9 +12,11 @@ Instruction counts are deterministic and independent of the machine load, unlike
 
   /usr/bin/python3 bench/rhs_breakdown.py CASE [--wtsim build/wtsim] [--baseline OTHER_WTSIM]
       [--set key=value ...] [--end-time 1e-3] [-o table.md] [--update docs/performance.md]
+      [--section rhs_breakdown]
 
 With --baseline, the same run of a second wtsim binary gives the "before" column and the
-ratio. --update replaces the section between the `rhs_breakdown` markers of a page.
+ratio. --update replaces the section between the `rhs_breakdown` markers of a page (--section:
+another marker name, e.g. rhs_breakdown_continuous for a second block on the same page).
 """
 import argparse
 import os
@@ -146,12 +148,15 @@ def main():
     ap.add_argument("--end-time", default="1e-3")
     ap.add_argument("-o", "--output", default="")
     ap.add_argument("--update", default="", help="page whose rhs_breakdown section is replaced")
+    ap.add_argument("--section", default="rhs_breakdown", help="marker name of the section --update replaces")
     args = ap.parse_args()
     variants = args.variant or ["the case's integrator=", "adaptive ERK=solver.method=erk;solver.step_control=adaptive"]
     lines = [f"Case `{args.case}`, {args.end_time} s from the static start, one thread, callgrind with collection "
              f"inside the integrator only. Command: `bench/rhs_breakdown.py {args.case} "
              + " ".join(f"--set {s}" for s in args.sets) + f" --end-time {args.end_time}"
-             + (" --baseline OLD_WTSIM" if args.baseline else "") + "`.", ""]
+             + "".join(f" --variant '{v}'" for v in args.variant)
+             + (" --baseline OLD_WTSIM" if args.baseline else "")
+             + (f" --section {args.section}" if args.section != "rhs_breakdown" else "") + "`.", ""]
     with tempfile.TemporaryDirectory() as work:
         for v in variants:
             label, _, extra = v.partition("=")
@@ -161,7 +166,7 @@ def main():
             lines += table(args, label, sets, new, old)
     report(lines, args.output)
     if args.update:
-        update_section(args.update, "rhs_breakdown", "\n".join(lines) + "\n")
+        update_section(args.update, args.section, "\n".join(lines) + "\n", script="rhs_breakdown")
 
 
 if __name__ == "__main__":

@@ -61,7 +61,7 @@ void RhsAdapter::attach(system::FirstOrderSystem& s) {
   system = &s;
   const auto& J = s.implicit_operator();
   blocks = find_diagonal_blocks(std::int64_t(J.cols), J.col_ptr.data(), J.row_index.data());
-  rows = RowCompressedOperator::from_csc(J);
+  rows = system::RowCompressedOperator::from_csc(J);
 }
 
 void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_first) const {

@@ -12,7 +12,7 @@
 
 #include "model/system/first_order_system.hpp"
 #include "solver/diagonal_blocks.hpp"
-#include "solver/row_compressed_operator.hpp"
+#include "model/system/row_compressed_operator.hpp"
 #include "solver/sundials_compat.hpp"
 
 namespace wtsim::solver {
@@ -23,7 +23,7 @@ struct RhsAdapter {
   std::string nonfinite;        ///< description of the first NaN/Inf seen
   std::string solver_message;   ///< last error message of SUNDIALS itself (kept, not printed)
   DiagonalBlocks blocks;        ///< of J, see attach()
-  RowCompressedOperator rows;   ///< J in compressed rows, for J·y (bitwise the CSC product)
+  system::RowCompressedOperator rows;   ///< J in compressed rows, for J·y (bitwise the CSC product)
   /// The system's linearised explicit part L (FirstOrderSystem::linearise_explicit_part) when
   /// the integrator treats it implicitly: f_I = J y + L y and f_E − L y (rank 0: not used).
   system::LowRankOperator linearised;

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "model/system/row_compressed_operator.hpp"
+
 namespace wtsim::system {
 namespace {
 
@@ -17,12 +19,12 @@ using Vector = Eigen::VectorXd;
 class Residual {
  public:
   Residual(FirstOrderSystem& s, double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y)
-      : s_(s), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()), fe_(y.size()) {}
+      : s_(s), J_(RowCompressedOperator::from_csc(s.implicit_operator())), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()),
+        fe_(y.size()) {}
   /// R(x): accelerations at positions x, velocities zero.
   Vector operator()(const Vector& x) {
     for (std::size_t i = 0; i < pairs_.size(); ++i) y_[pairs_[i].position] = x[Eigen::Index(i)];
-    std::fill(ydot_.begin(), ydot_.end(), 0.0);
-    s_.implicit_operator().multiply_add(y_.data(), ydot_.data());
+    J_.apply_rows(0, std::int64_t(ydot_.size()), y_.data(), ydot_.data(), true);  // bitwise J's CSC product
     std::fill(fe_.begin(), fe_.end(), 0.0);
     s_.explicit_rhs(t0_, y_.data(), fe_.data());
     Vector r(Eigen::Index(pairs_.size()));
@@ -34,6 +36,7 @@ class Residual {
 
  private:
   FirstOrderSystem& s_;
+  RowCompressedOperator J_;  // dense panels over a continuous support's harmonics
   double t0_;
   const std::vector<PositionVelocityPair>& pairs_;
   std::vector<double>& y_;

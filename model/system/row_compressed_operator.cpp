@@ -1,0 +1,191 @@
+#include "model/system/row_compressed_operator.hpp"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace wtsim::system {
+namespace {
+
+// A row joins a panel only with at least this many entries: the sparse rows of the modal
+// operators (Λ, modal damping, the 2×2 convective and gyroscopic couplings, sleepers: ≤ 8
+// entries) stay in compressed rows, bitwise as before and without padding.
+constexpr std::int64_t panel_row_min_entries = 12;
+// ... and the panel only if at least half of its dense storage holds entries of J (the
+// continuous support's q̈ rows fill ≈ 3/4: dense in the displacements, family-block dense in the
+// velocities).
+constexpr double panel_min_fill = 0.5;
+constexpr std::size_t panel_min_rows = 4;
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[std::size_t(i)] != i) {
+    parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
+    i = parent[std::size_t(i)];
+  }
+  return i;
+}
+
+// sums[0, Tile·4) += Σ_j panel(:, j) y[cols[j]], j ascending, one register per 4 rows
+template <int Tiles>
+__attribute__((target("avx2"))) void tile_product_avx2(const double* column, std::int64_t ld, const int* cols, int ncols,
+                                                       const double* y, double* sums) {
+  __m256d acc[Tiles];
+  for (int t = 0; t < Tiles; ++t) acc[t] = _mm256_loadu_pd(sums + 4 * t);
+  for (int j = 0; j < ncols; ++j, column += ld) {
+    const __m256d x = _mm256_set1_pd(y[cols[j]]);
+    // a separate multiply and add (no FMA): the rounding of the compressed-row product
+    for (int t = 0; t < Tiles; ++t) acc[t] = _mm256_add_pd(acc[t], _mm256_mul_pd(_mm256_loadu_pd(column + 4 * t), x));
+  }
+  for (int t = 0; t < Tiles; ++t) _mm256_storeu_pd(sums + 4 * t, acc[t]);
+}
+
+template <int Tiles>
+void tile_product_generic(const double* column, std::int64_t ld, const int* cols, int ncols, const double* y, double* sums) {
+  double acc[4 * Tiles];
+  for (int i = 0; i < 4 * Tiles; ++i) acc[i] = sums[i];
+  for (int j = 0; j < ncols; ++j, column += ld) {
+    const double x = y[cols[j]];
+    for (int i = 0; i < 4 * Tiles; ++i) acc[i] += column[i] * x;
+  }
+  for (int i = 0; i < 4 * Tiles; ++i) sums[i] = acc[i];
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+// sums += panel · y[cols] in tiles of up to 16 rows (4 AVX registers)
+void panel_product(const DensePanel& p, const double* y, double* sums) {
+  const int nc = int(p.cols.size());
+  const bool avx2 = cpu_has_avx2();
+  for (std::int64_t i0 = 0; i0 < p.padded_rows;) {
+    const std::int64_t tiles = std::min<std::int64_t>(4, (p.padded_rows - i0) / 4);
+    const double* column = p.values.data() + i0;
+    double* s = sums + i0;
+    switch (tiles) {
+      case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, p.cols.data(), nc, y, s)
+                   : tile_product_generic<4>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
+      case 3: avx2 ? tile_product_avx2<3>(column, p.padded_rows, p.cols.data(), nc, y, s)
+                   : tile_product_generic<3>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
+      case 2: avx2 ? tile_product_avx2<2>(column, p.padded_rows, p.cols.data(), nc, y, s)
+                   : tile_product_generic<2>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
+      default: avx2 ? tile_product_avx2<1>(column, p.padded_rows, p.cols.data(), nc, y, s)
+                    : tile_product_generic<1>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
+    }
+    i0 += 4 * tiles;
+  }
+}
+
+// The panels of the connected pieces of J (rows and columns linked by an entry; J square).
+std::vector<DensePanel> find_panels(const CscMatrix& J, const RowCompressedOperator& R) {
+  std::vector<DensePanel> panels;
+  if (J.rows != J.cols) return panels;
+  const int n = J.rows;
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int c = 0; c < n; ++c)
+    for (int k = J.col_ptr[std::size_t(c)]; k < J.col_ptr[std::size_t(c) + 1]; ++k) {
+      const int a = find_root(parent, c), b = find_root(parent, J.row_index[std::size_t(k)]);
+      if (a != b) parent[std::size_t(std::max(a, b))] = std::min(a, b);
+    }
+  // dense rows per piece, in ascending row order
+  std::vector<std::vector<std::int64_t>> dense_rows(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r)
+    if (R.row_ptr[std::size_t(r) + 1] - R.row_ptr[std::size_t(r)] >= panel_row_min_entries)
+      dense_rows[std::size_t(find_root(parent, r))].push_back(r);
+  std::vector<int> position(static_cast<std::size_t>(n), -1);
+  for (auto& rows : dense_rows) {
+    if (rows.size() < panel_min_rows) continue;
+    std::vector<int> cols;
+    std::int64_t entries = 0;
+    for (std::int64_t r : rows) {
+      entries += R.row_ptr[std::size_t(r) + 1] - R.row_ptr[std::size_t(r)];
+      for (std::int64_t k = R.row_ptr[std::size_t(r)]; k < R.row_ptr[std::size_t(r) + 1]; ++k) cols.push_back(R.col_index[std::size_t(k)]);
+    }
+    std::sort(cols.begin(), cols.end());
+    cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+    if (double(entries) < panel_min_fill * double(rows.size()) * double(cols.size())) continue;
+    DensePanel p;
+    p.rows = std::move(rows);
+    p.cols = std::move(cols);
+    p.padded_rows = (std::int64_t(p.rows.size()) + 3) / 4 * 4;
+    p.values.assign(std::size_t(p.padded_rows) * p.cols.size(), 0.0);
+    p.sums.assign(std::size_t(p.padded_rows), 0.0);
+    for (std::size_t j = 0; j < p.cols.size(); ++j) position[std::size_t(p.cols[j])] = int(j);
+    for (std::size_t i = 0; i < p.rows.size(); ++i)
+      for (std::int64_t k = R.row_ptr[std::size_t(p.rows[i])]; k < R.row_ptr[std::size_t(p.rows[i]) + 1]; ++k)
+        p.values[std::size_t(position[std::size_t(R.col_index[std::size_t(k)])]) * std::size_t(p.padded_rows) + i] = R.values[std::size_t(k)];
+    for (int c : p.cols) position[std::size_t(c)] = -1;
+    panels.push_back(std::move(p));
+  }
+  std::sort(panels.begin(), panels.end(), [](const DensePanel& a, const DensePanel& b) { return a.rows[0] < b.rows[0]; });
+  return panels;
+}
+
+}  // namespace
+
+RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
+  RowCompressedOperator R;
+  R.row_ptr.assign(static_cast<std::size_t>(J.rows) + 1, 0);
+  for (int r : J.row_index) ++R.row_ptr[static_cast<std::size_t>(r) + 1];
+  for (int r = 0; r < J.rows; ++r) R.row_ptr[static_cast<std::size_t>(r) + 1] += R.row_ptr[static_cast<std::size_t>(r)];
+  R.col_index.resize(J.nnz());
+  R.values.resize(J.nnz());
+  std::vector<std::int64_t> next(R.row_ptr.begin(), R.row_ptr.end() - 1);
+  // columns in ascending order, so each row receives its columns ascending
+  for (int c = 0; c < J.cols; ++c)
+    for (int k = J.col_ptr[static_cast<std::size_t>(c)]; k < J.col_ptr[static_cast<std::size_t>(c) + 1]; ++k) {
+      const auto slot = static_cast<std::size_t>(next[static_cast<std::size_t>(J.row_index[static_cast<std::size_t>(k)])]++);
+      R.col_index[slot] = c;
+      R.values[slot] = J.values[static_cast<std::size_t>(k)];
+    }
+  R.panels = find_panels(J, R);
+  if (R.panels.empty()) return R;
+  // drop the panel rows from the compressed rows
+  std::vector<char> in_panel(static_cast<std::size_t>(J.rows), 0);
+  for (const DensePanel& p : R.panels)
+    for (std::int64_t r : p.rows) in_panel[static_cast<std::size_t>(r)] = 1;
+  std::int64_t out = 0;
+  for (int r = 0; r < J.rows; ++r) {
+    const std::int64_t k0 = R.row_ptr[static_cast<std::size_t>(r)], k1 = R.row_ptr[static_cast<std::size_t>(r) + 1];
+    R.row_ptr[static_cast<std::size_t>(r)] = out;
+    if (in_panel[static_cast<std::size_t>(r)]) continue;
+    for (std::int64_t k = k0; k < k1; ++k, ++out) {
+      R.col_index[static_cast<std::size_t>(out)] = R.col_index[static_cast<std::size_t>(k)];
+      R.values[static_cast<std::size_t>(out)] = R.values[static_cast<std::size_t>(k)];
+    }
+  }
+  R.row_ptr[static_cast<std::size_t>(J.rows)] = out;
+  R.col_index.resize(static_cast<std::size_t>(out));
+  R.values.resize(static_cast<std::size_t>(out));
+  return R;
+}
+
+void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const double* y, double* d, bool zero_first) const {
+  const std::int64_t* ptr = row_ptr.data();
+  const int* col = col_index.data();
+  const double* val = values.data();
+  for (std::int64_t r = r0; r < r1; ++r) {
+    double acc = zero_first ? 0.0 : d[r];
+    for (std::int64_t k = ptr[r]; k < ptr[r + 1]; ++k) acc += val[k] * y[col[k]];
+    d[r] = acc;
+  }
+  // panels whose first row is in [r0, r1): their rows now hold 0 (zero_first) or d[r]
+  auto first = std::lower_bound(panels.begin(), panels.end(), r0, [](const DensePanel& p, std::int64_t r) { return p.rows[0] < r; });
+  for (auto p = first; p != panels.end() && p->rows[0] < r1; ++p) {
+    double* sums = p->sums.data();
+    for (std::size_t i = 0; i < p->rows.size(); ++i) sums[i] = d[p->rows[i]];
+    panel_product(*p, y, sums);
+    for (std::size_t i = 0; i < p->rows.size(); ++i) d[p->rows[i]] = sums[i];
+  }
+}
+
+std::int64_t RowCompressedOperator::panel_entries() const {
+  std::int64_t e = 0;
+  for (const DensePanel& p : panels) e += std::int64_t(p.values.size());
+  return e;
+}
+
+}  // namespace wtsim::system

@@ -1,0 +1,50 @@
+#pragma once
+/// The constant implicit operator J in compressed rows, for the products J·y of every
+/// right-hand side (f_I of IMEX, the full right-hand side of ERK/CVODE).
+///
+/// The model hands J over in compressed columns (model/system/csc_matrix.hpp), whose product
+/// scatters into d: per non-zero a load and a store of d[row]. In rows, each d[r] is loaded
+/// and stored once and the row's terms are summed in a register. The terms of a row are added
+/// in ascending column order, starting from d[r] (or 0), exactly as the column-wise product adds
+/// them, so both products are bitwise the same.
+///
+/// Dense panels: where a set of rows couples (nearly) all the columns of its connected piece of
+/// J — the q̈ rows of one harmonic of a continuously supported rail (ContinuousSupport: pad,
+/// layer and ballast couple every section mode of harmonic n) — the per-non-zero traversal
+/// (index load, indirect load of y, value load) is replaced by a dense column-major panel over
+/// those rows and columns, applied in register tiles of rows, one column after the other. Each
+/// row's sum still starts from d[r] (or 0) and adds its terms in ascending column order; the
+/// panel's zeros add exact zeros, so the product stays bitwise the column-wise one (finite y).
+#include <cstdint>
+#include <vector>
+
+#include "model/system/csc_matrix.hpp"
+
+namespace wtsim::system {
+
+struct DensePanel {
+  std::vector<std::int64_t> rows;  ///< global rows, ascending
+  std::vector<int> cols;           ///< global columns, ascending (the union of the rows' columns)
+  std::int64_t padded_rows = 0;    ///< rows rounded up to a multiple of 4 (the tile height)
+  std::vector<double> values;      ///< column-major, padded_rows per column (padding: zeros)
+  mutable std::vector<double> sums;  ///< padded_rows running row sums of one product
+};
+
+struct RowCompressedOperator {
+  std::vector<std::int64_t> row_ptr;  ///< length rows + 1 (panel rows: empty)
+  std::vector<int> col_index;         ///< ascending within each row
+  std::vector<double> values;
+  std::vector<DensePanel> panels;     ///< ordered by first row
+
+  /// Transposes the storage of a CSC matrix (same entries, explicit zeros included) and moves
+  /// the dense rows of each connected piece of J into a panel (see above).
+  static RowCompressedOperator from_csc(const CscMatrix& J);
+  /// d[r] = Σ_c J(r, c) y[c] (zero_first) or d[r] += that, for the rows [r0, r1). The range must
+  /// not cut a connected piece of J (the diagonal blocks of find_diagonal_blocks never do):
+  /// a panel is applied with the range that holds its first row.
+  void apply_rows(std::int64_t r0, std::int64_t r1, const double* y, double* d, bool zero_first) const;
+  /// entries stored in the panels (padding included) and in compressed rows
+  [[nodiscard]] std::int64_t panel_entries() const;
+};
+
+}  // namespace wtsim::system

@@ -1,0 +1,96 @@
+// J in compressed rows (model/system/row_compressed_operator.hpp): the same product as the model's
+// column-wise one, bitwise, with explicit zeros, empty rows and columns, and block ranges; with
+// dense panels over the dense rows of interleaved connected pieces (a continuously supported
+// rail's harmonics) too.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "model/system/csc_matrix.hpp"
+#include "model/system/row_compressed_operator.hpp"
+
+using namespace wtsim;
+
+TEST_CASE("row-compressed J: y -> J y bitwise equal to the column-wise product, per block of rows") {
+  const int n = 200;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> block_index(0, 3);
+  std::normal_distribution<double> nd;
+  // four diagonal blocks [0,50) [50,100) [100,150) [150,200); entries of widely varying size so
+  // that a different summation order would show in the last bits
+  std::vector<system::Triplet> t;
+  for (int k = 0; k < 1500; ++k) {
+    const int b = block_index(rng), r = 50 * b + int(rng() % 50), c = 50 * b + int(rng() % 50);
+    if (r == 17) continue;  // an empty row (the diagonal is stored as an explicit zero)
+    t.push_back({r, c, nd(rng) * std::pow(10.0, double(int(rng() % 13)) - 6.0)});
+  }
+  const system::CscMatrix J = system::csc_from_triplets(n, n, t, true);
+  const system::RowCompressedOperator R = system::RowCompressedOperator::from_csc(J);
+  REQUIRE(R.panels.empty());  // ≈ 7 entries a row: all in compressed rows
+  REQUIRE(R.values.size() == J.nnz());
+  std::vector<double> y(n), start(n);
+  for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
+  for (bool zero_first : {true, false}) {
+    std::vector<double> by_columns = start, by_rows = start;
+    for (int b = 0; b < 4; ++b) {
+      if (zero_first) std::fill(by_columns.begin() + 50 * b, by_columns.begin() + 50 * (b + 1), 0.0);
+      J.multiply_add_columns(50 * b, 50 * (b + 1), y.data(), by_columns.data());
+      R.apply_rows(50 * b, 50 * (b + 1), y.data(), by_rows.data(), zero_first);
+    }
+    CHECK(by_rows == by_columns);
+    CHECK(by_rows[17] == (zero_first ? 0.0 : start[17]));
+  }
+}
+
+TEST_CASE("row-compressed J with dense panels: bitwise the column-wise product") {
+  // Two diagonal blocks [0, 300) and [300, 420). The first holds interleaved pieces like a
+  // continuously supported rail: piece h owns the indices i ≡ h (mod 6) below 240, each a first-
+  // order pair [q; q̇] with dense q̈ rows (a few zeros, values of widely varying size); then 60
+  // rows of 2×2 sparse couplings. The second block is sparse (≤ 3 entries a row).
+  const int n = 420;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd;
+  std::vector<system::Triplet> t;
+  const int pieces = 6, per_piece = 40;  // 20 positions + 20 velocities each
+  for (int h = 0; h < pieces; ++h) {
+    auto index = [&](int local) { return h + pieces * local; };
+    for (int i = 0; i < per_piece / 2; ++i) {
+      t.push_back({index(i), index(per_piece / 2 + i), 1.0});  // q̇ = v
+      for (int j = 0; j < per_piece; ++j) {
+        if (rng() % 7 == 0) continue;  // a zero the panel stores
+        t.push_back({index(per_piece / 2 + i), index(j), nd(rng) * std::pow(10.0, double(int(rng() % 13)) - 6.0)});
+      }
+    }
+  }
+  for (int i = 240; i < 300; i += 2) {
+    t.push_back({i, i + 1, 1.0});
+    t.push_back({i + 1, i, -nd(rng) * 1e6});
+    t.push_back({i + 1, i + 1, -nd(rng)});
+  }
+  for (int i = 300; i < n; ++i) {
+    t.push_back({i, i, nd(rng)});
+    if (i + 1 < n) t.push_back({i, i + 1, nd(rng)});
+    if (i > 300) t.push_back({i, i - 1, nd(rng)});
+  }
+  const system::CscMatrix J = system::csc_from_triplets(n, n, t, true);
+  const system::RowCompressedOperator R = system::RowCompressedOperator::from_csc(J);
+  REQUIRE(R.panels.size() == std::size_t(pieces));  // one per piece, the q̈ rows only
+  for (const auto& p : R.panels) CHECK(p.rows.size() == std::size_t(per_piece / 2));
+  CHECK(R.panel_entries() == pieces * (per_piece / 2) * per_piece);  // 20 rows (no padding) × 40 columns
+  std::vector<double> y(n), start(n);
+  for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
+  for (bool zero_first : {true, false}) {
+    std::vector<double> by_columns = start, by_rows = start, whole = start;
+    const int bounds[3] = {0, 300, n};
+    for (int b = 0; b < 2; ++b) {
+      if (zero_first) std::fill(by_columns.begin() + bounds[b], by_columns.begin() + bounds[b + 1], 0.0);
+      J.multiply_add_columns(bounds[b], bounds[b + 1], y.data(), by_columns.data());
+      R.apply_rows(bounds[b], bounds[b + 1], y.data(), by_rows.data(), zero_first);
+    }
+    R.apply_rows(0, n, y.data(), whole.data(), zero_first);
+    CHECK(by_rows == by_columns);
+    CHECK(whole == by_columns);
+  }
+}
