@@ -56,32 +56,34 @@ bool cpu_has_avx2() {
   return has;
 }
 
-// sums += panel · y[cols] in tiles of up to 16 rows (4 AVX registers)
-void panel_product(const DensePanel& p, const double* y, double* sums) {
-  const int nc = int(p.cols.size());
+// d[rows] = d[rows] + panel · y[cols], in tiles of up to 16 rows (4 AVX registers) summed on the
+// stack (the two halves of J·y apply their panels concurrently)
+void panel_product(const RowCompressedOperator& R, const DensePanel& p, const double* y, double* d) {
   const bool avx2 = cpu_has_avx2();
-  for (std::int64_t i0 = 0; i0 < p.padded_rows;) {
-    const std::int64_t tiles = std::min<std::int64_t>(4, (p.padded_rows - i0) / 4);
-    const double* column = p.values.data() + i0;
-    double* s = sums + i0;
+  const std::int64_t* rows = R.panel_rows.data() + p.row_offset;
+  const int* cols = R.panel_cols.data() + p.col_offset;
+  const int nc = p.col_count;
+  for (int i0 = 0; i0 < p.padded_rows;) {
+    const int tiles = std::min(4, (p.padded_rows - i0) / 4);
+    const int n = std::min(4 * tiles, p.row_count - i0);
+    double s[16] = {};
+    for (int i = 0; i < n; ++i) s[i] = d[rows[i0 + i]];
+    const double* column = R.panel_values.data() + p.value_offset + i0;
     switch (tiles) {
-      case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, p.cols.data(), nc, y, s)
-                   : tile_product_generic<4>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
-      case 3: avx2 ? tile_product_avx2<3>(column, p.padded_rows, p.cols.data(), nc, y, s)
-                   : tile_product_generic<3>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
-      case 2: avx2 ? tile_product_avx2<2>(column, p.padded_rows, p.cols.data(), nc, y, s)
-                   : tile_product_generic<2>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
-      default: avx2 ? tile_product_avx2<1>(column, p.padded_rows, p.cols.data(), nc, y, s)
-                    : tile_product_generic<1>(column, p.padded_rows, p.cols.data(), nc, y, s); break;
+      case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<4>(column, p.padded_rows, cols, nc, y, s); break;
+      case 3: avx2 ? tile_product_avx2<3>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<3>(column, p.padded_rows, cols, nc, y, s); break;
+      case 2: avx2 ? tile_product_avx2<2>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<2>(column, p.padded_rows, cols, nc, y, s); break;
+      default: avx2 ? tile_product_avx2<1>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<1>(column, p.padded_rows, cols, nc, y, s); break;
     }
+    for (int i = 0; i < n; ++i) d[rows[i0 + i]] = s[i];
     i0 += 4 * tiles;
   }
 }
 
-// The panels of the connected pieces of J (rows and columns linked by an entry; J square).
-std::vector<DensePanel> find_panels(const CscMatrix& J, const RowCompressedOperator& R) {
-  std::vector<DensePanel> panels;
-  if (J.rows != J.cols) return panels;
+// The panels of the connected pieces of J (rows and columns linked by an entry; J square),
+// appended to R's panel arrays in the order of their first rows.
+void find_panels(const CscMatrix& J, RowCompressedOperator& R) {
+  if (J.rows != J.cols) return;
   const int n = J.rows;
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
@@ -90,13 +92,18 @@ std::vector<DensePanel> find_panels(const CscMatrix& J, const RowCompressedOpera
       const int a = find_root(parent, c), b = find_root(parent, J.row_index[std::size_t(k)]);
       if (a != b) parent[std::size_t(std::max(a, b))] = std::min(a, b);
     }
-  // dense rows per piece, in ascending row order
+  // dense rows per piece, in ascending row order; pieces in the order of their first dense row
   std::vector<std::vector<std::int64_t>> dense_rows(static_cast<std::size_t>(n));
+  std::vector<int> piece_order;
   for (int r = 0; r < n; ++r)
-    if (R.row_ptr[std::size_t(r) + 1] - R.row_ptr[std::size_t(r)] >= panel_row_min_entries)
-      dense_rows[std::size_t(find_root(parent, r))].push_back(r);
+    if (R.row_ptr[std::size_t(r) + 1] - R.row_ptr[std::size_t(r)] >= panel_row_min_entries) {
+      auto& rows = dense_rows[std::size_t(find_root(parent, r))];
+      if (rows.empty()) piece_order.push_back(find_root(parent, r));
+      rows.push_back(r);
+    }
   std::vector<int> position(static_cast<std::size_t>(n), -1);
-  for (auto& rows : dense_rows) {
+  for (int piece : piece_order) {
+    const auto& rows = dense_rows[std::size_t(piece)];
     if (rows.size() < panel_min_rows) continue;
     std::vector<int> cols;
     std::int64_t entries = 0;
@@ -108,20 +115,24 @@ std::vector<DensePanel> find_panels(const CscMatrix& J, const RowCompressedOpera
     cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
     if (double(entries) < panel_min_fill * double(rows.size()) * double(cols.size())) continue;
     DensePanel p;
-    p.rows = std::move(rows);
-    p.cols = std::move(cols);
-    p.padded_rows = (std::int64_t(p.rows.size()) + 3) / 4 * 4;
-    p.values.assign(std::size_t(p.padded_rows) * p.cols.size(), 0.0);
-    p.sums.assign(std::size_t(p.padded_rows), 0.0);
-    for (std::size_t j = 0; j < p.cols.size(); ++j) position[std::size_t(p.cols[j])] = int(j);
-    for (std::size_t i = 0; i < p.rows.size(); ++i)
-      for (std::int64_t k = R.row_ptr[std::size_t(p.rows[i])]; k < R.row_ptr[std::size_t(p.rows[i]) + 1]; ++k)
-        p.values[std::size_t(position[std::size_t(R.col_index[std::size_t(k)])]) * std::size_t(p.padded_rows) + i] = R.values[std::size_t(k)];
-    for (int c : p.cols) position[std::size_t(c)] = -1;
-    panels.push_back(std::move(p));
+    p.first_row = rows[0];
+    p.row_offset = R.panel_rows.size();
+    p.col_offset = R.panel_cols.size();
+    p.value_offset = R.panel_values.size();
+    p.row_count = int(rows.size());
+    p.col_count = int(cols.size());
+    p.padded_rows = (p.row_count + 3) / 4 * 4;
+    R.panel_rows.insert(R.panel_rows.end(), rows.begin(), rows.end());
+    R.panel_cols.insert(R.panel_cols.end(), cols.begin(), cols.end());
+    R.panel_values.resize(p.value_offset + std::size_t(p.padded_rows) * cols.size(), 0.0);
+    double* values = R.panel_values.data() + p.value_offset;
+    for (std::size_t j = 0; j < cols.size(); ++j) position[std::size_t(cols[j])] = int(j);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      for (std::int64_t k = R.row_ptr[std::size_t(rows[i])]; k < R.row_ptr[std::size_t(rows[i]) + 1]; ++k)
+        values[std::size_t(position[std::size_t(R.col_index[std::size_t(k)])]) * std::size_t(p.padded_rows) + i] = R.values[std::size_t(k)];
+    for (int c : cols) position[std::size_t(c)] = -1;
+    R.panels.push_back(p);
   }
-  std::sort(panels.begin(), panels.end(), [](const DensePanel& a, const DensePanel& b) { return a.rows[0] < b.rows[0]; });
-  return panels;
 }
 
 }  // namespace
@@ -141,12 +152,11 @@ RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
       R.col_index[slot] = c;
       R.values[slot] = J.values[static_cast<std::size_t>(k)];
     }
-  R.panels = find_panels(J, R);
+  find_panels(J, R);
   if (R.panels.empty()) return R;
   // drop the panel rows from the compressed rows
   std::vector<char> in_panel(static_cast<std::size_t>(J.rows), 0);
-  for (const DensePanel& p : R.panels)
-    for (std::int64_t r : p.rows) in_panel[static_cast<std::size_t>(r)] = 1;
+  for (std::int64_t r : R.panel_rows) in_panel[static_cast<std::size_t>(r)] = 1;
   std::int64_t out = 0;
   for (int r = 0; r < J.rows; ++r) {
     const std::int64_t k0 = R.row_ptr[static_cast<std::size_t>(r)], k1 = R.row_ptr[static_cast<std::size_t>(r) + 1];
@@ -173,19 +183,10 @@ void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const d
     d[r] = acc;
   }
   // panels whose first row is in [r0, r1): their rows now hold 0 (zero_first) or d[r]
-  auto first = std::lower_bound(panels.begin(), panels.end(), r0, [](const DensePanel& p, std::int64_t r) { return p.rows[0] < r; });
-  for (auto p = first; p != panels.end() && p->rows[0] < r1; ++p) {
-    double* sums = p->sums.data();
-    for (std::size_t i = 0; i < p->rows.size(); ++i) sums[i] = d[p->rows[i]];
-    panel_product(*p, y, sums);
-    for (std::size_t i = 0; i < p->rows.size(); ++i) d[p->rows[i]] = sums[i];
-  }
+  auto p = std::lower_bound(panels.begin(), panels.end(), r0, [](const DensePanel& a, std::int64_t r) { return a.first_row < r; });
+  for (; p != panels.end() && p->first_row < r1; ++p) panel_product(*this, *p, y, d);
 }
 
-std::int64_t RowCompressedOperator::panel_entries() const {
-  std::int64_t e = 0;
-  for (const DensePanel& p : panels) e += std::int64_t(p.values.size());
-  return e;
-}
+std::int64_t RowCompressedOperator::panel_entries() const { return std::int64_t(panel_values.size()); }
 
 }  // namespace wtsim::system

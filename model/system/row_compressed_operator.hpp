@@ -1,6 +1,7 @@
 #pragma once
 /// The constant implicit operator J in compressed rows, for the products J·y of every
-/// right-hand side (f_I of IMEX, the full right-hand side of ERK/CVODE).
+/// right-hand side (f_I of IMEX, the full right-hand side of ERK/CVODE) and of the static start's
+/// residual (model/system/static_equilibrium_solver.cpp).
 ///
 /// The model hands J over in compressed columns (model/system/csc_matrix.hpp), whose product
 /// scatters into d: per non-zero a load and a store of d[row]. In rows, each d[r] is loaded
@@ -22,12 +23,14 @@
 
 namespace wtsim::system {
 
+/// One panel: its rows, columns and values are slices of RowCompressedOperator's panel arrays
+/// (one contiguous stream over all panels, in the order they are applied).
 struct DensePanel {
-  std::vector<std::int64_t> rows;  ///< global rows, ascending
-  std::vector<int> cols;           ///< global columns, ascending (the union of the rows' columns)
-  std::int64_t padded_rows = 0;    ///< rows rounded up to a multiple of 4 (the tile height)
-  std::vector<double> values;      ///< column-major, padded_rows per column (padding: zeros)
-  mutable std::vector<double> sums;  ///< padded_rows running row sums of one product
+  std::int64_t first_row = 0;                    ///< = its first global row (the panels' order)
+  std::size_t row_offset = 0, col_offset = 0;    ///< into panel_rows / panel_cols
+  std::size_t value_offset = 0;                  ///< into panel_values
+  int row_count = 0, col_count = 0;
+  int padded_rows = 0;  ///< row_count rounded up to a multiple of 4 (the tile height)
 };
 
 struct RowCompressedOperator {
@@ -35,6 +38,9 @@ struct RowCompressedOperator {
   std::vector<int> col_index;         ///< ascending within each row
   std::vector<double> values;
   std::vector<DensePanel> panels;     ///< ordered by first row
+  std::vector<std::int64_t> panel_rows;  ///< global rows of each panel, ascending
+  std::vector<int> panel_cols;           ///< global columns (the union of its rows' columns), ascending
+  std::vector<double> panel_values;      ///< column-major, padded_rows per column (padding: zeros)
 
   /// Transposes the storage of a CSC matrix (same entries, explicit zeros included) and moves
   /// the dense rows of each connected piece of J into a panel (see above).

@@ -77,7 +77,7 @@ TEST_CASE("row-compressed J with dense panels: bitwise the column-wise product")
   const system::CscMatrix J = system::csc_from_triplets(n, n, t, true);
   const system::RowCompressedOperator R = system::RowCompressedOperator::from_csc(J);
   REQUIRE(R.panels.size() == std::size_t(pieces));  // one per piece, the q̈ rows only
-  for (const auto& p : R.panels) CHECK(p.rows.size() == std::size_t(per_piece / 2));
+  for (const auto& p : R.panels) CHECK(p.row_count == per_piece / 2);
   CHECK(R.panel_entries() == pieces * (per_piece / 2) * per_piece);  // 20 rows (no padding) × 40 columns
   std::vector<double> y(n), start(n);
   for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
