@@ -154,7 +154,7 @@ def main():
     lines = [f"Case `{args.case}`, {args.end_time} s from the static start, one thread, callgrind with collection "
              f"inside the integrator only. Command: `bench/rhs_breakdown.py {args.case} "
              + " ".join(f"--set {s}" for s in args.sets) + f" --end-time {args.end_time}"
-             + "".join(f" --variant '{v}'" for v in args.variant)
+             + "".join(f' --variant "{v}"' for v in args.variant)
              + (" --baseline OLD_WTSIM" if args.baseline else "")
              + (f" --section {args.section}" if args.section != "rhs_breakdown" else "") + "`.", ""]
     with tempfile.TemporaryDirectory() as work:
