@@ -51,6 +51,10 @@ std::vector<CommandOptionSpec> build() {
                      "Cell size of the exact half-space reference (--normal halfspace); its cost grows as d^-4"));
   out.push_back(real("contact", "--load", "N", above(0.0), at_most(500e3),
                      "Normal load on the wheel (up to the largest axle load of the case schema)"));
+  out.push_back(real("contact", "--strip-law-calibration-load", "N", above(0.0), at_most(500e3),
+                     "Load at which the strip law's bed constant matches the normal model on the centred row "
+                     "(--normal-energy strip_law; default the contact's own load; the coupled model uses half "
+                     "the axle load)"));
   out.push_back(real("contact", "--approach", "m", at_least(-0.01), at_most(0.5e-3),
                      "Approach of the undeformed surfaces (0.5 mm is several MN on steel)"));
   out.push_back(integer("modes", "--shapes", at_least(0), at_most(100), "Section shapes written with -o"));

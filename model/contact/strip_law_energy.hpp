@@ -41,35 +41,44 @@ StripLawEnergy strip_law_energy(const ContactGapView& gap, double approach, doub
 double strip_law_bed_constant(const ContactGapView& gap, double approach, double normal_force,
                               double virtual_penetration_factor);
 
-/// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel:
-///     U(δ, Δy) = k(Δy)/k0 · Ũ(δ, Δy),
-/// Ũ the cubic Hermite in Δy of the rows' own energies Ũ_i(δ) (bed constant k0, on row i's own
-/// gap) with central-difference tangents of those row values (one-sided next to a flagged jump or
-/// a table end), and k(Δy) = k0 exp λ(Δy) a C¹ Hermite of λ_i, λ'_i. The rows' target lateral
-/// derivative is the pressure-weighted slope
-///     D_i = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
+/// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel, whose
+/// lateral derivative is the pressure-weighted slope of the patch at every load.
+///
+/// The rows' lateral target is the pressure-weighted slope
+///     D_i(δ) = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
 /// P the strip loads: moving Δy at fixed δ slides the wheel along the tangent plane by
 /// (1 + r0 φ_g')/cos γ per m (rigid_contact_path.hpp), and the derivative of an elastic energy
 /// along a rigid slide is the pressure-weighted slope of the interface (envelope theorem; the
-/// exact half-space resultant, docs/verification.md).
-/// Why k depends on Δy: the strip law's pressure depends on ε δ − h, so U's δ-derivative sees
-/// ε dδ while a slide sees the whole dh; with one constant k the rows' energies change with Δy at
-/// (1/ε ≈ 2) × D (measured 2.01–2.16 on S1002/UIC60), i.e. the resultant of a true potential on
-/// one k is about twice the weighted slope off the normal. (The first version used D as Hermite
-/// slopes between such row values: the midpoint slope 1.5 ΔU/h − ¼ΣD ≈ 2.5 D̄ made the lateral
-/// force ripple by ±1 kN at 60 kN with the 0.1 mm row period — a washboard potential on which the
-/// static and rolling starts cycled, issue #15.) So λ' = (D − ∂Ũ/∂Δy)/Ũ at the approach δ_c that
-/// carries the calibration load on the row: ∂U/∂Δy = k (λ' Ũ + ∂Ũ/∂Δy) = D there, while U stays
-/// one smooth function of (δ, Δy) at every load (N(δ, Δy) then follows from the lateral
-/// resultant, as in the exact theory, instead of from one calibration; at other loads ∂U/∂Δy
-/// departs from D by the load dependence of that ratio, docs/verification.md's load check).
+/// exact half-space resultant, docs/verification.md). So, as in the exact theory,
+///     ∂U/∂Δy = (D_i/N_i) ∂U/∂δ,
+/// with the ratio of the row's own strip sums (load per unit load: independent of the bed
+/// constant). The rows' own strip-law energies cannot be used as U: the strip pressure depends
+/// on ε δ − h, so ∂U_i/∂δ sees ε dδ while a slide sees the whole dh, and the rows' energies change
+/// with Δy at ≈ 1/ε = 2 × D (measured 2.01–2.16 on S1002/UIC60; interpolating them made a
+/// washboard lateral force, issue #15). The relation above is a transport equation: U is constant
+/// along the characteristics d ln δ / dΔy = −ρ, ρ = D_i/(N_i δ), so
+///     U(δ, Δy) = U_c(exp Φ(ln δ, Δy)),   Φ_Δy = ρ Φ_x   (x = ln δ),   Φ(x, 0) = x,
+/// U_c the centred row's strip law with bed constant k0 (N = ∂U/∂δ equals the normal model at the
+/// calibration load there) and Φ the centred row's ln δ reached along the characteristic. Φ is
+/// marched row by row (Heun along the characteristic: Φ_{i±1}(x) = Φ_i(x*), x* its foot on row i)
+/// on a grid of ln δ, and represented by the C¹ bicubic Hermite of Φ, Φ_x (natural-spline slopes,
+/// C²), Φ_Δy = ρ Φ_x and its spline slopes; ln U_c is a natural spline of ln δ. N = ∂U/∂δ and
+/// ∂U/∂Δy are the analytic derivatives of this one function (exactly conservative), their ratio
+/// at every row and ln δ node is D_i/N_i: the calibration follows the load. N(δ, Δy) away from
+/// Δy = 0 follows from the lateral resultant (as in the exact theory, ∂N/∂Δy = ∂D/∂δ), not from
+/// the row's own strip law; it stays positive and increasing in δ (characteristics do not cross);
+/// docs/contact.md compares it with EKP and the half-space solver. (The previous version fixed
+/// the lateral derivative at one calibration load with a row factor k(Δy); off that load U
+/// stepped by ≈ 15 % at the contact jumps.)
+/// Across a flagged contact jump the nearer row is used, as in the table lookup: Φ continued
+/// linearly along its own Φ_Δy, the outer row's Φ solved (one tridiagonal system over the ln δ
+/// nodes) so that both continuations are the same function of ln δ at the interval's midpoint:
+/// U is continuous there at every load (its Δy derivative steps, as the geometric normal does).
+/// Outside the ln δ grid (δ_c e^−5 … δ_c e^2.5, δ_c the approach of the calibration load on the
+/// centred row: loads ≈ 1/1800 … 40 × it) the columns are continued linearly in ln δ (C¹).
 /// Interpolating the rows' *gaps* instead (ContactGeometryTable::lookup blends two rows' gaps at
 /// fixed s while the contact point moves along s) lifts the blended gap's minimum between rows
 /// and makes ∂U/∂Δy of any energy on it wrong by up to ~1 kN at 60 kN (docs/verification.md).
-/// N = ∂U/∂δ and ∂U/∂Δy are the analytic derivatives of this one function (exactly
-/// conservative); across a flagged contact jump the nearer row is used, as in the table lookup,
-/// continued linearly along its tangent, and the outer row's λ makes the two continuations meet at
-/// the interval's midpoint at the calibration load (at other loads U steps there).
 class StripLawEnergyField {
  public:
   struct Value {
@@ -77,12 +86,10 @@ class StripLawEnergyField {
     double normal_force = 0.0;    ///< ∂U/∂δ, N
     double lateral_slope = 0.0;   ///< ∂U/∂Δy at fixed δ, N
   };
-  /// `bed_constant` (Pa/√m) on the row of Δy = 0; calibration_load > 0 (N): the other rows' bed
-  /// constants by the consistency march described above (≤ 0: one constant for every row).
+  /// `bed_constant` k0 (Pa/√m) of the centred row (Δy = 0); calibration_load > 0 (N) centres the
+  /// ln δ grid (above). Throws std::invalid_argument for a load ≤ 0.
   StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
                       double virtual_penetration_factor, double calibration_load);
-  /// Bed constant k at row i, Pa/√m.
-  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_ * std::exp(lambda_[i]); }
   /// Δy inside the table range (m), δ (m); δ ≤ 0: zero.
   [[nodiscard]] Value evaluate(double approach, double dy) const;
   /// Approach δ (m) at which evaluate(δ, Δy) gives `normal_force` (N > 0), to 1e-13 relative.
@@ -104,10 +111,24 @@ class StripLawEnergyField {
   };
   [[nodiscard]] Tangent tangent_weights(std::size_t i) const;
 
-  double bed_constant_, epsilon_;       // k0 (Pa/√m, the row of Δy = 0), ε
-  std::vector<double> lambda_;          // ln(k/k0) at the rows
-  std::vector<double> lambda_slope_;    // dλ/dΔy at the rows, 1/m
-  std::vector<double> slide_;  // σ (1 + r0 φ_g')/cos γ per row, 1
+  /// The columns at (row i, ln δ node m), each a value and its slope per unit x = ln δ.
+  struct Node {
+    double phi, phi_x;  // Φ, 1
+    double p, p_x;      // Φ_Δy = ρ Φ_x, 1/m
+  };
+  /// A column of ln δ nodes at x: node m and the weights of (F_m, F'_m, F_{m+1}, F'_{m+1}) in
+  /// the value (w) and in the x-derivative (wx); linear continuation outside the grid.
+  struct Cell {
+    std::size_t m;
+    double w[4], wx[4];
+  };
+  [[nodiscard]] Cell cell(double x) const;
+  std::vector<double> lnu_c_, lnu_c_x_;  // ln U_c at the nodes (J), its spline slopes
+  double bed_constant_, epsilon_;  // k0 (Pa/√m, the row of Δy = 0), ε
+  std::vector<double> slide_;      // σ (1 + r0 φ_g')/cos γ per row, 1
+  double x0_ = 0.0, dx_ = 0.0;     // ln δ of node 0, node step (ln δ units)
+  std::size_t nodes_ = 0;          // ln δ nodes per row
+  std::vector<Node> grid_;         // [row * nodes_ + m]
 };
 
 /// Approach δ (m) at which strip_law_energy gives `normal_force` (N > 0): bisection on ln δ to

@@ -151,4 +151,81 @@ reference = "point"
   }
 }
 
+// Issue #15: "the coupled model must use the same lateral resultant as the static command". With
+// the strip-law energy both evaluate one field U(δ, Δy) (model/contact/strip_law_energy.hpp)
+// calibrated at the same load (the coupled model at half the axle load: the static command's
+// --strip-law-calibration-load). For the coupled model's own wheel states (static start, then the
+// wheelset shifted laterally and moved back vertically to the static approach; frictionless), the
+// static command at that Δy and δ must give the coupled model's track-axes force on the wheel:
+// N along the geometric normal plus −∂U/∂Δy|δ. The coupled force also carries the potential
+// force's elastic parts (rail and wheel gradients, normal turning: −N ∂δ/∂Δy of the deformed
+// rails, docs/model.md step 6), which rigid bodies do not have: they are taken out by their own
+// output channels, and their size is reported.
+TEST_CASE("wtsim contact --normal-energy strip_law gives the coupled model's lateral and vertical resultant") {
+  const auto c = wtsim::io::parse_case_text(R"([wheelset]
+model = "rigid"
+[track]
+model = "flexible"
+support = "continuous"
+window_length = 24.0
+rail.section = "timoshenko"
+rail.f_max = 1500.0
+[contact]
+normal = "ekp"
+tangential = "none"
+normal_energy = "strip_law"
+)",
+                                            "contact-strip-law-test");
+  auto owner = wtsim::io::build_model(c);
+  auto* m = dynamic_cast<wtsim::system::CoupledModel*>(owner.get());
+  REQUIRE(m != nullptr);
+  const auto section = wtsim::io::wheelset_parameters(c);
+  const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
+  const std::string setup = " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " +
+                            shift_text(back_to_back) + " --normal-energy strip_law --strip-law-calibration-load " +
+                            shift_text(0.5 * c.real("wheelset.axle_load"));
+  auto y = m->static_equilibrium(0.0);
+  const std::size_t lateral = m->wheelset_q_offset() + 0;   // rigid wheelset DOF 0: lateral y
+  const std::size_t vertical = m->wheelset_q_offset() + 1;  // DOF 1: vertical z
+  const double y0 = y[lateral];
+  const double static_approach[2] = {m->contact_state(0, 0.0, y.data()).approach,
+                                     m->contact_state(1, 0.0, y.data()).approach};
+  // through the tread and across the contact jumps near ±0.25 mm, and toward the flange
+  for (double wheelset_shift : {0.0, -0.0025, -0.0003, 0.00027, 0.0011, 0.004}) {
+    y[lateral] = y0 + wheelset_shift;
+    for (int w = 0; w < 2; ++w) {
+      auto yw = y;  // back to this wheel's static approach (δ is linear in z: one secant step)
+      const double dz = 1e-5;
+      const double d0 = m->contact_state(w, 0.0, yw.data()).approach;
+      yw[vertical] += dz;
+      const double d1 = m->contact_state(w, 0.0, yw.data()).approach;
+      yw[vertical] += (static_approach[w] - d1) * dz / (d1 - d0);
+      const auto st = m->contact_state(w, 0.0, yw.data());
+      REQUIRE(st.approach > 0.0);
+      const double shift = w == 0 ? st.lateral_shift : -st.lateral_shift;
+      const auto r = run_wtsim("contact --approach " + shift_text(st.approach) + " --side " +
+                               std::string(w == 0 ? "left" : "right") + " --shift " + shift_text(shift) + setup +
+                               " --json");
+      CAPTURE(w);
+      CAPTURE(shift);
+      CAPTURE(r.output);
+      REQUIRE(r.exit_code == 0);
+      const double elastic = st.potential_force_rail_gradient + st.potential_force_wheel_gradient + st.potential_force_turning;
+      const double fy = json_number(r.output, "lateral_force_track"), fz = json_number(r.output, "vertical_force_track");
+      MESSAGE("wheel " << w << ", shift " << shift * 1e3 << " mm: static Fy " << fy << " N, coupled "
+                       << st.force_track.y() - elastic << " N (+ elastic parts " << elastic << " N), Fz " << fz
+                       << " / " << st.force_track.z() << " N");
+      // one field, one lookup: equal to the printed precision (17 digits) up to the round-off of
+      // the calibration (two EKP load solves to 1e-13)
+      CHECK(json_number(r.output, "normal_force") == doctest::Approx(st.normal_force).epsilon(1e-9));
+      CHECK(fy == doctest::Approx(st.force_track.y() - elastic).epsilon(1e-9).scale(1e-3 * st.normal_force));
+      CHECK(fz == doctest::Approx(st.force_track.z()).epsilon(1e-9));
+      CHECK(json_number(r.output, "lateral_potential_force") ==
+            doctest::Approx(st.potential_force_stiffness).epsilon(1e-9).scale(1e-3 * st.normal_force));
+      // the elastic parts are small against the resultant's lateral part (Fy/Fz ≈ 0.02 … 0.1)
+      CHECK(std::abs(elastic) < 0.05 * std::abs(fy) + 0.002 * st.normal_force);
+    }
+  }
+}
+
 }  // namespace test_cli_contact_shift

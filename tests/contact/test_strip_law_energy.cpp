@@ -52,35 +52,112 @@ TEST_CASE("strip-law energy field: N and the lateral slope are the gradient of U
   const auto& t = table();
   const auto side = contact::WheelSide::right;
   const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
-  const double d = 5e-5;
   int checked = 0;
   // mid-row, at a row, near the ends of a piece, and in both halves of flagged jump intervals
-  std::vector<double> points{-1.03e-3, -0.5e-3, 0.0, 0.037e-3, 1.2501e-3, 3.33e-3};
+  std::vector<double> points{-1.03e-3, -0.5e-3, 0.0, 0.037e-3, 1.2501e-3, 3.33e-3, 5.04e-3};
   const auto& c = t.side(side);
   for (std::size_t i = 1; i < t.rows(); ++i)
     if (c.contact_jump[i] && std::abs(t.dy()[i]) < 8e-3)
       points.push_back(t.dy()[i - 1] + 0.2 * 1e-4), points.push_back(t.dy()[i - 1] + 0.8 * 1e-4);
-  for (double y : points) {
-    const double hd = 1e-9, hy = 1e-9;
-    const auto v = f.evaluate(d, y);
-    const double dU_dd = (f.evaluate(d + hd, y).energy - f.evaluate(d - hd, y).energy) / (2 * hd);
-    const double dU_dy = (f.evaluate(d, y + hy).energy - f.evaluate(d, y - hy).energy) / (2 * hy);
-    INFO("dy = " << y * 1e3 << " mm: N " << v.normal_force << " vs " << dU_dd << ", dU/dy " << v.lateral_slope << " vs "
-                 << dU_dy);
-    // central differences: truncation ~h² U''' ≪ 1e-6 relative; round-off ~1e-16 U/h ≈ 1e-8 relative
-    CHECK(dU_dd == doctest::Approx(v.normal_force).epsilon(1e-6));
-    CHECK(std::abs(dU_dy - v.lateral_slope) < 1e-6 * v.normal_force);
-    ++checked;
+  // at 10, 60 and 150 kN (between the ln δ nodes), and below and above the ln δ grid
+  for (double d : {f.approach_for_load(10e3, 0.0), f.approach_for_load(60e3, 0.0), f.approach_for_load(150e3, 0.0),
+                   1e-8, 3e-3}) {
+    for (double y : points) {
+      const double hd = 1e-5 * d, hy = 1e-9;
+      const auto v = f.evaluate(d, y);
+      const double dU_dd = (f.evaluate(d + hd, y).energy - f.evaluate(d - hd, y).energy) / (2 * hd);
+      const double dU_dy = (f.evaluate(d, y + hy).energy - f.evaluate(d, y - hy).energy) / (2 * hy);
+      INFO("δ = " << d << " m, dy = " << y * 1e3 << " mm: N " << v.normal_force << " vs " << dU_dd << ", dU/dy "
+                  << v.lateral_slope << " vs " << dU_dy);
+      // central differences of a C² function: truncation ~(h/δ)² ≈ 1e-10 relative; round-off
+      // ~1e-16 U/h ≤ 1e-8 relative
+      CHECK(dU_dd == doctest::Approx(v.normal_force).epsilon(1e-6));
+      CHECK(std::abs(dU_dy - v.lateral_slope) < 1e-6 * v.normal_force);
+      ++checked;
+    }
   }
-  CHECK(checked >= 8);
+  CHECK(checked >= 40);
+}
+
+// The defect of the single-load calibration (issue #15): off that load U stepped by ≈ 15 % at the
+// contact jumps (Δy ≈ ±0.25 mm). U must be continuous in Δy at every load: over a scan with step
+// dy, |ΔU| may not exceed what its own slope allows, max|∂U/∂Δy| dy, and across each flagged
+// jump's midpoint (where the nearer row changes) the two sides agree to round-off.
+TEST_CASE("strip-law energy field: U has no step in Δy at 30, 60 and 90 kN") {
+  const auto& t = table();
+  const double dy = 2e-7;  // m, 500 samples a row
+  for (const auto side : {contact::WheelSide::left, contact::WheelSide::right}) {
+    const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
+    const auto& c = t.side(side);
+    for (double load : {30e3, 60e3, 90e3}) {
+      const double d = f.approach_for_load(load, 0.0);
+      double worst = 0.0, where = 0.0;
+      auto prev = f.evaluate(d, -8e-3);
+      for (double y = -8e-3 + dy; y <= 8e-3; y += dy) {
+        const auto v = f.evaluate(d, y);
+        const double allowed = std::max(std::abs(prev.lateral_slope), std::abs(v.lateral_slope)) * dy;
+        const double r = std::abs(v.energy - prev.energy) / (allowed + 1e-12 * v.energy);
+        if (r > worst) worst = r, where = y;
+        prev = v;
+      }
+      MESSAGE("side " << int(side) << ", " << load / 1e3 << " kN: largest |ΔU| / (max|∂U/∂Δy| dy) " << worst
+                      << " at " << where * 1e3 << " mm");
+      // smooth U: ≤ 1 (mean-value theorem, up to the slope's change over dy, which the max of the
+      // two end slopes covers unless the slope peaks inside the step: allow 1.5); a step of 1e-4 U
+      // would give ≈ 1e-4 U / (D dy) ≈ 100
+      CHECK(worst < 1.5);
+      int jumps = 0;
+      for (std::size_t i = 1; i < t.rows(); ++i) {
+        if (!c.contact_jump[i] || std::abs(t.dy()[i]) > 8e-3) continue;
+        const double mid = 0.5 * (t.dy()[i - 1] + t.dy()[i]);
+        const auto a = f.evaluate(d, mid - 1e-12), b = f.evaluate(d, mid + 1e-12);
+        INFO("jump at " << mid * 1e3 << " mm: U " << a.energy << " / " << b.energy);
+        // what the slopes allow over the 2e-12 m between the two points, plus round-off
+        const double allowed = (std::abs(a.lateral_slope) + std::abs(b.lateral_slope)) * 2e-12 + 1e-13 * a.energy;
+        CHECK(std::abs(a.energy - b.energy) < allowed);
+        ++jumps;
+      }
+      CHECK(jumps >= 1);
+    }
+  }
+}
+
+// The calibration follows the load: at a row, the field's lateral derivative per unit normal
+// force equals the row's own pressure-weighted slope per unit strip load, D_i/N_i, at every load
+// the model sees (not only at the calibration load).
+TEST_CASE("strip-law energy field: lateral slope / N is the row's D_i / N_i from 10 to 150 kN") {
+  const auto& t = table();
+  for (const auto side : {contact::WheelSide::left, contact::WheelSide::right}) {
+    const contact::StripLawEnergyField f(t, side, 1e12, 0.5, 60e3);
+    double worst = 0.0, at_load = 0.0, at_y = 0.0;
+    for (double load : {10e3, 30e3, 60e3, 90e3, 150e3}) {
+      for (std::size_t i = 0; i < t.rows(); ++i) {
+        const double y = t.dy()[i];
+        if (std::abs(y) > 6e-3) continue;
+        const double d = f.approach_for_load(load, y);
+        const auto v = f.evaluate(d, y);
+        const auto r = f.row(i, d);
+        // in units of the slope of a 1 mrad offset of the resultant (N · 1e-3)
+        const double e = std::abs(v.lateral_slope / v.normal_force - r.lateral_slope / r.normal_force) / 1e-3;
+        if (e > worst) worst = e, at_load = load, at_y = y;
+      }
+    }
+    MESSAGE("side " << int(side) << ": largest |∂U/∂Δy / N − D_i/N_i| " << worst << " mrad at " << at_load / 1e3
+                    << " kN, dy " << at_y * 1e3 << " mm");
+    // the ratio is exact at the rows' ln δ nodes; between them the cubic interpolation in ln δ
+    // (measured ≤ 0.16 mrad): bound 0.5 mrad, 5 % of the ≈ 10 mrad by which the patch resultant
+    // leans off the geometric normal at Δy = 0 (docs/verification.md), the static check's target
+    CHECK(worst < 0.5);
+  }
 }
 
 TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-weighted slope of the patch") {
   // N n(γ) − ∂U/∂Δy e_Y over N n_z must equal tan(γ + θ̄) to first order in θ̄ (θ̄ the
   // strip-load-weighted interface slope, as contact_reference's patch angle), for the strip law's
   // own strip loads: compare with EKP's patch angle on the same gap, which differs only by the
-  // strip shape (constant vs √κ pressure scale): within 3 % of the angle offset. At the calibration
-  // load, where the bed constant's Δy dependence makes ∂U/∂Δy the weighted slope exactly.
+  // strip shape (constant vs √κ pressure scale): within 3 % of the angle offset. The field's
+  // ∂U/∂Δy / N is the row's D_i/N_i at every load (test above); this compares that strip shape
+  // with EKP's at the same approach.
   const auto& t = table();
   const auto side = contact::WheelSide::right;
   const double load = 60e3;
@@ -105,14 +182,12 @@ TEST_CASE("strip-law energy field: at a row the lateral force is the pressure-we
 }
 
 // The row ripple that made the starts cycle (issue #15): with one bed constant the rows' energies
-// changed with Δy at ≈ 1/ε = 2× their pressure-weighted slopes D, so the Hermite pieces' lateral
-// slope swung from D at the rows to ≈ 2.5 D̄ between them (at 60 kN: −640 N at the rows, −1640 N
-// mid-row, a washboard with the 0.1 mm row period). With the row bed constants the pieces are
-// interpolated from the row values themselves (central-difference tangents) and the bed constant
-// k(Δy) is a smooth factor, so what is left between rows at any load is the interpolation error of
-// smooth data, O(h² ∂³U/∂Δy³): measured at most 0.4 / 1.5 / 1.9 % of N at 30 / 60 / 90 kN over
-// |Δy| ≤ 2 mm (the larger two beyond the contact jump, at the gauge-side contact); bound 3 % of N
-// (the row-wise constants tried first: 3.6 % at 60 kN and 4.3 % at 90 kN there).
+// changed with Δy at ≈ 1/ε = 2× their pressure-weighted slopes D, so Hermite pieces with D as
+// slopes swung from D at the rows to ≈ 2.5 D̄ between them (at 60 kN: −640 N at the rows, −1640 N
+// mid-row, a washboard with the 0.1 mm row period). The field's Φ is smooth data interpolated by
+// C¹ cubics, so what is left between rows at any load is the interpolation error,
+// O(h² ∂³U/∂Δy³): measured at most 0.15 % of N at 30 / 60 / 90 kN over |Δy| ≤ 2 mm (the
+// single-load calibration before: 0.4 / 1.5 / 1.9 %); bound 3 % of N, as before.
 TEST_CASE("strip-law energy field: no lateral ripple between table rows at the calibration load and near it") {
   const auto& t = table();
   const double load = 60e3;

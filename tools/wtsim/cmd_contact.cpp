@@ -40,11 +40,12 @@ struct Args {
   std::string normal_energy = schema_text("contact.normal_energy");
   double shift = 0.0, yaw = 0.0, load = 0.0, approach = 0.0, vertical_load = 0.0, friction = 0.3, E = 2.1e11, nu = 0.28;
   double halfspace_cell = 2e-4;  // m, --normal halfspace
+  double strip_law_calibration_load = 0.0;  // N, --strip-law-calibration-load (0: the contact's own load)
   int strips = 19, cells = 20;
   bool json = false, strip_study = false, overwrite = false, zero_roll = false;
   bool potential_force = schema_boolean("contact.lateral_potential_force");
   CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *strips_opt = nullptr,
-              *cells_opt = nullptr, *vertical_load_opt = nullptr;
+              *cells_opt = nullptr, *vertical_load_opt = nullptr, *calibration_opt = nullptr;
 };
 
 contact::Creepages parse_creepages(const std::string& text) {
@@ -79,6 +80,8 @@ int run_contact(const Args& a) {
   require(a.normal_energy == "model" || a.normal_energy == "strip_law",
           "--normal-energy '" + a.normal_energy + "': error: expected model or strip_law");
   const bool strip_law = a.normal_energy == "strip_law";
+  require(strip_law || a.calibration_opt->count() == 0,
+          "--strip-law-calibration-load: error: only with --normal-energy strip_law");
   require(!strip_law || a.normal != "halfspace",
           "--normal-energy strip_law: error: not with --normal halfspace (the reference has its own energy)");
   // numeric ranges: checked while parsing (io/option_schema.cpp)
@@ -219,6 +222,7 @@ int run_contact(const Args& a) {
     if (!by_load && !by_vertical)  // at an approach: the model's load at that approach on the centred row
       calibration_load = hertz ? contact::HertzContact(A0, B0, a.E, a.nu).from_approach(a.approach).normal_force
                                : solver.solve_normal_ekp(centred.gap, a.approach, 0.0, side).normal_force;
+    if (a.calibration_opt->count() > 0) calibration_load = a.strip_law_calibration_load;
     require(calibration_load > 0.0, "--approach " + num(a.approach) +
                                         ": error: no contact on the centred row to calibrate the strip law");
     const double bed_constant =
@@ -427,6 +431,9 @@ Command add_contact_command(CLI::App& app) {
                   "Normal force and lateral potential force: model (the normal model's N, EKP or Hertz) or strip_law "
                   "(one stored energy U(δ, Δy), conservative; contact.normal_energy)")
       ->capture_default_str();
+  a->calibration_opt = add_ranged_option(sub, "--strip-law-calibration-load", a->strip_law_calibration_load,
+                                         "Load at which the strip law matches the normal model on the centred row, N "
+                                         "(default: the contact's own load; the coupled model: half the axle load)");
   a->creepage_opt = sub->add_option("--creepage", a->creepage, "Creepages XI,ETA,PHI (1, 1, 1/m)")->capture_default_str();
   add_ranged_option(sub, "--friction", a->friction, "Friction coefficient")->capture_default_str();
   sub->add_option("--normal", a->normal,
