@@ -59,6 +59,7 @@ CROSS = {
     "EKP normal solve": ("incl", ["EkpNormalSolver::solve("]),
     "FASTSIM": ("incl", ["Fastsim::solve("]),
     "contact table lookup": ("incl", ["ContactGeometryTable::lookup("]),
+    "strip-law energy field (contact.normal_energy = strip_law)": ("incl", ["StripLawEnergyField::evaluate("]),
 }
 
 LINE = re.compile(r"^\s*([\d,]+)\s+\(\s*[\d.]+%\)\s+(\S.*)$")
