@@ -73,6 +73,46 @@ std::vector<double> patch_snapshot_times(const CaseParameters& c) {
   return times;
 }
 
+/// A snapshot requested at ts goes to the record at t nearest to it: −half < ts − t ≤ half.
+bool snapshot_due(double ts, double t, double half_interval) {
+  const double d = ts - t;
+  return d > -half_interval && d <= half_interval;
+}
+
+/// File of one wheel's snapshot at the record time t, next to the run's output file.
+std::string patch_snapshot_path(const std::string& output_path, const char* wheel, double t) {
+  const std::string stem = output_path.size() > 3 && output_path.substr(output_path.size() - 3) == ".nc"
+                               ? output_path.substr(0, output_path.size() - 3)
+                               : output_path;
+  char when[32];
+  std::snprintf(when, sizeof when, "%.6f", t);
+  return stem + "_patch_" + wheel + "_" + when + ".nc";
+}
+
+constexpr const char* wheel_names[2] = {"left", "right"};
+
+/// Before the run: every snapshot file the run will write must be writable (not a directory,
+/// not an existing file without --overwrite, not an input), so that a bad path is an input error
+/// at the start and not a failure at the snapshot's time.
+void check_patch_snapshot_paths(const std::vector<double>& times, double rate, std::size_t n_records,
+                                const std::string& output_path, bool overwrite, const std::vector<std::string>& inputs) {
+  for (double ts : times) {
+    const long k_near = std::lround(ts * rate);
+    for (long k = std::max(0L, k_near - 1); k <= k_near + 1 && k < long(n_records); ++k) {
+      const double t = double(k) / rate;  // the record times of the run loop
+      if (!snapshot_due(ts, t, 0.5 / rate)) continue;
+      for (const char* wheel : wheel_names) {
+        try {
+          check_output_path(patch_snapshot_path(output_path, wheel, t), overwrite, inputs);
+        } catch (const InputError& e) {
+          throw InputError(std::string(e.what()) + " (the " + wheel + " wheel's contact-patch snapshot asked for by output.patch_snapshot_times at " +
+                           std::to_string(ts) + " s)");
+        }
+      }
+    }
+  }
+}
+
 /// Snapshots due at the record time t (each requested time goes to its nearest record).
 void write_patch_snapshots(system::SimulationModel& model, const std::vector<double>& times, double t, double half_interval,
                            const double* y, const std::string& output_path, bool overwrite) {
@@ -80,16 +120,12 @@ void write_patch_snapshots(system::SimulationModel& model, const std::vector<dou
   auto* coupled = dynamic_cast<system::CoupledModel*>(&model);
   if (coupled == nullptr) return;
   for (double ts : times) {
-    const double d = ts - t;  // nearest record: −half < d ≤ half
-    if (!(d > -half_interval && d <= half_interval)) continue;
-    const std::string stem = output_path.size() > 3 && output_path.substr(output_path.size() - 3) == ".nc"
-                                 ? output_path.substr(0, output_path.size() - 3)
-                                 : output_path;
+    if (!snapshot_due(ts, t, half_interval)) continue;
     char when[32];
     std::snprintf(when, sizeof when, "%.6f", t);
     for (int w = 0; w < 2; ++w) {
-      const char* wheel = w == 0 ? "left" : "right";
-      write_contact_patch(coupled->contact_patch(w, t, y), stem + "_patch_" + wheel + "_" + when + ".nc", overwrite,
+      const char* wheel = wheel_names[w];
+      write_contact_patch(coupled->contact_patch(w, t, y), patch_snapshot_path(output_path, wheel, t), overwrite,
                           std::string("contact patch of the ") + wheel + " wheel at t = " + when + " s (" +
                               model.description() + ")");
     }
@@ -165,6 +201,8 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
                    rate, band, 0.5 * rate);
   }
   const std::vector<double> snapshot_times = patch_snapshot_times(c);
+  check_patch_snapshot_paths(snapshot_times, rate, n_records, output_path_for(c, options), options.overwrite,
+                             case_input_files(c));
   std::vector<double> y = model->static_equilibrium(t_start);
   auto integrator = solver::make_integrator(*model, integ_options, t_start, y);
 

@@ -101,6 +101,21 @@ TEST_CASE("wtsim run: contact-patch snapshots of the coupled model at chosen tim
   const auto bad = run_wtsim("run" + c + " --set output.patch_snapshot_times=\\\"0.5\\\" -o " + out);
   CHECK(bad.exit_code == 2);
   CHECK(bad.output.find("output.patch_snapshot_times") != std::string::npos);
+
+  // A snapshot path that cannot be written is refused before the run starts (not at the
+  // snapshot's time): here a directory stands where the left wheel's 0.5 ms snapshot would go.
+  const auto blocked_out = in_build("cli_patch_blocked.nc");
+  const auto blocked_dir = in_build("cli_patch_blocked_patch_left_0.000500.nc");
+  std::filesystem::remove_all(blocked_out);
+  std::filesystem::remove_all(blocked_dir);
+  std::filesystem::create_directories(blocked_dir);
+  const auto blocked = run_wtsim("run" + c + " --set output.patch_snapshot_times=\\\"0.0005\\\" -o " + blocked_out);
+  CHECK(blocked.exit_code == 2);
+  CHECK(blocked.output.find("cli_patch_blocked_patch_left_0.000500.nc") != std::string::npos);
+  CHECK(blocked.output.find("directory") != std::string::npos);
+  CHECK(blocked.output.find("output.patch_snapshot_times") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(blocked_out));  // nothing was run
+  std::filesystem::remove_all(blocked_dir);
 }
 
 }  // namespace test_cli_track_wheelset
