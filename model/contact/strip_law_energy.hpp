@@ -16,8 +16,9 @@
 /// the lateral resultant −∂U/∂Δy is the pressure-weighted slope of the patch, as in the exact
 /// half-space theory (envelope theorem on the complementary-energy minimum), while U remains a
 /// potential. The bed constant k (Pa/√m) is calibrated so that N equals the chosen normal model
-/// (EKP or Hertz) at the calibration load on the centred row; StripLawEnergyField carries it to
-/// the other rows (below).
+/// (EKP or Hertz) at the calibration load on the centred row; StripLawEnergyField builds U(δ, Δy)
+/// from that row's energy and every row's strip sums (below), because on one gap the law's
+/// Δy-derivative is 1/ε times the weighted slope (δ enters it as ε δ, a slide as the whole dh).
 #include <cmath>
 #include <vector>
 
