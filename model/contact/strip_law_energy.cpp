@@ -83,14 +83,13 @@ StripLawEnergyField::StripLawEnergyField(const ContactGeometryTable& table, Whee
     const double roll_slope = (roll[b] - roll[a]) / (table.dy()[b] - table.dy()[a]);
     slide_[i] = sigma * (1.0 + r0 * roll_slope) / std::cos(c.contact_angle[i]);
   }
-  lambda_.assign(n, 0.0);
-  lambda_slope_.assign(n, 0.0);
+  scale_.assign(n, 1.0);
   if (!(calibration_load > 0.0)) return;
-  // ln(k/k0) along the rows (see the header), marching out from the row of Δy = 0: at each row
-  // λ' = (D − ∂Ũ/∂Δy)/Ũ at the approach δ_c that carries the calibration load there, so that
-  // ∂U/∂Δy = k (λ' Ũ + ∂Ũ/∂Δy) is the pressure-weighted slope D at δ_c; λ by the trapezoid rule
-  // between rows (a predictor and two corrector passes for δ_c of the new row). Across a flagged
-  // jump the two rows' linear continuations meet at the interval's midpoint at δ_c instead.
+  // k_i/k0 along the rows (see the header), marching out from the row of Δy = 0: the pieces'
+  // secant must be the mean of their end slopes, U_t − U_f = ±(h/2)(D_f + D_t), at the approach
+  // that carries the calibration load on the two rows (mean of their δ_c; fixed-point passes). Linear in
+  // k_t: k_t (Ũ_t ∓ h D̃_t/2) = k_f (Ũ_f ± h D̃_f/2) (tilde: bed constant k0). Across a flagged
+  // jump the same condition makes the two rows' linear continuations meet at the midpoint.
   const double h = table.options().dy_step;
   const std::size_t centre = std::size_t(std::clamp(std::lround(-table.dy().front() / h), 0L, long(n - 1)));
   const std::size_t ns = table.s_grid().size();
@@ -99,51 +98,25 @@ StripLawEnergyField::StripLawEnergyField(const ContactGeometryTable& table, Whee
     g.s = table.s_grid();
     g.separation = std::span<const double>(c.separation.data() + i * ns, ns);
     g.longitudinal_curvature = std::span<const double>(c.longitudinal_curvature_s.data() + i * ns, ns);
-    return strip_law_approach_for_load(g, calibration_load, bed_constant_ * std::exp(lambda_[i]), epsilon_);
+    return strip_law_approach_for_load(g, calibration_load, bed_constant_ * scale_[i], epsilon_);
   };
-  const auto ends = [&](std::size_t i, double approach) {  // Ũ_i and its tangent per unit u
-    const Tangent w = tangent_weights(i);
-    double u = row_terms(i, approach).energy, t = w.w0 * u;
-    if (w.wm != 0.0) t += w.wm * row_terms(i - 1, approach).energy;
-    if (w.wp != 0.0) t += w.wp * row_terms(i + 1, approach).energy;
-    return std::pair<double, double>{u, t};
-  };
-  const auto slope_at = [&](std::size_t i) {  // λ'_i at the row's δ_c
-    const double d = approach_at_row(i);
-    const auto [u, t] = ends(i, d);
-    return u > 0.0 ? (row_terms(i, d).slope - t / h) / u : 0.0;
-  };
-  lambda_slope_[centre] = slope_at(centre);
   const auto march = [&](std::size_t from, std::size_t to) {
-    const double sign = to > from ? 1.0 : -1.0;  // outward along Δy
-    double jump_term = 0.0;
-    if (c.contact_jump[std::max(from, to)] != 0) {
-      const double d = approach_at_row(from);
-      const auto [ui, ti] = ends(from, d);
-      const auto [uo, to_] = ends(to, d);
-      const double inner = ui + sign * 0.5 * ti, outer = uo - sign * 0.5 * to_;
-      if (inner > 0.0 && outer > 0.0) jump_term = std::log(inner / outer);
+    const double half = (to > from ? 0.5 : -0.5) * h;  // ± h/2 outward along Δy
+    scale_[to] = scale_[from];
+    const double d_from = approach_at_row(from);
+    double d = d_from;
+    for (int pass = 0; pass < 30; ++pass) {  // fixed point in k_t: converges in a few passes
+      const RowTerms f = row_terms(from, d), t = row_terms(to, d);
+      const double inner = f.energy + half * f.slope, outer = t.energy - half * t.slope;
+      if (!(inner > 0.0) || !(outer > 0.0)) return;  // a row without contact: keep the constant
+      const double previous = scale_[to];
+      scale_[to] = scale_[from] * inner / outer;
+      d = 0.5 * (d_from + approach_at_row(to));
+      if (pass > 0 && std::abs(scale_[to] / previous - 1.0) < 1e-12) break;
     }
-    lambda_[to] = lambda_[from] + sign * h * lambda_slope_[from] + jump_term;  // predictor
-    for (int pass = 0; pass < 2; ++pass) {
-      lambda_slope_[to] = slope_at(to);
-      lambda_[to] = lambda_[from] + sign * 0.5 * h * (lambda_slope_[from] + lambda_slope_[to]) + jump_term;
-    }
-    lambda_slope_[to] = slope_at(to);
   };
   for (std::size_t i = centre; i + 1 < n; ++i) march(i, i + 1);
   for (std::size_t i = centre; i > 0; --i) march(i, i - 1);
-}
-
-StripLawEnergyField::Tangent StripLawEnergyField::tangent_weights(std::size_t i) const {
-  // central difference of the row values, one-sided next to a flagged jump or a table end
-  const auto& jump = table_.side(side_).contact_jump;
-  const std::size_t n = table_.rows();
-  const bool left = i > 0 && jump[i] == 0, right = i + 1 < n && jump[i + 1] == 0;
-  if (left && right) return {-0.5, 0.0, 0.5};
-  if (right) return {0.0, -1.0, 1.0};
-  if (left) return {-1.0, 1.0, 0.0};
-  return {0.0, 0.0, 0.0};
 }
 
 StripLawEnergyField::RowTerms StripLawEnergyField::row_terms(std::size_t i, double approach) const {
@@ -187,46 +160,30 @@ StripLawEnergyField::Value StripLawEnergyField::evaluate(double approach, double
   const std::size_t n = grid.size();
   const std::size_t i0 = std::size_t(std::clamp(std::floor((dy - grid.front()) / step), 0.0, double(n - 2)));
   const double u = std::clamp((dy - grid[i0]) / step, 0.0, 1.0);
-  // the unit rows i0 − 1 … i0 + 2 that the two rows' values and tangents need
-  RowTerms r[4] = {};
-  for (int k = 0; k < 4; ++k) {
-    const long i = long(i0) - 1 + k;
-    if (i >= 0 && i < long(n)) r[k] = row_terms(std::size_t(i), approach);
+  // the two rows with their own bed constants: U_i, N_i = ∂U_i/∂δ, D_i = ∂U/∂Δy, ∂D_i/∂δ
+  RowTerms r[2];
+  for (int k = 0; k < 2; ++k) {
+    const RowTerms t = row_terms(i0 + std::size_t(k), approach);
+    const double f = scale_[i0 + std::size_t(k)];
+    r[k] = {f * t.energy, f * t.normal_force, f * t.slope, f * t.slope_d_delta};
   }
-  const auto tangent = [&](std::size_t i, double RowTerms::*field) {  // per unit u, i ∈ {i0, i0 + 1}
-    const Tangent w = tangent_weights(i);
-    const int k = int(i - i0) + 1;
-    return w.wm * (k > 0 ? r[k - 1].*field : 0.0) + w.w0 * r[k].*field + w.wp * (k < 3 ? r[k + 1].*field : 0.0);
-  };
-  double U, N, U_y, lambda, lambda_y;
   if (table_.side(side_).contact_jump[i0 + 1] != 0) {
-    // nearer row, as ContactGeometryTable::lookup, continued along its own tangent (C¹ at the
-    // row; U steps at the interval's midpoint, where the geometric contact point jumps)
-    const std::size_t i = u < 0.5 ? i0 : i0 + 1;
-    const double d = dy - grid[i];
-    const RowTerms& t = r[int(i - i0) + 1];
-    U_y = tangent(i, &RowTerms::energy) / step;
-    U = t.energy + U_y * d;
-    N = t.normal_force + tangent(i, &RowTerms::normal_force) / step * d;
-    lambda = lambda_[i] + lambda_slope_[i] * d;
-    lambda_y = lambda_slope_[i];
-  } else {
-    const auto [h00, h10, h01, h11] = hermite_basis(u);
-    const double u2 = u * u;
-    const double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d11 = 3 * u2 - 2 * u;  // d/du
-    const RowTerms &a = r[1], &b = r[2];
-    const double ta = tangent(i0, &RowTerms::energy), tb = tangent(i0 + 1, &RowTerms::energy);
-    U = h00 * a.energy + h10 * ta + h01 * b.energy + h11 * tb;
-    U_y = (d00 * (a.energy - b.energy) + d10 * ta + d11 * tb) / step;
-    N = h00 * a.normal_force + h10 * tangent(i0, &RowTerms::normal_force) + h01 * b.normal_force +
-        h11 * tangent(i0 + 1, &RowTerms::normal_force);
-    const double la = lambda_[i0], lb = lambda_[i0 + 1];
-    const double ma = step * lambda_slope_[i0], mb = step * lambda_slope_[i0 + 1];
-    lambda = h00 * la + h10 * ma + h01 * lb + h11 * mb;
-    lambda_y = (d00 * (la - lb) + d10 * ma + d11 * mb) / step;
+    // nearer row, as ContactGeometryTable::lookup, continued along its own slope (the two
+    // continuations meet at the interval's midpoint at the calibration load; U steps there at
+    // other loads, where the geometric contact point jumps)
+    const int k = u < 0.5 ? 0 : 1;
+    const double d = dy - grid[i0 + std::size_t(k)];
+    return {r[k].energy + r[k].slope * d, r[k].normal_force + r[k].slope_d_delta * d, r[k].slope};
   }
-  const double k = std::exp(lambda);  // k(Δy)/k0
-  return {k * U, k * N, k * (lambda_y * U + U_y)};
+  // cubic Hermite in Δy of the row values with the rows' exact lateral slopes as tangents (C¹);
+  // N from the same interpolation of the δ-derivatives, so N = ∂U/∂δ exactly
+  const auto [h00, h10, h01, h11] = hermite_basis(u);
+  const double u2 = u * u;
+  const double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d11 = 3 * u2 - 2 * u;  // d/du
+  const RowTerms &a = r[0], &b = r[1];
+  return {h00 * a.energy + h10 * step * a.slope + h01 * b.energy + h11 * step * b.slope,
+          h00 * a.normal_force + h10 * step * a.slope_d_delta + h01 * b.normal_force + h11 * step * b.slope_d_delta,
+          (d00 * (a.energy - b.energy)) / step + d10 * a.slope + d11 * b.slope};
 }
 
 }  // namespace wtsim::contact

@@ -42,34 +42,35 @@ double strip_law_bed_constant(const ContactGapView& gap, double approach, double
                               double virtual_penetration_factor);
 
 /// The strip-law energy as a function of the coupling's coordinates (δ, Δy) of one wheel:
-///     U(δ, Δy) = k(Δy)/k0 · Ũ(δ, Δy),
-/// Ũ the cubic Hermite in Δy of the rows' own energies Ũ_i(δ) (bed constant k0, on row i's own
-/// gap) with central-difference tangents of those row values (one-sided next to a flagged jump or
-/// a table end), and k(Δy) = k0 exp λ(Δy) a C¹ Hermite of λ_i, λ'_i. The rows' target lateral
-/// derivative is the pressure-weighted slope
+///     U(δ, Δy) = cubic Hermite in Δy of the rows' energies U_i(δ) = (k_i/k0) Ũ_i(δ) (row i's own
+///     gap, its own bed constant k_i) with the rows' lateral slopes D_i(δ) as tangents,
+/// D_i the pressure-weighted slope (k_i/k0 times the k0 value)
 ///     D_i = σ (1 + r0 φ_g') / cos γ · Σ_s P(s) sin atan(surface_slope(s)),
 /// P the strip loads: moving Δy at fixed δ slides the wheel along the tangent plane by
 /// (1 + r0 φ_g')/cos γ per m (rigid_contact_path.hpp), and the derivative of an elastic energy
 /// along a rigid slide is the pressure-weighted slope of the interface (envelope theorem; the
-/// exact half-space resultant, docs/verification.md).
-/// Why k depends on Δy: the strip law's pressure depends on ε δ − h, so U's δ-derivative sees
-/// ε dδ while a slide sees the whole dh; with one constant k the rows' energies change with Δy at
-/// (1/ε ≈ 2) × D (measured 2.01–2.16 on S1002/UIC60), i.e. the resultant of a true potential on
-/// one k is about twice the weighted slope off the normal. (The first version used D as Hermite
-/// slopes between such row values: the midpoint slope 1.5 ΔU/h − ¼ΣD ≈ 2.5 D̄ made the lateral
-/// force ripple by ±1 kN at 60 kN with the 0.1 mm row period — a washboard potential on which the
-/// static and rolling starts cycled, issue #15.) So λ' = (D − ∂Ũ/∂Δy)/Ũ at the approach δ_c that
-/// carries the calibration load on the row: ∂U/∂Δy = k (λ' Ũ + ∂Ũ/∂Δy) = D there, while U stays
-/// one smooth function of (δ, Δy) at every load (N(δ, Δy) then follows from the lateral
-/// resultant, as in the exact theory, instead of from one calibration; at other loads ∂U/∂Δy
-/// departs from D by the load dependence of that ratio, docs/verification.md's load check).
+/// exact half-space resultant, docs/verification.md). So ∂U/∂Δy = D_i at every row and load.
+/// Why the rows need their own k_i: the strip law's pressure depends on ε δ − h, so U's
+/// δ-derivative sees ε dδ while a slide sees the whole dh; with one constant k the rows' energies
+/// change with Δy at (1/ε ≈ 2) × D (measured 2.01–2.16 on S1002/UIC60), and a Hermite piece whose
+/// secant is not the mean of its end tangents bulges: its midpoint slope is 1.5 ΔU/h − ¼ΣD, a
+/// washboard lateral force (±1 kN at 60 kN with the 0.1 mm row period) on which the starts cycled
+/// (issue #15). The k_i are marched out from the row of Δy = 0 (k0) so that every piece's secant
+/// is the mean of its end slopes at the approach carrying the calibration load on its rows: there
+/// ∂U/∂Δy is then exactly the linear interpolation of the rows' D between rows (at other loads it
+/// departs from it by the load dependence of the rows' energies, docs/verification.md's load
+/// check). (The version before kept one smooth factor k(Δy) = k0 e^λ(Δy) and interpolated it and
+/// the k0 energies separately; their interpolation errors did not cancel in the product: lateral
+/// slope swings of ±300 N and lateral stiffnesses of ±1.2e7 N/m between rows at 60 kN, on which
+/// the solid-rail Hertz + patch static starts stalled.)
 /// Interpolating the rows' *gaps* instead (ContactGeometryTable::lookup blends two rows' gaps at
 /// fixed s while the contact point moves along s) lifts the blended gap's minimum between rows
 /// and makes ∂U/∂Δy of any energy on it wrong by up to ~1 kN at 60 kN (docs/verification.md).
-/// N = ∂U/∂δ and ∂U/∂Δy are the analytic derivatives of this one function (exactly
-/// conservative); across a flagged contact jump the nearer row is used, as in the table lookup,
-/// continued linearly along its tangent, and the outer row's λ makes the two continuations meet at
-/// the interval's midpoint at the calibration load (at other loads U steps there).
+/// N = ∂U/∂δ (the same Hermite of N_i and ∂D_i/∂δ) and ∂U/∂Δy are the analytic derivatives of
+/// this one function (exactly conservative; C¹ in Δy). Across a flagged contact jump the nearer
+/// row is used, as in the table lookup, continued linearly along its slope D_i; the same
+/// condition on k makes the two continuations meet at the interval's midpoint at the calibration
+/// load (at other loads U steps there).
 class StripLawEnergyField {
  public:
   struct Value {
@@ -82,7 +83,7 @@ class StripLawEnergyField {
   StripLawEnergyField(const ContactGeometryTable& table, WheelSide side, double bed_constant,
                       double virtual_penetration_factor, double calibration_load);
   /// Bed constant k at row i, Pa/√m.
-  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_ * std::exp(lambda_[i]); }
+  [[nodiscard]] double bed_constant(std::size_t i) const { return bed_constant_ * scale_[i]; }
   /// Δy inside the table range (m), δ (m); δ ≤ 0: zero.
   [[nodiscard]] Value evaluate(double approach, double dy) const;
   /// Approach δ (m) at which evaluate(δ, Δy) gives `normal_force` (N > 0), to 1e-13 relative.
@@ -99,15 +100,9 @@ class StripLawEnergyField {
 
   const ContactGeometryTable& table_;
   WheelSide side_;
-  struct Tangent {
-    double wm, w0, wp;  // weights of rows i − 1, i, i + 1 in the tangent per unit u at row i
-  };
-  [[nodiscard]] Tangent tangent_weights(std::size_t i) const;
-
-  double bed_constant_, epsilon_;       // k0 (Pa/√m, the row of Δy = 0), ε
-  std::vector<double> lambda_;          // ln(k/k0) at the rows
-  std::vector<double> lambda_slope_;    // dλ/dΔy at the rows, 1/m
-  std::vector<double> slide_;  // σ (1 + r0 φ_g')/cos γ per row, 1
+  double bed_constant_, epsilon_;  // k0 (Pa/√m, the row of Δy = 0), ε
+  std::vector<double> scale_;      // k_i/k0 at the rows
+  std::vector<double> slide_;      // σ (1 + r0 φ_g')/cos γ per row, 1
 };
 
 /// Approach δ (m) at which strip_law_energy gives `normal_force` (N > 0): bisection on ln δ to
