@@ -356,12 +356,6 @@ StaticSolveReport CoupledModel::solve_static(double t0, const std::vector<Positi
                                              const std::vector<double>& diag, std::vector<double>& y) {
   // the linear track and wheelset exactly, the contacts linearised (static_start_preconditioner.hpp);
   // without a block structure (non-uniform pads) the solver's diagonal preconditioner
-  // The strip-law energy's starts keep the diagonal preconditioner: with the block one (whose
-  // contacts come from linearise_explicit_part) the rigid wheelset's rolling starts stalled at
-  // 2e-4 to 1.5e-3 m after 40 Newton iterations in the start matrix
-  // (tests/system/test_static_start_combinations.cpp), converged with the diagonal one — cause not
-  // analysed (issue #15).
-  if (contact_.strip_law_energy) return solve_static_equilibrium(*this, t0, pairs, diag, y, {}, nullptr);
   const auto preconditioner = CoupledStaticPreconditioner::make(
       *track_, operator_, pairs, diag, t0, [this](double t, const double* state, LowRankOperator& L) {
         linearise_explicit_part(t, state, L);

@@ -131,6 +131,10 @@ struct ContactForceLinearisation {
   bool in_contact = false;
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();  ///< ∂F/∂(u_w − u_r), N/m
   Eigen::Matrix3d damping = Eigen::Matrix3d::Zero();    ///< ∂F/∂(v_w − v_r), N s/m
+  /// Strip-law energy U(δ, Δy) only (else 0): its normal force N n and its lateral force −∂U/∂Δy
+  /// on Δy also depend on Δy, ∂²U/∂δ∂Δy = ∂N/∂Δy and ∂²U/∂Δy² at fixed δ, N/m; `normal` is n.
+  double normal_force_lateral_slope = 0.0, lateral_stiffness = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
 class WheelRailCoupling {
@@ -170,6 +174,12 @@ class WheelRailCoupling {
   [[nodiscard]] ContactForceLinearisation linearise_force();
   /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()).
   [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const { return rail_point_; }
+  /// Δy = (wheel map) q_wheelset − e_Y·(rail crown probe displacement) (step 1): the wheelset
+  /// row, 1 × wheelset DOFs (mean lateral motion of the two tape-circle points), and the crown probe.
+  [[nodiscard]] Eigen::RowVectorXd lateral_shift_wheel_map() const {
+    return 0.5 * (wheel_ref_top_.P.row(1) + wheel_ref_bottom_.P.row(1));
+  }
+  [[nodiscard]] const rail::RailPointProbe& lateral_shift_rail_probe() const { return rail_crown_; }
   /// The patch (normal and tangential problem) at approach δ (m) and creepages, with the
   /// geometry and the FASTSIM spin pole of the last evaluate() held fixed, as linearise_force()
   /// perturbs it (for the linear growth model's wear sensitivities, runner/linear_growth_setup).
