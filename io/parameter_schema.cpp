@@ -172,17 +172,20 @@ std::vector<ParameterSpec> build_schema() {
        "Flexible track: add the lateral force -dU/d(dy) of the normal contact's potential, so that the point "
        "coupling conserves energy (not in the paper; with contact.reference = \"patch\" it double-counts the "
        "lateral resultant: docs/verification.md, static check against the 3D reference)"},
-      choice("contact.normal_energy", "model", {"model", "strip_law"},
-             "Flexible track: where the normal force comes from. model: the normal model's N (EKP or Hertz), the "
-             "lateral potential force per contact.lateral_potential_force. strip_law: one stored energy U(approach, "
-             "lateral shift) on the tabulated gaps (Kik-Piotrowski strip pressure law; bed constant calibrated to the "
-             "normal model at half the axle load at zero shift and carried along the shift so that the lateral "
-             "resultant is the pressure-weighted slope at that load), whose derivatives are the normal force (along "
-             "the geometric normal, at the geometric point) and the lateral potential force (always applied): "
-             "exactly conservative and within 3.4 % rms of the 3D half-space reference; the normal model supplies "
-             "the patch shape (scaled) for contact.reference and FASTSIM (docs/contact.md). Experimental: 8 of the "
-             "64 start combinations do not converge yet (flexible wheelset + EKP + point reference, rolling start; "
-             "solid rails + Hertz + patch reference, static start: tests/system/test_static_start_combinations.cpp)"),
+      choice("contact.normal_energy", "strip_law", {"model", "strip_law"},
+             "Flexible track: where the normal force comes from. strip_law (default): one stored energy U(approach, "
+             "lateral shift) on the tabulated gaps (Kik-Piotrowski strip pressure law; each table row with its own bed "
+             "constant, calibrated to the normal model at half the axle load at zero shift and carried along the "
+             "shift so that the lateral resultant is the pressure-weighted slope), whose derivatives are the normal "
+             "force (along the geometric normal, at the geometric point) and the lateral potential force (always "
+             "applied): exactly conservative and within the 5 % rms / 10 % worst target against the 3D half-space "
+             "reference; the normal model supplies the patch shape (scaled) for contact.reference and FASTSIM "
+             "(docs/contact.md). model: the normal model's N (EKP or Hertz), the lateral potential force per "
+             "contact.lateral_potential_force (the paper's coupling with reference = \"point\" and no potential force; "
+             "not conservative). Known limit of strip_law: the flexible wheelset's start does not converge in 6 of "
+             "the 32 combinations (EKP + point reference, rolling start: falls back to the static start; solid rails "
+             "+ Hertz + patch reference, static start: fails) when the wheel sits on a 0.1 mm table row, where the "
+             "lateral stiffness of the potential force jumps (tests/system/test_static_start_combinations.cpp)"),
       choice("contact.reference", "patch", {"point", "patch"},
              "Flexible track: contact normal, spin creepage and point where the contact forces act: at the geometric "
              "(rigid) contact point (the paper's), or from the pressure resultant over the patch (centre of pressure, "

@@ -103,7 +103,9 @@ TEST_CASE("wtsim geometry: summary with conicity, table file with dimensions and
 // Issue #15: the track-axes forces (force on the wheel, +Y left, +Z up) for both contact
 // references, and --vertical-load prescribing the track-vertical force instead of N.
 TEST_CASE("wtsim contact --json: lateral_force_track / vertical_force_track, both references, --vertical-load") {
-  const auto r = run_wtsim("contact --side right --shift 1e-3 --vertical-load 60e3 --zero-roll --reference patch --json");
+  // the normal model's energy: its track force is N along the patch normal (the strip law adds −dU/dΔy)
+  const auto r = run_wtsim(
+      "contact --side right --shift 1e-3 --vertical-load 60e3 --zero-roll --reference patch --normal-energy model --json");
   CAPTURE(r.output);
   REQUIRE(r.exit_code == 0);
   for (const char* key : {"lateral_force_track", "vertical_force_track", "longitudinal_force_track",

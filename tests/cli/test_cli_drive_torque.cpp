@@ -35,7 +35,10 @@ std::string with_traction(const std::string& wheelset_model, const std::string& 
   // tractive force (10 MN/m per journal); the rigid wheelset has no longitudinal coordinate
   const std::string suspension = wheelset_model == "flexible" ? "\nsuspension.longitudinal_stiffness = 1e7" : "";
   std::string s = wtsim::test::small_growth_case({{"model = \"rigid\"", (torque ? traction : "") + suspension},
-                                                  {"[contact]", torque ? "" : traction},
+                                                  // the normal model's energy: with the strip-law default the
+                                                  // flexible wheelset's rolling start with a torque does not
+                                                  // converge yet (falls back to the static start, issue #15)
+                                                  {"[contact]", "normal_energy = \"model\"" + (torque ? "" : "\n" + traction)},
                                                   {"[solver]", "end_time = 0.01"}});
   s = s.substr(0, s.find("[growth]"));
   s.replace(s.find("model = \"rigid\""), 15, "model = \"" + wheelset_model + "\"");

@@ -303,11 +303,20 @@ class EnergyForm {
 // force, whose contact forces are exactly −∂U/∂q of the model's contact energy U(δ, Δy). The
 // default patch reference is closer to the full 3D contact solution (docs/verification.md) but its
 // resultant direction is not the Δy-gradient of that U (test "... patch reference ..." below).
-std::vector<std::string> undamped() {
+/// no damping anywhere, frictionless; every other contact key at its default
+std::vector<std::string> undamped_frictionless() {
   return {"track.pad.vertical_damping=0", "track.pad.lateral_damping=0", "track.pad.longitudinal_damping=0",
           "track.ballast.vertical_damping=0", "track.ballast.lateral_damping=0",
-          "track.ballast.longitudinal_damping=0", "track.rail.loss_factor=0", "contact.tangential=none",
-          "contact.reference=point", "contact.lateral_potential_force=true"};
+          "track.ballast.longitudinal_damping=0", "track.rail.loss_factor=0", "contact.tangential=none"};
+}
+
+/// undamped, frictionless, the normal model's energy with the point reference and the lateral
+/// potential force: the conservative coupling of the normal model
+std::vector<std::string> undamped() {
+  auto ov = undamped_frictionless();
+  for (const char* o : {"contact.reference=point", "contact.lateral_potential_force=true", "contact.normal_energy=model"})
+    ov.push_back(o);
+  return ov;
 }
 
 struct EnergyDrift {
@@ -462,19 +471,18 @@ TEST_CASE("coupled model: energy is conserved without damping and decreases with
   }
 }
 
-// The strip-law energy (contact.normal_energy = "strip_law") is conservative by construction: its
+// The chosen defaults (contact.normal_energy = "strip_law", contact.reference = "patch",
+// contact.lateral_potential_force = false) are conservative by construction: the strip law's
 // normal force and lateral potential force are the derivatives of the one stored U(δ, Δy)
-// (tests/contact/test_strip_law_energy.cpp), applied where δ and Δy are measured. So with the
-// default patch reference (which then only places the creep forces; frictionless here) and
-// without contact.lateral_potential_force, H must stay constant to the same integrator-truncation
-// bound as the point + potential coupling above (rtol 1e-8 per step over 10 outputs: 1e-5 E).
-TEST_CASE("coupled model: energy is conserved with the strip-law normal energy and the default patch reference") {
+// (tests/contact/test_strip_law_energy.cpp), applied where δ and Δy are measured; the patch
+// reference then only places the creep forces (frictionless here). So H must stay constant to the
+// same integrator-truncation bound as the point + potential coupling above (rtol 1e-8 per step
+// over 10 outputs: 1e-5 E). Only damping and friction are switched off; every contact key but
+// contact.normal (both models) is at its default.
+TEST_CASE("coupled model: energy is conserved with the default coupling (strip-law normal energy, patch reference)") {
   const auto t0 = std::chrono::steady_clock::now();
   for (const char* normal : {"hertz", "ekp"}) {
-    auto ov = undamped();
-    ov.push_back("contact.reference=patch");
-    ov.push_back("contact.lateral_potential_force=false");
-    ov.push_back("contact.normal_energy=strip_law");
+    auto ov = undamped_frictionless();
     ov.push_back(std::string("contact.normal=") + normal);
     auto b = build(ov);
     EnergyForm H(*b.m, b.c);
@@ -522,22 +530,23 @@ TEST_CASE("coupled model: without the lateral potential force (the paper's coupl
   CHECK(worst > 1e-3);
 }
 
-// The default coupling (contact.reference = "patch", no lateral potential force) is not
-// conservative, and this is why, exactly: H (the energy of the conservative point + potential-force
-// coupling, whose force is −∇H: tests above) changes along the default model's trajectory at the
-// rate dH/dt = Σ M q̇ (a_default − a_conservative), the power of the difference of the two contact
+// The normal model's patch coupling (contact.normal_energy = "model", contact.reference = "patch",
+// no lateral potential force; the default before the strip law) is not conservative, and this is
+// why, exactly: H (the energy of the conservative point + potential-force coupling, whose force is
+// −∇H: tests above) changes along that model's trajectory at the
+// rate dH/dt = Σ M q̇ (a_patch − a_conservative), the power of the difference of the two contact
 // forces at the same state (the implicit parts are identical). That difference is the lateral
 // force the patch resultant adds beyond N n, N sin(γ_ref − γ), minus the potential force −dU/dΔy
 // that the energy U(δ, Δy) of the normal model requires: the patch direction is not the Δy-gradient
 // of the Hertz (or EKP) energy. Checked: H − H0 equals the integral of that power (trapezoid on
 // 10 µs samples: relative error (2π f_max dt)²/12 = 2e-3 of ∫|P| dt, plus the integrator's 1e-5 E).
-TEST_CASE("coupled model: the default patch coupling's energy drift is the work of its non-potential lateral force") {
+TEST_CASE("coupled model: the normal model's patch coupling's energy drift is the work of its non-potential lateral force") {
   const auto t0 = std::chrono::steady_clock::now();
   auto ov = undamped();  // point + potential force: conservative
   auto conservative = build(ov);
   ov.push_back("contact.reference=patch");
   ov.push_back("contact.lateral_potential_force=false");
-  auto b = build(ov);  // the defaults of contact.reference / contact.lateral_potential_force
+  auto b = build(ov);  // the defaults of contact.reference / contact.lateral_potential_force, the normal model's energy
   EnergyForm H(*b.m, b.c);
   auto y = b.m->static_equilibrium(0.0);
   for (int w = 0; w < 2; ++w) {
@@ -578,7 +587,7 @@ TEST_CASE("coupled model: the default patch coupling's energy drift is the work 
     worst = std::max(worst, std::abs(dH - W));
   }
   const double bound = 1e-5 * E + 2e-3 * W_abs;
-  MESSAGE("default coupling: max |H - H0|/E over 2 ms = " << drift << "; H(2 ms) - H0 = " << H(n * dt, y) - H0
+  MESSAGE("normal-model patch coupling: max |H - H0|/E over 2 ms = " << drift << "; H(2 ms) - H0 = " << H(n * dt, y) - H0
           << " J, work of the non-potential force " << W << " J, largest |H - H0 - W| = " << worst << " J (bound "
           << bound << " J, E = " << E << " J) (" << seconds_since(t0) << " s)");
   CHECK(drift > 1e-4);  // not conservative ...

@@ -206,7 +206,8 @@ int run_contact(const Args& a) {
   const double epsilon = cs.virtual_penetration_factor;
   double strip_approach = a.approach;
   std::optional<contact::StripLawEnergyField> strip_field;
-  if (!a.strip_study && strip_law) {
+  // (an approach ≤ 0 without a load is no contact: zero forces, nothing to calibrate)
+  if (!a.strip_study && strip_law && (by_load || by_vertical || a.approach > 0.0)) {
     auto ws0 = table->make_workspace();
     contact::ContactSample centred;
     table->lookup(side, 0.0, ws0, centred);
@@ -230,7 +231,7 @@ int run_contact(const Args& a) {
   }
   const auto solve_once = [&]() -> const contact::ContactPatchField& {
     const bool load_given = by_load || by_vertical;
-    if (strip_law) {
+    if (strip_field) {
       const double n = strip_field->evaluate(strip_approach, dy).normal_force;
       const auto& shape = hertz ? solver.solve_normal_hertz(hertz->from_approach(strip_approach), side)
                                 : solver.solve_normal_ekp(sample.gap, strip_approach, a.yaw, side);
@@ -312,7 +313,7 @@ int run_contact(const Args& a) {
   double potential = 0.0, energy = 0.0;
   if (touching && !halfspace) {  // the half-space reference has no table energy U(δ, Δy): 0
     system::ContactPotentialGradient gradient(*table, side, cs);
-    if (strip_law) {
+    if (strip_field) {
       const auto v = strip_field->evaluate(f.approach, dy);
       energy = v.energy;
       potential = -v.lateral_slope;
