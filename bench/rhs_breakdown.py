@@ -55,7 +55,9 @@ CROSS = {
     "rail point kinematics (RailPointProbe)": ("self", ["RailPointProbe::displacement", "RailPointProbe::material_velocit",
                                                         "RailPointProbe::assign_interpolated"]),
     "rail point forces (RailPointProbe)": ("self", ["RailPointProbe::add_modal_forces"]),
-    "wheel point kinematics and forces (PointKinematics)": ("self", ["PointKinematics::"]),
+    "wheel point kinematics and forces (PointKinematics, PackedPointMap)": ("self", [
+        "PointKinematics::", "PackedPointMap::", "wheelset::(anonymous namespace)::sums",
+        "wheelset::(anonymous namespace)::add_two_point_forces"]),
     "EKP normal solve": ("incl", ["EkpNormalSolver::solve("]),
     "FASTSIM": ("incl", ["Fastsim::solve("]),
     "contact table lookup": ("incl", ["ContactGeometryTable::lookup("]),

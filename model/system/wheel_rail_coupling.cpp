@@ -60,7 +60,6 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
       wheel_ref_top_(wheelset.dof_count()),
       wheel_ref_bottom_(wheelset.dof_count()),
       rail_crown_(track.make_probe(settings.rail, 0.0, -inside_offset)),
-      wheel_point_(wheelset.dof_count()),
       rail_grid_(track.basis(settings.rail), *rail_head_, settings.side, column_range(table_->side(settings.side).rail_y),
                  2e-3, settings.grid_step, track.cant_angle(settings.rail)),
       rail_point_(rail_grid_.make_work_probe()),
@@ -99,7 +98,10 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
                                   "wheelset model differ (" + e.what() + ")");
     }
   }
-  wheel_point_ = wheel_grid_.front();
+  wheel_ref_top_rows_ = wheelset::PackedPointMap(wheel_ref_top_);
+  wheel_ref_bottom_rows_ = wheelset::PackedPointMap(wheel_ref_bottom_);
+  wheel_grid_rows_.reserve(wheel_grid_.size());
+  for (const auto& g : wheel_grid_) wheel_grid_rows_.emplace_back(g);
   wheel_geometric_ = wheel_grid_.front();
   if (settings.strip_law_energy) {
     // bed constant: the strip law's N equals the normal model's at the calibration load, Δy = 0
@@ -121,13 +123,10 @@ WheelRailCoupling::WheelBracket WheelRailCoupling::wheel_bracket(double wheel_y)
   return {i, u - double(i), x == u};
 }
 
-WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(double wheel_y) {
-  const WheelBracket wb = wheel_bracket(wheel_y);
-  const auto& a = wheel_grid_[wb.lower];
-  const auto& b = wheel_grid_[wb.lower + 1];
-  wheel_point_.P = (1.0 - wb.weight) * a.P + wb.weight * b.P;
-  wheel_point_.P_theta = (1.0 - wb.weight) * a.P_theta + wb.weight * b.P_theta;
-  return wb;
+Eigen::Matrix<double, 3, Eigen::Dynamic> WheelRailCoupling::wheel_contact_map() const {
+  const auto& a = wheel_grid_[reference_wheel_.lower];
+  const auto& b = wheel_grid_[reference_wheel_.lower + 1];
+  return (1.0 - reference_wheel_.weight) * a.P + reference_wheel_.weight * b.P;
 }
 
 void WheelRailCoupling::kinematics(double t, const double* y) {
@@ -136,7 +135,8 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   const double x = settings_.contact_x;
   auto& s = state_;
   // 1. relative lateral displacement
-  const double wheel_lateral = 0.5 * (wheel_ref_top_.displacement(q).y() + wheel_ref_bottom_.displacement(q).y());
+  const double wheel_lateral =
+      0.5 * (wheel_ref_top_rows_.lateral_displacement(q) + wheel_ref_bottom_rows_.lateral_displacement(q));
   const double rail_lateral = track_.displacement(rail, rail_crown_, x, y).y();
   s.lateral_shift = wheel_lateral - rail_lateral;
   // 2. geometry
@@ -159,14 +159,14 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   // displacement (step 6)
   const WheelBracket wb = wheel_bracket(sample_.wheel_y);  // the wheel point itself is placed at the reference
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
-  const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
+  Eigen::Vector3d uw0, uw1;
+  wheelset::PackedPointMap::displacements(wheel_grid_rows_[wb.lower], wheel_grid_rows_[wb.lower + 1], q, uw0, uw1);
   const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
   Eigen::Vector3d ur[2];
   track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
   const Eigen::Vector3d &ur0 = ur[0], &ur1 = ur[1];
   if (strip_law_) {  // the strip law's normal force acts where δ is measured
-    interpolate_wheel_point(sample_.wheel_y);
-    wheel_geometric_.P = wheel_point_.P;
+    wheel_geometric_.P = (1.0 - wb.weight) * wheel_grid_[wb.lower].P + wb.weight * wheel_grid_[wb.lower + 1].P;
     rail_geometric_.assign_interpolated(*rb.lower, *rb.upper, rb.weight);
   }
   s.wheel_displacement = (1.0 - wb.weight) * uw0 + wb.weight * uw1;
@@ -215,15 +215,22 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
     s.track_y += sigma_ * ref.s * std::cos(s.geometric_contact_angle);
     s.rolling_radius += wheel_tread_->height(s.wheel_y) - wheel_tread_->height(geometric_wheel_y);
   }
-  reference_wheel_ = interpolate_wheel_point(s.wheel_y);
+  reference_wheel_ = wheel_bracket(s.wheel_y);
   reference_rail_ = rail_grid_.bracket(s.rail_y);
   rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
   reference_frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const double omega = wheelset_.spin_speed();
   const int rail = settings_.rail;
   const double x = settings_.contact_x;
-  const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
-                                  Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
+  // the wheel point is the interpolation between its grid neighbours (weight w of the upper
+  // one): so are its displacement map and its velocity; their difference gives the elastic spin
+  const auto& wheel_lower = wheel_grid_rows_[reference_wheel_.lower];
+  const auto& wheel_upper = wheel_grid_rows_[reference_wheel_.lower + 1];
+  const Eigen::Vector3d vw0 = wheel_lower.material_velocity(q, qdot, omega);
+  const Eigen::Vector3d vw1 = wheel_upper.material_velocity(q, qdot, omega);
+  const double w = reference_wheel_.weight;
+  const Eigen::Vector3d v_wheel =
+      ((1.0 - w) * vw0 + w * vw1) + Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
   // the contact point and, for the elastic spin, its two grid neighbours in one pass over the rail modes
   const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
   const rail::RailPointProbe* rail_probes[3] = {&rail_point_, reference_rail_.upper, reference_rail_.lower};
@@ -235,9 +242,7 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
   elastic_spin_rate_ = 0.0;
   if (neighbours) {
-    const auto& w0 = wheel_grid_[reference_wheel_.lower];
-    const auto& w1 = wheel_grid_[reference_wheel_.lower + 1];
-    const double dvw = w1.material_velocity(q, qdot, omega).x() - w0.material_velocity(q, qdot, omega).x();
+    const double dvw = vw1.x() - vw0.x();
     const double dvr = rail_velocity[1].x() - rail_velocity[2].x();
     elastic_spin_rate_ = -sigma_ * (wheel_dS_ds_ * dvw / wheel_step_ - rail_dR_ds_ * dvr / rail_grid_.step());
   }
@@ -371,7 +376,6 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   const auto& s = state_;
   if (!(s.normal_force > 0.0)) return;
   double* qddot = ydot + settings_.wheelset_v_offset;
-  wheel_point_.add_acceleration(contact_force_, qddot);
   // the rail's point forces (contact, strip-law normal force, spin couple, potential force) in
   // one pass over its modes, in that order
   RailForces rail_forces;
@@ -380,12 +384,21 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
     wheel_geometric_.add_acceleration(normal_force_geometric_, qddot);
     rail_forces.add(rail_geometric_, -normal_force_geometric_);
   }
-  if (s.spin_moment != 0.0) add_normal_moment(s.spin_moment, qddot, rail_forces);
+  // the contact force at the interpolated wheel point is (1 − w) F at its lower grid neighbour
+  // and w F at the upper one; the spin couple acts on the same two points: one pass for all
+  const double w = reference_wheel_.weight;
+  Eigen::Vector3d force_lower = (1.0 - w) * contact_force_, force_upper = w * contact_force_;
+  if (s.spin_moment != 0.0) {
+    const double fw = normal_moment_couple(s.spin_moment, rail_forces);
+    force_lower.x() += fw;
+    force_upper.x() -= fw;
+  }
+  wheelset::PackedPointMap::add_accelerations(wheel_grid_rows_[reference_wheel_.lower], force_lower,
+                                              wheel_grid_rows_[reference_wheel_.lower + 1], force_upper, qddot);
   if (s.potential_lateral_force != 0.0) {
     // the potential force acts on Δy = mean of the two tape-circle points − rail crown
     const Eigen::Vector3d half(0.0, 0.5 * s.potential_lateral_force, 0.0);
-    wheel_ref_top_.add_acceleration(half, qddot);
-    wheel_ref_bottom_.add_acceleration(half, qddot);
+    wheelset::PackedPointMap::add_accelerations(wheel_ref_top_rows_, half, wheel_ref_bottom_rows_, half, qddot);
     rail_forces.add(rail_crown_, Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0));
   }
   track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
@@ -394,22 +407,24 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
 
 void WheelRailCoupling::add_normal_moment(double moment, double* ydot) const {
   RailForces rail_forces;
-  add_normal_moment(moment, ydot + settings_.wheelset_v_offset, rail_forces);
+  if (const double fw = normal_moment_couple(moment, rail_forces); fw != 0.0)
+    wheelset::PackedPointMap::add_accelerations(wheel_grid_rows_[reference_wheel_.lower], Eigen::Vector3d(fw, 0.0, 0.0),
+                                                wheel_grid_rows_[reference_wheel_.lower + 1],
+                                                Eigen::Vector3d(-fw, 0.0, 0.0), ydot + settings_.wheelset_v_offset);
   if (rail_forces.count > 0)
     track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
                             {rail_forces.forces, rail_forces.count}, ydot);
 }
 
-void WheelRailCoupling::add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const {
-  if (!reference_wheel_.inside || !reference_rail_.inside) return;
+double WheelRailCoupling::normal_moment_couple(double moment, RailForces& rail_forces) const {
+  if (!reference_wheel_.inside || !reference_rail_.inside) return 0.0;
   // Couple of longitudinal forces between the grid neighbours (profile coordinates S, R; y = σ s,
   // ∂/∂y = σ (dS/ds) ∂/∂S): generalized force M (−∂P_x/∂y) = the rotation about n times M.
-  const double fw = sigma_ * moment * wheel_dS_ds_ / wheel_step_;
-  wheel_grid_[reference_wheel_.lower + 1].add_acceleration(Eigen::Vector3d(-fw, 0.0, 0.0), qddot);
-  wheel_grid_[reference_wheel_.lower].add_acceleration(Eigen::Vector3d(fw, 0.0, 0.0), qddot);
+  const double fw = sigma_ * moment * wheel_dS_ds_ / wheel_step_;  // −fw on the upper, +fw on the lower point
   const double fr = sigma_ * moment * rail_dR_ds_ / rail_grid_.step();  // −moment on the rail
   rail_forces.add(*reference_rail_.upper, Eigen::Vector3d(fr, 0.0, 0.0));
   rail_forces.add(*reference_rail_.lower, Eigen::Vector3d(-fr, 0.0, 0.0));
+  return fw;
 }
 
 Eigen::RowVectorXd WheelRailCoupling::wheel_normal_rotation_map() const {

@@ -51,6 +51,7 @@
 #include "model/system/railhead_probes.hpp"
 #include "model/system/rigid_contact_path.hpp"
 #include "model/system/track_system.hpp"
+#include "model/wheelset/packed_point_map.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
 namespace wtsim::system {
@@ -162,8 +163,9 @@ class WheelRailCoupling {
   /// The patch (strips, cells, pressure, tractions, slip) of the last evaluate().
   [[nodiscard]] const contact::ContactPatchField& patch() const { return solver_.field(); }
   [[nodiscard]] const WheelRailCouplingSettings& settings() const { return settings_; }
-  /// Displacement map P (3 × wheelset DOFs) of the wheel contact point of the last evaluation.
-  [[nodiscard]] const Eigen::Matrix<double, 3, Eigen::Dynamic>& wheel_contact_map() const { return wheel_point_.P; }
+  /// Displacement map P (3 × wheelset DOFs) of the wheel contact point of the last evaluation
+  /// (interpolated between its two probe-grid neighbours, formed on request).
+  [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> wheel_contact_map() const;
   /// Linearisation of the contact force on the wheel (track axes) at the last evaluate():
   /// ∂F/∂u and ∂F/∂v with respect to the relative displacement u = u_w − u_r and the relative
   /// velocity v = v_w − v_r of the contact points, geometry held fixed (contact_linearisation.cpp).
@@ -192,8 +194,10 @@ class WheelRailCoupling {
       forces[count++] = force;
     }
   };
-  /// wheel part of add_normal_moment into qddot (the wheelset rows), rail part into rail_forces
-  void add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const;
+  /// The couple of add_normal_moment: the longitudinal force on the upper wheel grid neighbour
+  /// of the reference (−fw on it, +fw on the lower one), N; the rail part into rail_forces.
+  /// 0 (nothing added) if a reference point lies at the end of its probe grid.
+  double normal_moment_couple(double moment, RailForces& rail_forces) const;
   void kinematics(double t, const double* y);
   /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
   [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
@@ -213,7 +217,6 @@ class WheelRailCoupling {
     double weight;      // of lower + 1
     bool inside;        // false when wheel_y was clamped to the grid
   };
-  WheelBracket interpolate_wheel_point(double wheel_y);
   /// the grid neighbours of wheel_y only (no interpolation of the wheel point)
   [[nodiscard]] WheelBracket wheel_bracket(double wheel_y) const;
   void place_reference(const contact::ContactReferencePoint& ref, const double* y);
@@ -231,7 +234,10 @@ class WheelRailCoupling {
   // points across the tread (wheel_y grid) and the head (rail_y grid)
   double wheel_y0_ = 0, wheel_step_ = 0;
   std::vector<wheelset::PointKinematics> wheel_grid_;
-  wheelset::PointKinematics wheel_point_;
+  // the same points row by row for the per-evaluation sums (the contact point is the
+  // interpolation between two of them: its kinematics and forces go through both)
+  wheelset::PackedPointMap wheel_ref_top_rows_, wheel_ref_bottom_rows_;
+  std::vector<wheelset::PackedPointMap> wheel_grid_rows_;
   RailheadProbes rail_grid_;
   rail::RailPointProbe rail_point_;
   // strip-law energy: the field and the geometric contact points where its normal force acts
