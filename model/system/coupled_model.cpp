@@ -1,6 +1,7 @@
 #include "model/system/coupled_model.hpp"
 
 #include "model/system/contact_linearisation.hpp"
+#include "model/system/contact_stiffness_diagonal.hpp"
 #include "model/system/static_start_preconditioner.hpp"
 
 #include <algorithm>
@@ -102,11 +103,6 @@ void CoupledModel::wheelset_rows_from_contacts(double* ydot) const {
     ydot[wheelset_v_offset() + std::size_t(wheelset_->spin_coordinate())] +=
         drive_torque_ * wheelset_->spin_acceleration_per_torque();
   for (const auto& w : wheels_) w->apply_forces(ydot);
-}
-
-void CoupledModel::wheelset_explicit_rhs(double t, const double* y, double* ydot) {
-  for (auto& w : wheels_) w->evaluate(t, y, nullptr);
-  wheelset_rows_from_contacts(ydot);
 }
 
 bool CoupledModel::linearise_explicit_part(double t, const double* y, LowRankOperator& L) {
@@ -251,19 +247,13 @@ std::vector<double> CoupledModel::stiffness_diagonal(double t0, const std::vecto
       diag[i] -= ydot[pairs[i].velocity] / h;
     }
   }
-  // wheelset coordinates: finite differences of the contact forces (contact stiffness); the
-  // wheelset rows of the explicit right-hand side hold nothing else, so the pad forces of the
-  // rails are not re-evaluated for each of the (hundreds of) wheelset coordinates
-  std::vector<double> base(size_, 0.0), pert(size_, 0.0);
-  wheelset_explicit_rhs(t0, y.data(), base.data());
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (pairs[i].position < track_->size()) continue;
-    const double dq = 1e-8;
-    y[pairs[i].position] += dq;
-    wheelset_explicit_rhs(t0, y.data(), pert.data());
-    y[pairs[i].position] -= dq;
-    diag[i] -= (pert[pairs[i].velocity] - base[pairs[i].velocity]) / dq;
-  }
+  // wheelset coordinates: the contacts' stiffness (the wheelset rows of the explicit right-hand
+  // side hold nothing else), by differences along the few directions each contact reads
+  // (contact_stiffness_diagonal.hpp) instead of one contact evaluation per coordinate
+  std::vector<double> contact_diag(std::size_t(wheelset_->dof_count()), 0.0);
+  for (auto& w : wheels_) add_contact_stiffness_diagonal(*w, t0, y, wheelset_->dof_count(), contact_diag, ydot);
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (pairs[i].position >= wheelset_q_offset() && pairs[i].position < wheelset_v_offset()) diag[i] += contact_diag[pairs[i].position - wheelset_q_offset()];
   return diag;
 }
 

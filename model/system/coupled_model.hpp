@@ -123,8 +123,6 @@ class CoupledModel final : public SimulationModel {
   /// The wheelset rows of explicit_rhs (constant accelerations + contact forces), after the
   /// contacts were evaluated; the other rows of ydot receive the contact reactions only.
   void wheelset_rows_from_contacts(double* ydot) const;
-  /// The wheelset rows of explicit_rhs (t, y) alone: the two contacts, no pad forces.
-  void wheelset_explicit_rhs(double t, const double* y, double* ydot);
   std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
   void initial_wheelset_guess(double t0, std::vector<double>& y);
   /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_

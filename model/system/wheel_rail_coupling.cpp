@@ -418,6 +418,23 @@ Eigen::RowVectorXd WheelRailCoupling::wheel_normal_rotation_map() const {
   return -sigma_ * wheel_dS_ds_ / wheel_step_ * (w1.P.row(0) - w0.P.row(0));
 }
 
+Eigen::MatrixXd WheelRailCoupling::wheelset_position_functionals() const {
+  // the same brackets as kinematics() (geometric point) and place_reference() (reference point)
+  const WheelBracket geometric = wheel_bracket(sample_.wheel_y);
+  const auto& g0 = wheel_grid_[geometric.lower];
+  const auto& g1 = wheel_grid_[geometric.lower + 1];
+  const auto& r0 = wheel_grid_[reference_wheel_.lower];
+  const auto& r1 = wheel_grid_[reference_wheel_.lower + 1];
+  Eigen::MatrixXd B(14, wheel_ref_top_.P.cols());
+  B.row(0) = wheel_ref_top_.P.row(1);
+  B.row(1) = wheel_ref_bottom_.P.row(1);
+  B.middleRows(2, 3) = g0.P;
+  B.middleRows(5, 3) = g1.P;
+  B.middleRows(8, 3) = r0.P_theta;
+  B.middleRows(11, 3) = r1.P_theta;
+  return B;
+}
+
 double WheelRailCoupling::approach_for_normal_load(double normal_force) {
   table_->lookup(settings_.side, 0.0, lookup_ws_, sample_);
   if (settings_.normal == NormalContactModel::ekp) {

@@ -158,6 +158,14 @@ class WheelRailCoupling {
   /// (−∂u_x/∂y of both probe grids; the generalized force of a moment M about n is M R_wheel on
   /// the wheelset coordinates and −M R_rail on the rail's). Wheelset part only (for tests).
   [[nodiscard]] Eigen::RowVectorXd wheel_normal_rotation_map() const;
+  /// Rows whose span holds every linear functional of the wheelset coordinates q that the last
+  /// evaluate() read (velocities held): the tape-circle points' lateral maps (Δy), the
+  /// displacement maps P of the two wheel grid points around the geometric point (δ, the wheel
+  /// gradient of dδ/dΔy) and the convective maps ∂P/∂θ of the two around the reference point
+  /// (creepages, elastic spin). For small changes of q that keep these brackets, the contact's
+  /// generalized forces depend on q only through these rows (contact_stiffness_diagonal.hpp):
+  /// 14 × wheelset DOFs.
+  [[nodiscard]] Eigen::MatrixXd wheelset_position_functionals() const;
   [[nodiscard]] const WheelRailContactState& state() const { return state_; }
   /// The patch (strips, cells, pressure, tractions, slip) of the last evaluate().
   [[nodiscard]] const contact::ContactPatchField& patch() const { return solver_.field(); }
