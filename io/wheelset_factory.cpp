@@ -7,6 +7,7 @@
 #include "io/input_error.hpp"
 #include "io/sha256.hpp"
 #include "model/geometry/s1002_wheel.hpp"
+#include "model/wheelset/modal_integrals.hpp"
 #include "model/wheelset/stress_stiffening.hpp"
 
 namespace wtsim::io {
@@ -57,6 +58,54 @@ void attach_stress_stiffness(wheelset::WheelsetModalBasis& basis, const std::str
     const auto& K = basis.stress_stiffness;
     nc.add_variable("stress_stiffness", {"mode", "mode_column"}, std::vector<double>(K.data(), K.data() + K.size()),
                     "s2", "K_sigma per Omega^2 in modal coordinates (column-major; symmetric)");
+  });
+}
+
+
+/// G, A, f and the gravity sums of the basis (model/wheelset/modal_integrals.hpp) from their
+/// own cache entry, keyed by the basis key and the construction version, or computed and stored
+/// (0.38e9 instructions of a cached full-model set-up, docs/performance.md); read back bitwise.
+/// Stored plain: inflating 3 MB would cost more than it saves on disk.
+void attach_modal_integrals(wheelset::WheelsetModalBasis& basis, const std::string& basis_key,
+                            const ModalCacheOptions& cache) {
+  const std::string key = basis_key + "modal integrals G, A, f, gravity v" +
+                          std::to_string(wheelset::kModalIntegralsVersion) + "\n";
+  const int m = basis.size();
+  const std::string path = cache.enabled ? cache_entry_path(cache, "wheelset-integrals", key) : "";
+  auto& mi = basis.integrals;
+  if (cache.enabled) {
+    if (auto nc = open_cache_entry(path, key)) {
+      try {
+        if (nc->dimension_length("mode") == std::size_t(m)) {
+          mi.gyroscopic.resize(m, m);
+          mi.convective.resize(m, m);
+          mi.centrifugal_load.resize(m);
+          mi.gravity_shape_sum.resize(m);
+          nc->read_into("gyroscopic", {mi.gyroscopic.data(), std::size_t(mi.gyroscopic.size())});
+          nc->read_into("convective", {mi.convective.data(), std::size_t(mi.convective.size())});
+          nc->read_into("centrifugal_load", {mi.centrifugal_load.data(), std::size_t(m)});
+          nc->read_into("gravity_shape_sum", {mi.gravity_shape_sum.data(), std::size_t(m)});
+          return;
+        }
+      } catch (const std::exception& e) {
+        note_unusable_cache_entry(path, e.what());  // recomputed and replaced below
+      }
+    }
+  }
+  mi = wheelset::modal_integrals(basis, wheelset::node_major_shapes(basis));
+  if (!cache.enabled) return;
+  write_cache_entry(path, "wtsim modal cache: wheelset modal integrals", key, [&](NetcdfDataset& nc) {
+    nc.add_dimension("mode", std::size_t(m));
+    nc.add_dimension("mode_column", std::size_t(m));
+    const auto flat = [](const auto& x) { return std::vector<double>(x.data(), x.data() + x.size()); };
+    nc.add_variable("gyroscopic", {"mode", "mode_column"}, flat(mi.gyroscopic), "1",
+                    "G = int rho Phi^T dPhi/dtheta dV in modal coordinates (column-major; skew)", false);
+    nc.add_variable("convective", {"mode", "mode_column"}, flat(mi.convective), "1",
+                    "A = int rho dPhi/dtheta^T dPhi/dtheta dV in modal coordinates (column-major; symmetric)", false);
+    nc.add_variable("centrifugal_load", {"mode"}, flat(mi.centrifugal_load), "m",
+                    "f = int rho dPhi/dtheta^T (e_Y x p) dV, centrifugal load per Omega^2", false);
+    nc.add_variable("gravity_shape_sum", {"mode"}, flat(mi.gravity_shape_sum), "m",
+                    "sum of w (R - T) of the n = 1 symmetric cos modes; weight load = -g pi times it", false);
   });
 }
 
@@ -199,6 +248,7 @@ WheelsetBasisBuild wheelset_basis(const CaseParameters& c, const ModalCacheOptio
     if (cache.enabled) write_wheelset_cache_entry(r.cache_file, key, *basis);
   }
   if (c.boolean("wheelset.stress_stiffening")) attach_stress_stiffness(*basis, key, cache);
+  attach_modal_integrals(*basis, key, cache);
   r.basis = basis;
   r.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -33,6 +33,22 @@ struct ModalBasisOptions {
   void validate() const;
 };
 
+/// The basis' modal integrals over the (mirrored) body that do not depend on the speed or the
+/// loads (modal_integrals.hpp; the terms of flexible_wheelset.hpp's equation of motion), carried
+/// with the basis so that the modal cache can store them; all empty when not (yet) computed.
+struct WheelsetModalIntegrals {
+  Eigen::MatrixXd gyroscopic;        ///< G = ∫ρ Φᵀ Φ' dV (skew), modes × modes
+  Eigen::MatrixXd convective;        ///< A = ∫ρ Φ'ᵀ Φ' dV, modes × modes
+  Eigen::VectorXd centrifugal_load;  ///< f = ∫ρ Φ'ᵀ (e_Y × p) dV, per Ω², m (n = 0 radial modes)
+  /// Σ w (R − T) over the quadrature points (w = 2ρ × weight) of the n = 1 symmetric cos modes,
+  /// 0 elsewhere: the weight's generalized force per unit modal coordinate is −g π times it.
+  Eigen::VectorXd gravity_shape_sum;
+  [[nodiscard]] bool sized(int modes) const {
+    return gyroscopic.rows() == modes && gyroscopic.cols() == modes && convective.rows() == modes &&
+           convective.cols() == modes && centrifugal_load.size() == modes && gravity_shape_sum.size() == modes;
+  }
+};
+
 struct WheelsetModalBasis {
   // --- geometry (half-section, y ≥ 0) ---
   fe::AxisymmetricMesh mesh;
@@ -52,6 +68,8 @@ struct WheelsetModalBasis {
   /// K_σ per Ω² of these modes (stress_stiffening.hpp), carried with the basis so that the
   /// modal cache can store it; 0 × 0 when not (yet) computed.
   Eigen::MatrixXd stress_stiffness;
+  /// G, A, f and the gravity sums of these modes (modal_integrals.hpp), carried like K_σ.
+  WheelsetModalIntegrals integrals;
 
   [[nodiscard]] int size() const { return static_cast<int>(omega.size()); }
   [[nodiscard]] double frequency_hz(int k) const;
