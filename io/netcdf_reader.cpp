@@ -1,6 +1,9 @@
 #include "io/netcdf_reader.hpp"
 
 #include <netcdf.h>
+#include <sys/mman.h>
+
+#include <cstdint>
 
 #include "io/input_error.hpp"
 #include "io/netcdf_writer.hpp"
@@ -9,6 +12,24 @@ namespace wtsim::io {
 namespace {
 void check(int status, const std::string& path, const std::string& what) {
   if (status != NC_NOERR) throw OutputError(path + ": " + what + ": " + nc_strerror(status));
+}
+
+/// Asks for transparent huge pages on the 2 MB-aligned interior of a large destination that has
+/// not been touched yet (a fresh matrix of a modal-cache basis): each first touch of a 4 kB page
+/// costs a page fault, ≈ 10 µs on the virtual machines we measured, so reading the 35 MB rail
+/// basis into 4 kB pages took 0.13 s of system time and into 2 MB pages 0.01–0.06 s
+/// (docs/performance.md). Only advice: without THP support (or already touched pages) nothing
+/// changes, and the read is the same.
+void advise_huge_pages(std::span<double> out) {
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(out.data());
+  const auto end = begin + out.size_bytes();
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = end & ~(huge - 1);
+#ifdef MADV_HUGEPAGE
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)first, (void)last;
+#endif
 }
 }  // namespace
 
@@ -98,6 +119,7 @@ void NetcdfReader::read_into(const std::string& name, std::span<double> out) con
   if (n != out.size())
     throw OutputError(path_ + ": variable " + name + " has " + std::to_string(n) + " values, expected " +
                              std::to_string(out.size()));
+  if (out.size_bytes() >= (std::size_t(4) << 20)) advise_huge_pages(out);
   if (n > 0) check(nc_get_var_double(ncid_, var_id(name), out.data()), path_, "read " + name);
 }
 

@@ -28,9 +28,25 @@ CscMatrix csc_from_triplets(int rows, int cols, std::vector<Triplet> triplets, b
   for (const auto& t : triplets)
     if (t.row < 0 || t.row >= rows || t.col < 0 || t.col >= cols)
       throw std::out_of_range("csc_from_triplets: entry outside the matrix");
-  std::sort(triplets.begin(), triplets.end(), [](const Triplet& a, const Triplet& b) {
-    return a.col != b.col ? a.col < b.col : a.row < b.row;
-  });
+  // column-major order: a counting sort by column (stable), then each column by row — mostly
+  // already in order (operators are assembled column by column), so nearly linear where one
+  // comparison sort of all entries cost 67e6 instructions of the full model's set-up. Equal
+  // (row, col) entries keep their input order, so their sums below are deterministic.
+  {
+    std::vector<std::size_t> start(static_cast<std::size_t>(cols) + 1, 0);
+    for (const auto& t : triplets) ++start[static_cast<std::size_t>(t.col) + 1];
+    for (int c = 0; c < cols; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
+    std::vector<Triplet> sorted(triplets.size());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (const auto& t : triplets) sorted[next[static_cast<std::size_t>(t.col)]++] = t;
+    const auto by_row = [](const Triplet& a, const Triplet& b) { return a.row < b.row; };
+    for (int c = 0; c < cols; ++c) {
+      const auto first = sorted.begin() + long(start[static_cast<std::size_t>(c)]);
+      const auto last = sorted.begin() + long(start[static_cast<std::size_t>(c) + 1]);
+      if (!std::is_sorted(first, last, by_row)) std::stable_sort(first, last, by_row);
+    }
+    triplets = std::move(sorted);
+  }
   CscMatrix m;
   m.rows = rows;
   m.cols = cols;

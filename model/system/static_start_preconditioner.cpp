@@ -98,6 +98,18 @@ std::unique_ptr<CoupledStaticPreconditioner> CoupledStaticPreconditioner::make(T
   }
 
   std::vector<Triplet> entries;
+  {  // reserved once: growing it by doubling first-touched ≈ 8 MB more (page faults, system time)
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (!probed_unknown[j])
+        count += std::size_t(J.col_ptr[pairs[j].position + 1] - J.col_ptr[pairs[j].position]);
+    for (const auto& pr : probed)
+      for (std::size_t c = 0; c < pr.class_modes.size(); ++c) {
+        const std::size_t size = pr.class_modes[c].size() + 3 * pr.class_columns[c].size();
+        count += size * size;
+      }
+    entries.reserve(count + n);
+  }
   // J's position columns into the unknowns' acceleration rows (all but the probed rails)
   for (std::size_t j = 0; j < n; ++j) {
     if (probed_unknown[j]) continue;
