@@ -181,6 +181,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   // a wrong -o (directory, missing directory, an input file) is reported before the model build
   check_output_path(output_path_for(c, options), options.overwrite, case_input_files(c));
   auto model = build_model(c);
+  const std::clock_t cpu_built = std::clock();
   const auto integ_options = integrator_options(c);
   const double speed = c.real("wheelset.speed");
   const double t_start = -c.real("solver.run_in_distance") / speed;
@@ -209,6 +210,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   RunResult result;
   result.setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.setup_cpu_time = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  result.model_build_cpu_time = double(cpu_built - cpu_start) / CLOCKS_PER_SEC;
   result.output_path = output_path_for(c, options);
   const auto channels = model->output_channels();
   NetcdfWriterOptions wopt;
@@ -325,6 +327,7 @@ RunResult run_case(const CaseParameters& c, const RunOptions& options) {
   writer.set_attribute("wall_time_s", std::to_string(result.wall_time));
   writer.set_attribute("setup_time_s", std::to_string(result.setup_time));
   writer.set_attribute("setup_cpu_time_s", std::to_string(result.setup_cpu_time));
+  writer.set_attribute("setup_model_build_cpu_time_s", std::to_string(result.model_build_cpu_time));
   writer.close(result.status);
   return result;
 }

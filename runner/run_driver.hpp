@@ -45,6 +45,7 @@ struct RunResult {
   double wall_time = 0.0;       ///< s
   double setup_time = 0.0;      ///< s of wall_time before the first step: model build (modal cache), static start
   double setup_cpu_time = 0.0;  ///< s of process CPU time (all threads) in the same set-up: the load-independent figure
+  double model_build_cpu_time = 0.0;  ///< s of it in the model build (modal cache reads included); the rest is the static start
   solver::SolverStatistics statistics;
   std::vector<ChannelSummary> channels;  ///< one per output value (labelled: name[label])
   std::map<std::string, long> event_counts;  ///< e.g. "contact loss" → 12 (run-in excluded)
