@@ -3,7 +3,8 @@
 its variants: `wtsim run` of 2 output steps per variant, after one warm-up run that fills the
 cache. Per variant: the set-up CPU time (the output's `setup_cpu_time_s`, median of --repeat
 runs), the part of it in the model build (`setup_model_build_cpu_time_s`, where the build writes
-it), the whole process's system CPU time (page faults, cache reads), the static start's work
+it), the whole process's system CPU time and minor page faults (first touches of memory, cache
+reads), the static start's work
 (its `static_start` summary), and with --callgrind the instruction counts (valgrind
 --tool=callgrind, one run) of the whole process, of the model build (`io::build_model`) and of
 the start (`CoupledModel::static_equilibrium`). With --baseline OLD_WTSIM every run of this build
@@ -65,7 +66,7 @@ def instructions(wtsim, out, sets):
 
 
 def one_run(wtsim, out, sets, label):
-    """(set-up CPU s, model build CPU s or None, process system CPU s, static start summary)"""
+    """(set-up CPU s, model build CPU s or None, process system CPU s, minor page faults, static start summary)"""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     r, _ = timed_run(wtsim, CASE, out, sets)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -74,7 +75,8 @@ def one_run(wtsim, out, sets, label):
     with netCDF4.Dataset(out) as d:
         names = d.ncattrs()
         build = float(d.getncattr("setup_model_build_cpu_time_s")) if "setup_model_build_cpu_time_s" in names else None
-        return float(d.getncattr("setup_cpu_time_s")), build, after.ru_stime - before.ru_stime, d.getncattr("static_start")
+        return (float(d.getncattr("setup_cpu_time_s")), build, after.ru_stime - before.ru_stime,
+                after.ru_minflt - before.ru_minflt, d.getncattr("static_start"))
 
 
 def measure(binaries, sets, label, repeat, callgrind, tmp):
@@ -89,12 +91,13 @@ def measure(binaries, sets, label, repeat, callgrind, tmp):
     results = []
     for i, b in enumerate(binaries):
         builds = [x[1] for x in runs[i] if x[1] is not None]
-        work = re.search(r"(\d+) Newton iterations, (\d+) residual evaluations", runs[i][-1][3])
+        work = re.search(r"(\d+) Newton iterations, (\d+) residual evaluations", runs[i][-1][4])
         results.append({
             "setup": statistics.median(x[0] for x in runs[i]),
             "build": statistics.median(builds) if builds else None,
             "sys": statistics.median(x[2] for x in runs[i]),
-            "work": f"{work.group(1)} / {work.group(2)}" if work else runs[i][-1][3],
+            "faults": statistics.median(x[3] for x in runs[i]),
+            "work": f"{work.group(1)} / {work.group(2)}" if work else runs[i][-1][4],
             "counts": instructions(b, outs[i], sets) if callgrind else {},
         })
     return results
@@ -118,9 +121,9 @@ def main():
              f"start {load:.1f} on {os.cpu_count()} cores. CPU times: medians of {a.repeat} runs after a warm-up run "
              f"that fills the cache{paired}; instructions: one callgrind run each.",
              "",
-             "| variant | set-up CPU (s) | of which model build (s) | process system CPU (s) | instructions: whole run | "
-             "model build | static start | Newton iterations / residual evaluations |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| variant | set-up CPU (s) | of which model build (s) | process system CPU (s) | page faults (k) | "
+             "instructions: whole run | model build | static start | Newton iterations / residual evaluations |",
+             "|---|---|---|---|---|---|---|---|---|"]
 
     def cell(values, fmt):
         shown = ["-" if v is None else fmt(v) for v in values]
@@ -135,7 +138,8 @@ def main():
             counts = lambda k: cell([r["counts"].get(k) for r in res], giga)  # noqa: E731
             lines.append(f"| {label} | {cell([r['setup'] for r in res], lambda v: f'{v:.2f}')} | "
                          f"{cell([r['build'] for r in res], lambda v: f'{v:.2f}')} | "
-                         f"{cell([r['sys'] for r in res], lambda v: f'{v:.2f}')} | {counts('total')} | {counts('build')} | "
+                         f"{cell([r['sys'] for r in res], lambda v: f'{v:.2f}')} | "
+                         f"{cell([r['faults'] for r in res], lambda v: f'{v / 1e3:.1f}')} | {counts('total')} | {counts('build')} | "
                          f"{counts('start')} | {cell([r['work'] for r in res], str)} |")
     text = "\n".join(lines) + "\n"
     if a.update:
