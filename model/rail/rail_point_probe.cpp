@@ -277,22 +277,35 @@ void RailPointProbe::material_velocities_n(const RailPointProbe* const* probes, 
   for (int p = 0; p < N; ++p) out[p] = {vx[p], vy[p], vz[p]};
 }
 
-template <int N>
-void RailPointProbe::add_modal_forces_n(const RailPointProbe* const* probes, double x, const Eigen::Vector3d* forces,
-                                        double* modal_forces) {
+template <int N, bool Between0>
+void RailPointProbe::add_modal_forces_n(const Between& point, const RailPointProbe* const* probes, double x,
+                                        const Eigen::Vector3d* forces, double* modal_forces) {
   const double* ax[N];
   const double* ay[N];
   const double* az[N];
   double fx[N], fy[N], fz[N];
   for (int p = 0; p < N; ++p) {
-    ax[p] = probes[p]->ax_.data(), ay[p] = probes[p]->ay_.data(), az[p] = probes[p]->az_.data();
+    const RailPointProbe* probe = Between0 && p == 0 ? point.lower : probes[p];
+    ax[p] = probe->ax_.data(), ay[p] = probe->ay_.data(), az[p] = probe->az_.data();
     fx[p] = forces[p].x(), fy[p] = forces[p].y(), fz[p] = forces[p].z();
   }
-  probes[0]->for_each_group(x, [&](const Group& g, double c, double s) {
+  // entry 0 between two probes: its values (1 − w) a + w b as assign_interpolated() forms them
+  const double* bx = Between0 ? point.upper->ax_.data() : nullptr;
+  const double* by = Between0 ? point.upper->ay_.data() : nullptr;
+  const double* bz = Between0 ? point.upper->az_.data() : nullptr;
+  const double w = point.weight, wa = 1.0 - w;
+  const RailPointProbe& first = Between0 ? *point.lower : *probes[0];
+  first.for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
         double f = modal_forces[m];
-        for (int p = 0; p < N; ++p) f += ax[p][i] * fx[p] + ay[p][i] * fy[p] + az[p][i] * fz[p];
+        int p = 0;
+        if constexpr (Between0) {
+          const double vx = wa * ax[0][i] + w * bx[i], vy = wa * ay[0][i] + w * by[i], vz = wa * az[0][i] + w * bz[i];
+          f += vx * fx[0] + vy * fy[0] + vz * fz[0];
+          p = 1;
+        }
+        for (; p < N; ++p) f += ax[p][i] * fx[p] + ay[p][i] * fy[p] + az[p][i] * fz[p];
         modal_forces[m] = f;
       }
       return;
@@ -300,7 +313,15 @@ void RailPointProbe::add_modal_forces_n(const RailPointProbe* const* probes, dou
     double* ff = modal_forces + g.mode_begin;
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
       double fc = ff[j], fs = ff[j + 1];
-      for (int p = 0; p < N; ++p) {
+      int p = 0;
+      if constexpr (Between0) {
+        const double vx = wa * ax[0][i] + w * bx[i], vy = wa * ay[0][i] + w * by[i], vz = wa * az[0][i] + w * bz[i];
+        const double ex = vx * fx[0], et = vy * fy[0] + vz * fz[0];
+        fc += ex * s + et * c;
+        fs += -ex * c + et * s;
+        p = 1;
+      }
+      for (; p < N; ++p) {
         const double ex = ax[p][i] * fx[p], et = ay[p][i] * fy[p] + az[p][i] * fz[p];
         fc += ex * s + et * c;   // Φ^c·F
         fs += -ex * c + et * s;  // Φ^s·F
@@ -349,8 +370,94 @@ void RailPointProbe::add_modal_forces(std::span<const RailPointProbe* const> pro
   check_batch(probes);
   check_size(modal_forces.size(), probes[0]->mode_count_, "modal force vector");
   check_size(forces.size(), static_cast<int>(probes.size()), "batch forces (one per probe)");
-  dispatch_batch(probes.size(),
-                 [&](auto n) { add_modal_forces_n<decltype(n)::value>(probes.data(), x, forces.data(), modal_forces.data()); });
+  dispatch_batch(probes.size(), [&](auto n) {
+    add_modal_forces_n<decltype(n)::value, false>(Between{}, probes.data(), x, forces.data(), modal_forces.data());
+  });
+}
+
+void RailPointProbe::check_between(const Between& point) {
+  if (point.lower == nullptr || point.upper == nullptr)
+    throw std::invalid_argument("rail point probe: a point between two probes needs both probes");
+  const RailPointProbe* ends[2] = {point.lower, point.upper};
+  check_batch(ends);
+}
+
+double RailPointProbe::lateral_displacement(double x, std::span<const double> q) const {
+  check_size(q.size(), mode_count_, "q");
+  double uy = 0;
+  for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) uy += ay_[i] * q[m];
+      return;
+    }
+    const double* qq = q.data() + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) uy += ay_[i] * (qq[j] * c + qq[j + 1] * s);
+  });
+  return uy;
+}
+
+// The loop of material_velocities_n for the batch {point, upper, lower}, with the point's shape
+// values formed per pair and only the axial sums of the two ends.
+Eigen::Vector3d RailPointProbe::material_velocity_between(const Between& point, double x, std::span<const double> q,
+                                                          std::span<const double> qdot, double speed,
+                                                          double& lower_axial, double& upper_axial) {
+  check_between(point);
+  check_size(q.size(), point.lower->mode_count_, "q");
+  check_size(qdot.size(), point.lower->mode_count_, "qdot");
+  const double *lx = point.lower->ax_.data(), *ly = point.lower->ay_.data(), *lz = point.lower->az_.data();
+  const double *ux = point.upper->ax_.data(), *uy = point.upper->ay_.data(), *uz = point.upper->az_.data();
+  const double w = point.weight, wa = 1.0 - w;
+  double vx = 0, vy = 0, vz = 0, lower_vx = 0, upper_vx = 0;
+  point.lower->for_each_group(x, [&](const Group& g, double c, double s) {
+    if (g.n == 0) {
+      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
+        const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
+        vx += ax * qdot[m];
+        vy += ay * qdot[m];
+        vz += az * qdot[m];
+        upper_vx += ux[i] * qdot[m];
+        lower_vx += lx[i] * qdot[m];
+      }
+      return;
+    }
+    const double vk = speed * g.k;
+    const double* qq = q.data() + g.mode_begin;
+    const double* dd = qdot.data() + g.mode_begin;
+    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
+      const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
+      const double t1 = ec * c + es * s, t2 = ec * s - es * c;
+      const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
+      vx += ax * t2;
+      vy += ay * t1;
+      vz += az * t1;
+      upper_vx += ux[i] * t2;
+      lower_vx += lx[i] * t2;
+    }
+  });
+  lower_axial = lower_vx;
+  upper_axial = upper_vx;
+  return {vx, vy, vz};
+}
+
+void RailPointProbe::add_modal_forces(const Between& point, const Eigen::Vector3d& point_force,
+                                      std::span<const RailPointProbe* const> probes, double x,
+                                      std::span<const Eigen::Vector3d> forces, std::span<double> modal_forces) {
+  check_between(point);
+  if (probes.size() + 1 > static_cast<std::size_t>(max_batch))
+    throw std::invalid_argument("rail point probe: a batch of " + std::to_string(probes.size() + 1) + " probes, expected 1 ... " +
+                                std::to_string(max_batch));
+  check_size(forces.size(), static_cast<int>(probes.size()), "batch forces (one per probe)");
+  check_size(modal_forces.size(), point.lower->mode_count_, "modal force vector");
+  const RailPointProbe* all[max_batch] = {point.lower};
+  Eigen::Vector3d all_forces[max_batch] = {point_force};
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    all[i + 1] = probes[i];
+    all_forces[i + 1] = forces[i];
+  }
+  check_batch({all, probes.size() + 1});
+  dispatch_batch(probes.size() + 1, [&](auto n) {
+    add_modal_forces_n<decltype(n)::value, true>(point, all, x, all_forces, modal_forces.data());
+  });
 }
 
 }  // namespace wtsim::rail

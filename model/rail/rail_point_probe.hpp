@@ -42,6 +42,31 @@ class RailPointProbe {
   /// Reuses this probe's storage: no allocation when it was built on the same basis.
   void assign_interpolated(const RailPointProbe& a, const RailPointProbe& b, double w);
 
+  /// y (lateral) component of displacement(x, q) alone: the same sum, without the x and z ones
+  [[nodiscard]] double lateral_displacement(double x, std::span<const double> q) const;
+
+  /// A point between two probes of one basis, (1 − weight) lower + weight upper (paper §2.3),
+  /// evaluated from the two probes' stored values inside the pass over the modes: no
+  /// interpolated copy is formed (assign_interpolated() writes 3 values per pair per call). Its
+  /// shape values are formed as assign_interpolated() forms them, so the results are bitwise
+  /// those of the interpolated probe.
+  struct Between {
+    const RailPointProbe* lower = nullptr;
+    const RailPointProbe* upper = nullptr;
+    double weight = 0.0;
+  };
+  /// material_velocity() of the point between, and (same pass) the axial (x) components of the
+  /// material velocity at its two ends (bitwise material_velocity(...).x() of lower and upper)
+  static Eigen::Vector3d material_velocity_between(const Between& point, double x, std::span<const double> q,
+                                                   std::span<const double> qdot, double speed, double& lower_axial,
+                                                   double& upper_axial);
+  /// modal forces += Φᵀ F of the point between (force `point_force`), then of probes[i] (forces[i]),
+  /// in that order in one pass (bitwise the batch with the interpolated probe first);
+  /// 1 + probes.size() ≤ max_batch
+  static void add_modal_forces(const Between& point, const Eigen::Vector3d& point_force,
+                               std::span<const RailPointProbe* const> probes, double x,
+                               std::span<const Eigen::Vector3d> forces, std::span<double> modal_forces);
+
   /// Batched forms for up to max_batch probes of the same basis at the same x: one pass over the
   /// modal coordinates (and one cos/sin recurrence) serves every probe. Each probe's sums are
   /// formed in the same order as by the single-probe call, so the results are bitwise the same.
@@ -76,9 +101,12 @@ class RailPointProbe {
   template <int N>
   static void material_velocities_n(const RailPointProbe* const* probes, double x, const double* q, const double* qdot,
                                     double speed, Eigen::Vector3d* out);
-  template <int N>
-  static void add_modal_forces_n(const RailPointProbe* const* probes, double x, const Eigen::Vector3d* forces,
-                                 double* modal_forces);
+  // with Between0, entry 0 is `point` (its shape values formed from its two ends per pair) and
+  // probes[0] is unused; entries 1 … N − 1 are probes[1 …]
+  template <int N, bool Between0>
+  static void add_modal_forces_n(const Between& point, const RailPointProbe* const* probes, double x,
+                                 const Eigen::Vector3d* forces, double* modal_forces);
+  static void check_between(const Between& point);
 
   std::vector<Group> groups_;
   std::vector<double> ax_, ay_, az_;  // scaled section-shape values of u_x, u_y, u_z at the point, per pair

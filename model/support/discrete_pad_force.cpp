@@ -307,7 +307,8 @@ void DiscretePadForce::build_blocks() {
 // (q̇_c − Vk q_s, q̇_s + Vk q_c) likewise. The sin family enters the blocks as D q̃_s
 // (see build_blocks). Also forms the one-sided foot-integrated field e_ for the sleeper terms.
 void DiscretePadForce::rotate_into_blocks(double speed, std::span<const double> q, std::span<const double> qdot) {
-  using Family = Eigen::Array2d;  // (cos, sin) values of a pair: one SIMD register
+  // two doubles as one SSE2 register: (cos, sin) family of a pair
+  using Family = double __attribute__((vector_size(16), aligned(8)));
   // local pointers: the stores through rq, rv would otherwise force reloads of the members
   double* __restrict rq = rotated_q_.data();
   double* __restrict rv = rotated_v_.data();
@@ -316,43 +317,55 @@ void DiscretePadForce::rotate_into_blocks(double speed, std::span<const double> 
   const int* slot = rotated_slot_.data();
   const double* sign = rotated_sign_.data();
   const double* foot_sum = pair_foot_sum_.data();
+  const double* qq = q.data();
+  const double* dd = qdot.data();
   for (int n = 0; n <= n_max_; ++n) {
     const auto un = static_cast<std::size_t>(n);
     const double vk = speed * n * k1_, co = cos_[un], si = sin_[un];
-    // Σ_p bs_{c,p} (q_c, q_s) and Σ_p bs_{c,p} (q̇_c, q̇_s) over the pairs of harmonic n
-    Family sum_q[3], sum_qdot[3];
-    for (int c = 0; c < 3; ++c) sum_q[c] = sum_qdot[c] = Family::Zero();
-    for (int p = first_pair[un]; p < first_pair[un + 1]; ++p) {
-      const auto m0 = static_cast<std::size_t>(pair_mode[p]);
-      const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
-      const auto sc = static_cast<std::size_t>(slot[m0]);
-      if (n == 0) {
-        rq[sc] = q[m0];
-        rv[sc] = qdot[m0];
-        for (int c = 0; c < 3; ++c) {
-          sum_q[c](0) += bs[c] * q[m0];
-          sum_qdot[c](0) += bs[c] * qdot[m0];
-        }
-        continue;
+    const int p_begin = first_pair[un], p_end = first_pair[un + 1];
+    // Σ_p bs_{c,p} (q_c, q_s) and Σ_p bs_{c,p} (q̇_c, q̇_s) over the pairs of harmonic n, each lane
+    // the serial sum over the pairs in their order; a loop of its own, so that its six
+    // accumulators stay in registers (with the rotation in the same loop they were spilled)
+    Family sq0{0, 0}, sq1{0, 0}, sq2{0, 0}, sd0{0, 0}, sd1{0, 0}, sd2{0, 0};
+    if (n == 0) {
+      for (int p = p_begin; p < p_end; ++p) {
+        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
+        const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
+        const auto sc = static_cast<std::size_t>(slot[m0]);
+        rq[sc] = qq[m0];
+        rv[sc] = dd[m0];
+        const Family x{qq[m0], 0.0}, v{dd[m0], 0.0};
+        sq0 += bs[0] * x, sq1 += bs[1] * x, sq2 += bs[2] * x;
+        sd0 += bs[0] * v, sd1 += bs[1] * v, sd2 += bs[2] * v;
       }
-      const Eigen::Map<const Family> qp(q.data() + m0), qdp(qdot.data() + m0);
-      for (int c = 0; c < 3; ++c) {
-        sum_q[c] += bs[c] * qp;
-        sum_qdot[c] += bs[c] * qdp;
+    } else {
+      for (int p = p_begin; p < p_end; ++p) {
+        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
+        const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
+        Family x, v;
+        __builtin_memcpy(&x, qq + m0, sizeof x);
+        __builtin_memcpy(&v, dd + m0, sizeof v);
+        sq0 += bs[0] * x, sq1 += bs[1] * x, sq2 += bs[2] * x;
+        sd0 += bs[0] * v, sd1 += bs[1] * v, sd2 += bs[2] * v;
       }
-      const auto ss = static_cast<std::size_t>(slot[m0 + 1]);
-      const double d = sign[m0 + 1];
-      const double qc = qp(0), qs = qp(1), vc = qdp(0) - vk * qs, vs = qdp(1) + vk * qc;
-      rq[sc] = qc * co + qs * si;
-      rq[ss] = d * (qs * co - qc * si);
-      rv[sc] = vc * co + vs * si;
-      rv[ss] = d * (vs * co - vc * si);
+      for (int p = p_begin; p < p_end; ++p) {
+        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
+        const auto sc = static_cast<std::size_t>(slot[m0]), ss = static_cast<std::size_t>(slot[m0 + 1]);
+        const double d = sign[m0 + 1];
+        const double qc = qq[m0], qs = qq[m0 + 1];
+        const double vc = dd[m0] - vk * qs, vs = dd[m0 + 1] + vk * qc;
+        rq[sc] = qc * co + qs * si;
+        rq[ss] = d * (qs * co - qc * si);
+        rv[sc] = vc * co + vs * si;
+        rv[ss] = d * (vs * co - vc * si);
+      }
     }
     // one-sided foot-integrated field for the sleeper reactions (unrotated): σ_c Σ_p bs (β Z + η Z_v),
     // Z = q_c − i q_s, Z_v = (q̇_c − Vk q_s) − i (q̇_s + Vk q_c)
+    const Family sum_q[3] = {sq0, sq1, sq2}, sum_qdot[3] = {sd0, sd1, sd2};
     for (int c = 0; c < 3; ++c) {
-      const double zr = sum_q[c](0), zi = -sum_q[c](1);
-      const double vr = sum_qdot[c](0) - vk * sum_q[c](1), vi = -(sum_qdot[c](1) + vk * sum_q[c](0));
+      const double zr = sum_q[c][0], zi = -sum_q[c][1];
+      const double vr = sum_qdot[c][0] - vk * sum_q[c][1], vi = -(sum_qdot[c][1] + vk * sum_q[c][0]);
       Complex zz{beta_[c] * zr + eta_[c] * vr, beta_[c] * zi + eta_[c] * vi};
       if (c == 0 && n > 0) zz = {zz.imag(), -zz.real()};  // σ_x = −i
       e_[un * 3 + static_cast<std::size_t>(c)] = zz;

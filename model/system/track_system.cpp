@@ -188,6 +188,27 @@ void TrackSystem::add_point_forces(int rail, std::span<const rail::RailPointProb
   rail::RailPointProbe::add_modal_forces(probes, x, forces, {ydot + r.offset + m, m});
 }
 
+double TrackSystem::lateral_displacement(int rail, const rail::RailPointProbe& probe, double x, const double* y) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  return probe.lateral_displacement(x, {y + r.offset, static_cast<std::size_t>(r.modes)});
+}
+
+Eigen::Vector3d TrackSystem::material_velocity_between(int rail, const rail::RailPointProbe::Between& point, double x,
+                                                       const double* y, double& lower_axial, double& upper_axial) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  return rail::RailPointProbe::material_velocity_between(point, x, {y + r.offset, m}, {y + r.offset + m, m}, speed_,
+                                                         lower_axial, upper_axial);
+}
+
+void TrackSystem::add_point_forces(int rail, const rail::RailPointProbe::Between& point, const Eigen::Vector3d& point_force,
+                                   std::span<const rail::RailPointProbe* const> probes, double x,
+                                   std::span<const Eigen::Vector3d> forces, double* ydot) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  rail::RailPointProbe::add_modal_forces(point, point_force, probes, x, forces, {ydot + r.offset + m, m});
+}
+
 std::size_t TrackSystem::rail_end(int rail) const { return rails_[static_cast<std::size_t>(rail)].end; }
 
 void TrackSystem::add_pad_forces(Rail& r, double t, const double* y, double* ydot) {

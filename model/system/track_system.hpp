@@ -101,6 +101,16 @@ class TrackSystem final : public FirstOrderSystem {
                            std::span<Eigen::Vector3d> out) const;
   void add_point_forces(int rail, std::span<const rail::RailPointProbe* const> probes, double x,
                         std::span<const Eigen::Vector3d> forces, double* ydot) const;
+  /// y component of displacement() alone (m)
+  [[nodiscard]] double lateral_displacement(int rail, const rail::RailPointProbe& probe, double x, const double* y) const;
+  /// material velocity (m/s) of a point between two probes, and the axial components at its ends
+  /// (RailPointProbe::material_velocity_between)
+  [[nodiscard]] Eigen::Vector3d material_velocity_between(int rail, const rail::RailPointProbe::Between& point, double x,
+                                                          const double* y, double& lower_axial, double& upper_axial) const;
+  /// add_point_forces with a point between two probes first (RailPointProbe::add_modal_forces)
+  void add_point_forces(int rail, const rail::RailPointProbe::Between& point, const Eigen::Vector3d& point_force,
+                        std::span<const rail::RailPointProbe* const> probes, double x,
+                        std::span<const Eigen::Vector3d> forces, double* ydot) const;
   /// ydot += discrete-support forces on all rails and sleepers at time t (the explicit support part)
   void add_support_forces(double t, const double* y, double* ydot);
   /// One rail's share of explicit_rhs: zeroes the rows of `rail` (modes, sleepers or layer) and

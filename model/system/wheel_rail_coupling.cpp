@@ -137,7 +137,7 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   auto& s = state_;
   // 1. relative lateral displacement
   const double wheel_lateral = 0.5 * (wheel_ref_top_.displacement(q).y() + wheel_ref_bottom_.displacement(q).y());
-  const double rail_lateral = track_.displacement(rail, rail_crown_, x, y).y();
+  const double rail_lateral = track_.lateral_displacement(rail, rail_crown_, x, y);
   s.lateral_shift = wheel_lateral - rail_lateral;
   // 2. geometry
   try {
@@ -216,21 +216,19 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
     s.rolling_radius += wheel_tread_->height(s.wheel_y) - wheel_tread_->height(geometric_wheel_y);
   }
   reference_wheel_ = interpolate_wheel_point(s.wheel_y);
-  reference_rail_ = rail_grid_.bracket(s.rail_y);
-  rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
+  reference_rail_ = rail_grid_.bracket(s.rail_y);  // the rail point: between the two, formed in each pass
   reference_frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const double omega = wheelset_.spin_speed();
   const int rail = settings_.rail;
   const double x = settings_.contact_x;
   const Eigen::Vector3d v_wheel = wheel_point_.material_velocity(q, qdot, omega) +
                                   Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
-  // the contact point and, for the elastic spin, its two grid neighbours in one pass over the rail modes
+  // the contact point and, for the elastic spin, the axial velocities of its two grid neighbours
+  // in one pass over the rail modes
   const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
-  const rail::RailPointProbe* rail_probes[3] = {&rail_point_, reference_rail_.upper, reference_rail_.lower};
-  Eigen::Vector3d rail_velocity[3];
-  const std::size_t rail_count = neighbours ? 3 : 1;
-  track_.material_velocities(rail, {rail_probes, rail_count}, x, y, {rail_velocity, rail_count});
-  const Eigen::Vector3d v_rail = rail_velocity[0] + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  double rail_lower_vx = 0.0, rail_upper_vx = 0.0;
+  const Eigen::Vector3d v_rail = track_.material_velocity_between(rail, rail_contact_point(), x, y, rail_lower_vx, rail_upper_vx) +
+                                 Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
   relative_velocity_ = v_wheel - v_rail;
   // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
   elastic_spin_rate_ = 0.0;
@@ -238,7 +236,7 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
     const auto& w0 = wheel_grid_[reference_wheel_.lower];
     const auto& w1 = wheel_grid_[reference_wheel_.lower + 1];
     const double dvw = w1.material_velocity(q, qdot, omega).x() - w0.material_velocity(q, qdot, omega).x();
-    const double dvr = rail_velocity[1].x() - rail_velocity[2].x();
+    const double dvr = rail_upper_vx - rail_lower_vx;
     elastic_spin_rate_ = -sigma_ * (wheel_dS_ds_ * dvw / wheel_step_ - rail_dR_ds_ * dvr / rail_grid_.step());
   }
 }
@@ -374,8 +372,7 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   wheel_point_.add_acceleration(contact_force_, qddot);
   // the rail's point forces (contact, strip-law normal force, spin couple, potential force) in
   // one pass over its modes, in that order
-  RailForces rail_forces;
-  rail_forces.add(rail_point_, -contact_force_);
+  RailForces rail_forces;  // after the contact force at the rail point (first in the pass)
   if (strip_law_) {
     wheel_geometric_.add_acceleration(normal_force_geometric_, qddot);
     rail_forces.add(rail_geometric_, -normal_force_geometric_);
@@ -388,8 +385,14 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
     wheel_ref_bottom_.add_acceleration(half, qddot);
     rail_forces.add(rail_crown_, Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0));
   }
-  track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
-                          {rail_forces.forces, rail_forces.count}, ydot);
+  track_.add_point_forces(settings_.rail, rail_contact_point(), -contact_force_, {rail_forces.probes, rail_forces.count},
+                          settings_.contact_x, {rail_forces.forces, rail_forces.count}, ydot);
+}
+
+const rail::RailPointProbe& WheelRailCoupling::rail_contact_probe() const {
+  if (reference_rail_.lower != nullptr)  // else no evaluation yet: the grid's first probe
+    rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
+  return rail_point_;
 }
 
 void WheelRailCoupling::add_normal_moment(double moment, double* ydot) const {

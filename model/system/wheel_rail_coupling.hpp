@@ -168,8 +168,9 @@ class WheelRailCoupling {
   /// ∂F/∂u and ∂F/∂v with respect to the relative displacement u = u_w − u_r and the relative
   /// velocity v = v_w − v_r of the contact points, geometry held fixed (contact_linearisation.cpp).
   [[nodiscard]] ContactForceLinearisation linearise_force();
-  /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()).
-  [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const { return rail_point_; }
+  /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()); formed
+  /// on request (the evaluation itself works on the two grid probes around it).
+  [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const;
   /// The patch (normal and tangential problem) at approach δ (m) and creepages, with the
   /// geometry and the FASTSIM spin pole of the last evaluate() held fixed, as linearise_force()
   /// perturbs it (for the linear growth model's wear sensitivities, runner/linear_growth_setup).
@@ -192,6 +193,10 @@ class WheelRailCoupling {
       forces[count++] = force;
     }
   };
+  /// the rail contact point of the last evaluation, between its two grid probes
+  [[nodiscard]] rail::RailPointProbe::Between rail_contact_point() const {
+    return {reference_rail_.lower, reference_rail_.upper, reference_rail_.weight};
+  }
   /// wheel part of add_normal_moment into qddot (the wheelset rows), rail part into rail_forces
   void add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const;
   void kinematics(double t, const double* y);
@@ -233,7 +238,7 @@ class WheelRailCoupling {
   std::vector<wheelset::PointKinematics> wheel_grid_;
   wheelset::PointKinematics wheel_point_;
   RailheadProbes rail_grid_;
-  rail::RailPointProbe rail_point_;
+  mutable rail::RailPointProbe rail_point_;  // rail_contact_probe()'s interpolated copy
   // strip-law energy: the field and the geometric contact points where its normal force acts
   std::unique_ptr<contact::StripLawEnergyField> strip_law_;
   wheelset::PointKinematics wheel_geometric_;
