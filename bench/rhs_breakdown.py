@@ -53,6 +53,7 @@ GROUPS = [
 # the functions of component rows that run only inside another one (not "other")
 CROSS = {
     "rail point kinematics (RailPointProbe)": ("self", ["RailPointProbe::displacement", "RailPointProbe::material_velocit",
+                                                        "RailPointProbe::lateral_displacement",
                                                         "RailPointProbe::assign_interpolated"]),
     "rail point forces (RailPointProbe)": ("self", ["RailPointProbe::add_modal_forces"]),
     "wheel point kinematics and forces (PointKinematics)": ("self", ["PointKinematics::"]),

@@ -60,6 +60,15 @@ class RailPointProbe {
   static Eigen::Vector3d material_velocity_between(const Between& point, double x, std::span<const double> q,
                                                    std::span<const double> qdot, double speed, double& lower_axial,
                                                    double& upper_axial);
+  /// The contact kinematics of the rail in one pass: displacements of both ends (bitwise
+  /// displacements({lower, upper})) and material_velocity_between() of the point
+  struct BetweenKinematics {
+    Eigen::Vector3d lower_displacement, upper_displacement;  // m
+    Eigen::Vector3d material_velocity;                       // of the point between, m/s
+    double lower_axial_velocity = 0.0, upper_axial_velocity = 0.0;  // m/s
+  };
+  static BetweenKinematics kinematics_between(const Between& point, double x, std::span<const double> q,
+                                              std::span<const double> qdot, double speed);
   /// modal forces += Φᵀ F of the point between (force `point_force`), then of probes[i] (forces[i]),
   /// in that order in one pass (bitwise the batch with the interpolated probe first);
   /// 1 + probes.size() ≤ max_batch

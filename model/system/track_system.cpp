@@ -201,6 +201,13 @@ Eigen::Vector3d TrackSystem::material_velocity_between(int rail, const rail::Rai
                                                          lower_axial, upper_axial);
 }
 
+rail::RailPointProbe::BetweenKinematics TrackSystem::kinematics_between(int rail, const rail::RailPointProbe::Between& point,
+                                                                        double x, const double* y) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  const std::size_t m = static_cast<std::size_t>(r.modes);
+  return rail::RailPointProbe::kinematics_between(point, x, {y + r.offset, m}, {y + r.offset + m, m}, speed_);
+}
+
 void TrackSystem::add_point_forces(int rail, const rail::RailPointProbe::Between& point, const Eigen::Vector3d& point_force,
                                    std::span<const rail::RailPointProbe* const> probes, double x,
                                    std::span<const Eigen::Vector3d> forces, double* ydot) const {

@@ -107,6 +107,10 @@ class TrackSystem final : public FirstOrderSystem {
   /// (RailPointProbe::material_velocity_between)
   [[nodiscard]] Eigen::Vector3d material_velocity_between(int rail, const rail::RailPointProbe::Between& point, double x,
                                                           const double* y, double& lower_axial, double& upper_axial) const;
+  /// displacements of a point's two ends and its material velocity in one pass
+  /// (RailPointProbe::kinematics_between)
+  [[nodiscard]] rail::RailPointProbe::BetweenKinematics kinematics_between(int rail, const rail::RailPointProbe::Between& point,
+                                                                           double x, const double* y) const;
   /// add_point_forces with a point between two probes first (RailPointProbe::add_modal_forces)
   void add_point_forces(int rail, const rail::RailPointProbe::Between& point, const Eigen::Vector3d& point_force,
                         std::span<const rail::RailPointProbe* const> probes, double x,

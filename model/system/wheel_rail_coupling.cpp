@@ -130,7 +130,7 @@ WheelRailCoupling::WheelBracket WheelRailCoupling::interpolate_wheel_point(doubl
   return wb;
 }
 
-void WheelRailCoupling::kinematics(double t, const double* y) {
+void WheelRailCoupling::kinematics(double t, const double* y, bool with_rail_velocity) {
   const double* q = y + settings_.wheelset_q_offset;
   const int rail = settings_.rail;
   const double x = settings_.contact_x;
@@ -160,9 +160,17 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   const WheelBracket wb = wheel_bracket(sample_.wheel_y);  // the wheel point itself is placed at the reference
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
   const Eigen::Vector3d uw0 = wheel_grid_[wb.lower].displacement(q), uw1 = wheel_grid_[wb.lower + 1].displacement(q);
-  const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
   Eigen::Vector3d ur[2];
-  track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
+  geometric_rail_ = rb;
+  geometric_rail_velocity_valid_ = with_rail_velocity;
+  if (with_rail_velocity) {  // and the material velocity at the geometric point, for a reference there (step 5)
+    geometric_rail_kinematics_ = track_.kinematics_between(rail, {rb.lower, rb.upper, rb.weight}, x, y);
+    ur[0] = geometric_rail_kinematics_.lower_displacement;
+    ur[1] = geometric_rail_kinematics_.upper_displacement;
+  } else {
+    const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
+    track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
+  }
   const Eigen::Vector3d &ur0 = ur[0], &ur1 = ur[1];
   if (strip_law_) {  // the strip law's normal force acts where δ is measured
     interpolate_wheel_point(sample_.wheel_y);
@@ -227,8 +235,16 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   // in one pass over the rail modes
   const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
   double rail_lower_vx = 0.0, rail_upper_vx = 0.0;
-  const Eigen::Vector3d v_rail = track_.material_velocity_between(rail, rail_contact_point(), x, y, rail_lower_vx, rail_upper_vx) +
-                                 Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  Eigen::Vector3d v_rail;
+  if (geometric_rail_velocity_valid_ && reference_rail_.lower == geometric_rail_.lower &&
+      reference_rail_.weight == geometric_rail_.weight) {  // the reference is the geometric point: from kinematics()' pass
+    v_rail = geometric_rail_kinematics_.material_velocity;
+    rail_lower_vx = geometric_rail_kinematics_.lower_axial_velocity;
+    rail_upper_vx = geometric_rail_kinematics_.upper_axial_velocity;
+  } else {
+    v_rail = track_.material_velocity_between(rail, rail_contact_point(), x, y, rail_lower_vx, rail_upper_vx);
+  }
+  v_rail += Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
   relative_velocity_ = v_wheel - v_rail;
   // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
   elastic_spin_rate_ = 0.0;
@@ -288,7 +304,7 @@ const contact::ContactPatchField& WheelRailCoupling::solve_tangential_after_norm
 }
 
 const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
-  kinematics(t, y);
+  kinematics(t, y, true);
   auto& s = state_;
   // 5. normal problem at the geometric approach, then the reference and the tangential problem
   const contact::ContactPatchField& normal = solve_normal(s.approach);

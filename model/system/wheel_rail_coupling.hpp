@@ -199,7 +199,9 @@ class WheelRailCoupling {
   }
   /// wheel part of add_normal_moment into qddot (the wheelset rows), rail part into rail_forces
   void add_normal_moment(double moment, double* qddot, RailForces& rail_forces) const;
-  void kinematics(double t, const double* y);
+  /// with_rail_velocity: also the rail's material velocity at the geometric point (same pass over
+  /// the rail modes; place_reference() uses it when the reference is that point)
+  void kinematics(double t, const double* y, bool with_rail_velocity = false);
   /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
   [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
   /// Normal problem (EKP or Hertz) only, at the last kinematics()' geometry.
@@ -258,6 +260,10 @@ class WheelRailCoupling {
   // probe-grid brackets around the reference point and d(profile coordinate)/ds (spin couple)
   WheelBracket reference_wheel_{};
   RailheadProbes::Bracket reference_rail_{};
+  // the geometric point's rail bracket and kinematics of the last kinematics()
+  RailheadProbes::Bracket geometric_rail_{};
+  rail::RailPointProbe::BetweenKinematics geometric_rail_kinematics_{};
+  bool geometric_rail_velocity_valid_ = false;
   double wheel_dS_ds_ = 1.0, rail_dR_ds_ = 1.0;
   Eigen::Vector3d contact_force_ = Eigen::Vector3d::Zero();  // contact solver's force on the wheel, track axes
   WheelRailContactState state_;

@@ -270,6 +270,60 @@ TEST_CASE("point probe batches: displacements, material velocities and point for
   CHECK_THROWS_AS(rail::RailPointProbe::displacements(mixed, 0.0, q, out2), std::invalid_argument);
 }
 
+TEST_CASE("point probe between two probes and lateral displacement: bitwise the interpolated probe's calls") {
+  rail::CyclicRailOptions o;
+  o.length = 1.2;
+  o.f_max = 20000.0;
+  const rail::CyclicRailBasis b(small_safe(), o);
+  const rail::RailPointProbe lower = b.probe(0.013, 0.087), upper = b.probe(0.016, 0.088), crown = b.probe(0.0, 0.099);
+  const int nm = b.mode_count();
+  std::mt19937 rng(12);
+  std::normal_distribution<double> nd;
+  std::vector<double> q(nm), qd(nm), base(nm);
+  for (int i = 0; i < nm; ++i) q[i] = nd(rng), qd[i] = nd(rng), base[i] = nd(rng);
+  const double speed = 83.3;
+  rail::RailPointProbe interpolated = lower;
+  for (double w : {0.0, 0.37, 1.0}) {
+    interpolated.assign_interpolated(lower, upper, w);
+    const rail::RailPointProbe::Between point{&lower, &upper, w};
+    for (double x : {0.0, 0.31, 1.19}) {
+      CHECK(crown.lateral_displacement(x, q) == crown.displacement(x, q).y());
+      double lower_vx = 0.0, upper_vx = 0.0;
+      const Eigen::Vector3d v = rail::RailPointProbe::material_velocity_between(point, x, q, qd, speed, lower_vx, upper_vx);
+      CHECK(v == interpolated.material_velocity(x, q, qd, speed));
+      CHECK(lower_vx == lower.material_velocity(x, q, qd, speed).x());
+      CHECK(upper_vx == upper.material_velocity(x, q, qd, speed).x());
+      // the point first, then the plain probes: the batch with the interpolated probe first
+      const Eigen::Vector3d fp(1.3, -0.4, 2.2);
+      const std::vector<Eigen::Vector3d> forces = {{0.7, 0.0, 0.0}, {-0.7, 0.0, 0.0}, {0.0, 0.9, 0.0}};
+      for (std::size_t count = 0; count <= forces.size(); ++count) {
+        const std::vector<const rail::RailPointProbe*> all = {&interpolated, &upper, &lower, &crown};
+        std::vector<Eigen::Vector3d> all_forces = {fp};
+        all_forces.insert(all_forces.end(), forces.begin(), forces.begin() + static_cast<std::ptrdiff_t>(count));
+        std::vector<double> between = base, batched = base;
+        rail::RailPointProbe::add_modal_forces(point, fp, {all.data() + 1, count}, x, {forces.data(), count}, between);
+        rail::RailPointProbe::add_modal_forces({all.data(), count + 1}, x, all_forces, batched);
+        CHECK(between == batched);
+      }
+    }
+  }
+  // bad input: a missing end, too many probes after the point, a foreign end
+  double a = 0.0, c = 0.0;
+  CHECK_THROWS_AS(rail::RailPointProbe::material_velocity_between({&lower, nullptr, 0.5}, 0.0, q, qd, speed, a, c),
+                  std::invalid_argument);
+  const rail::RailPointProbe* five[5] = {&lower, &lower, &lower, &lower, &lower};  // 1 + 5 > max_batch
+  const Eigen::Vector3d f5[5];
+  std::vector<double> out(base);
+  CHECK_THROWS_AS(rail::RailPointProbe::add_modal_forces({&lower, &upper, 0.5}, Eigen::Vector3d::Zero(), five, 0.0, f5, out),
+                  std::invalid_argument);
+  rail::CyclicRailOptions other = o;
+  other.length = 2.4;
+  const rail::CyclicRailBasis b2(small_safe(), other);
+  const rail::RailPointProbe foreign = b2.probe(0.013, 0.087);
+  CHECK_THROWS_AS(rail::RailPointProbe::material_velocity_between({&lower, &foreign, 0.5}, 0.0, q, qd, speed, a, c),
+                  std::invalid_argument);
+}
+
 TEST_CASE("cyclic basis: restored from its plain arrays it gives the same operator and probe values") {
   rail::CyclicRailOptions o;
   o.length = 1.2;
