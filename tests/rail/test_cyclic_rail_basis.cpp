@@ -270,7 +270,7 @@ TEST_CASE("point probe batches: displacements, material velocities and point for
   CHECK_THROWS_AS(rail::RailPointProbe::displacements(mixed, 0.0, q, out2), std::invalid_argument);
 }
 
-TEST_CASE("point probe between two probes and lateral displacement: bitwise the interpolated probe's calls") {
+TEST_CASE("point probe between two probes, contact pass and lateral displacement: bitwise the interpolated probe's calls") {
   rail::CyclicRailOptions o;
   o.length = 1.2;
   o.f_max = 20000.0;
@@ -293,6 +293,13 @@ TEST_CASE("point probe between two probes and lateral displacement: bitwise the 
       CHECK(v == interpolated.material_velocity(x, q, qd, speed));
       CHECK(lower_vx == lower.material_velocity(x, q, qd, speed).x());
       CHECK(upper_vx == upper.material_velocity(x, q, qd, speed).x());
+      // the contact pass: the ends' displacements and the point's velocity together
+      const auto k = rail::RailPointProbe::kinematics_between(point, x, q, qd, speed);
+      CHECK(k.lower_displacement == lower.displacement(x, q));
+      CHECK(k.upper_displacement == upper.displacement(x, q));
+      CHECK(k.material_velocity == v);
+      CHECK(k.lower_axial_velocity == lower_vx);
+      CHECK(k.upper_axial_velocity == upper_vx);
       // the point first, then the plain probes: the batch with the interpolated probe first
       const Eigen::Vector3d fp(1.3, -0.4, 2.2);
       const std::vector<Eigen::Vector3d> forces = {{0.7, 0.0, 0.0}, {-0.7, 0.0, 0.0}, {0.0, 0.9, 0.0}};
