@@ -54,6 +54,7 @@ GROUPS = [
 CROSS = {
     "rail point kinematics (RailPointProbe)": ("self", ["RailPointProbe::displacement", "RailPointProbe::material_velocit",
                                                         "RailPointProbe::lateral_displacement",
+                                                        "RailPointProbe::kinematics_between",
                                                         "RailPointProbe::assign_interpolated"]),
     "rail point forces (RailPointProbe)": ("self", ["RailPointProbe::add_modal_forces"]),
     "wheel point kinematics and forces (PointKinematics)": ("self", ["PointKinematics::"]),
