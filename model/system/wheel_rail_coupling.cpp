@@ -129,7 +129,7 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> WheelRailCoupling::wheel_contact_map() 
   return (1.0 - reference_wheel_.weight) * a.P + reference_wheel_.weight * b.P;
 }
 
-void WheelRailCoupling::kinematics(double t, const double* y) {
+void WheelRailCoupling::kinematics(double t, const double* y, bool with_rail_velocity) {
   const double* q = y + settings_.wheelset_q_offset;
   const int rail = settings_.rail;
   const double x = settings_.contact_x;
@@ -137,7 +137,7 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   // 1. relative lateral displacement
   const double wheel_lateral =
       0.5 * (wheel_ref_top_rows_.lateral_displacement(q) + wheel_ref_bottom_rows_.lateral_displacement(q));
-  const double rail_lateral = track_.displacement(rail, rail_crown_, x, y).y();
+  const double rail_lateral = track_.lateral_displacement(rail, rail_crown_, x, y);
   s.lateral_shift = wheel_lateral - rail_lateral;
   // 2. geometry
   try {
@@ -161,9 +161,17 @@ void WheelRailCoupling::kinematics(double t, const double* y) {
   const RailheadProbes::Bracket rb = rail_grid_.bracket(sample_.rail_y);
   Eigen::Vector3d uw0, uw1;
   wheelset::PackedPointMap::displacements(wheel_grid_rows_[wb.lower], wheel_grid_rows_[wb.lower + 1], q, uw0, uw1);
-  const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
   Eigen::Vector3d ur[2];
-  track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
+  geometric_rail_ = rb;
+  geometric_rail_velocity_valid_ = with_rail_velocity;
+  if (with_rail_velocity) {  // and the material velocity at the geometric point, for a reference there (step 5)
+    geometric_rail_kinematics_ = track_.kinematics_between(rail, {rb.lower, rb.upper, rb.weight}, x, y);
+    ur[0] = geometric_rail_kinematics_.lower_displacement;
+    ur[1] = geometric_rail_kinematics_.upper_displacement;
+  } else {
+    const rail::RailPointProbe* rail_neighbours[2] = {rb.lower, rb.upper};
+    track_.displacements(rail, rail_neighbours, x, y, ur);  // one pass over the rail modes for both
+  }
   const Eigen::Vector3d &ur0 = ur[0], &ur1 = ur[1];
   if (strip_law_) {  // the strip law's normal force acts where δ is measured
     wheel_geometric_.P = (1.0 - wb.weight) * wheel_grid_[wb.lower].P + wb.weight * wheel_grid_[wb.lower + 1].P;
@@ -216,8 +224,7 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
     s.rolling_radius += wheel_tread_->height(s.wheel_y) - wheel_tread_->height(geometric_wheel_y);
   }
   reference_wheel_ = wheel_bracket(s.wheel_y);
-  reference_rail_ = rail_grid_.bracket(s.rail_y);
-  rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
+  reference_rail_ = rail_grid_.bracket(s.rail_y);  // the rail point: between the two, formed in each pass
   reference_frame_ = contact::contact_frame(s.contact_angle, settings_.side);
   const double omega = wheelset_.spin_speed();
   const int rail = settings_.rail;
@@ -231,19 +238,26 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   const double w = reference_wheel_.weight;
   const Eigen::Vector3d v_wheel =
       ((1.0 - w) * vw0 + w * vw1) + Eigen::Vector3d(-omega * s.rolling_radius, 0.0, 0.0);  // Ω e_Y × (0, Y, −r)
-  // the contact point and, for the elastic spin, its two grid neighbours in one pass over the rail modes
+  // the contact point and, for the elastic spin, the axial velocities of its two grid neighbours
+  // in one pass over the rail modes
   const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
-  const rail::RailPointProbe* rail_probes[3] = {&rail_point_, reference_rail_.upper, reference_rail_.lower};
-  Eigen::Vector3d rail_velocity[3];
-  const std::size_t rail_count = neighbours ? 3 : 1;
-  track_.material_velocities(rail, {rail_probes, rail_count}, x, y, {rail_velocity, rail_count});
-  const Eigen::Vector3d v_rail = rail_velocity[0] + Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
+  double rail_lower_vx = 0.0, rail_upper_vx = 0.0;
+  Eigen::Vector3d v_rail;
+  if (geometric_rail_velocity_valid_ && reference_rail_.lower == geometric_rail_.lower &&
+      reference_rail_.weight == geometric_rail_.weight) {  // the reference is the geometric point: from kinematics()' pass
+    v_rail = geometric_rail_kinematics_.material_velocity;
+    rail_lower_vx = geometric_rail_kinematics_.lower_axial_velocity;
+    rail_upper_vx = geometric_rail_kinematics_.upper_axial_velocity;
+  } else {
+    v_rail = track_.material_velocity_between(rail, rail_contact_point(), x, y, rail_lower_vx, rail_upper_vx);
+  }
+  v_rail += Eigen::Vector3d(-settings_.speed, 0.0, 0.0);
   relative_velocity_ = v_wheel - v_rail;
   // elastic rotation rates about n of the two surface neighbourhoods, −∂v_x/∂y (step 7)
   elastic_spin_rate_ = 0.0;
   if (neighbours) {
     const double dvw = vw1.x() - vw0.x();
-    const double dvr = rail_velocity[1].x() - rail_velocity[2].x();
+    const double dvr = rail_upper_vx - rail_lower_vx;
     elastic_spin_rate_ = -sigma_ * (wheel_dS_ds_ * dvw / wheel_step_ - rail_dR_ds_ * dvr / rail_grid_.step());
   }
 }
@@ -295,7 +309,7 @@ const contact::ContactPatchField& WheelRailCoupling::solve_tangential_after_norm
 }
 
 const WheelRailContactState& WheelRailCoupling::evaluate(double t, const double* y, double* ydot) {
-  kinematics(t, y);
+  kinematics(t, y, true);
   auto& s = state_;
   // 5. normal problem at the geometric approach, then the reference and the tangential problem
   const contact::ContactPatchField& normal = solve_normal(s.approach);
@@ -378,8 +392,7 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
   double* qddot = ydot + settings_.wheelset_v_offset;
   // the rail's point forces (contact, strip-law normal force, spin couple, potential force) in
   // one pass over its modes, in that order
-  RailForces rail_forces;
-  rail_forces.add(rail_point_, -contact_force_);
+  RailForces rail_forces;  // after the contact force at the rail point (first in the pass)
   if (strip_law_) {
     wheel_geometric_.add_acceleration(normal_force_geometric_, qddot);
     rail_forces.add(rail_geometric_, -normal_force_geometric_);
@@ -401,8 +414,14 @@ void WheelRailCoupling::apply_forces(double* ydot) const {
     wheelset::PackedPointMap::add_accelerations(wheel_ref_top_rows_, half, wheel_ref_bottom_rows_, half, qddot);
     rail_forces.add(rail_crown_, Eigen::Vector3d(0.0, -s.potential_lateral_force, 0.0));
   }
-  track_.add_point_forces(settings_.rail, {rail_forces.probes, rail_forces.count}, settings_.contact_x,
-                          {rail_forces.forces, rail_forces.count}, ydot);
+  track_.add_point_forces(settings_.rail, rail_contact_point(), -contact_force_, {rail_forces.probes, rail_forces.count},
+                          settings_.contact_x, {rail_forces.forces, rail_forces.count}, ydot);
+}
+
+const rail::RailPointProbe& WheelRailCoupling::rail_contact_probe() const {
+  if (reference_rail_.lower != nullptr)  // else no evaluation yet: the grid's first probe
+    rail_point_.assign_interpolated(*reference_rail_.lower, *reference_rail_.upper, reference_rail_.weight);
+  return rail_point_;
 }
 
 void WheelRailCoupling::add_normal_moment(double moment, double* ydot) const {

@@ -182,8 +182,9 @@ class WheelRailCoupling {
   /// ∂F/∂u and ∂F/∂v with respect to the relative displacement u = u_w − u_r and the relative
   /// velocity v = v_w − v_r of the contact points, geometry held fixed (contact_linearisation.cpp).
   [[nodiscard]] ContactForceLinearisation linearise_force();
-  /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()).
-  [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const { return rail_point_; }
+  /// Rail surface point of the contact of the last evaluation (with wheel_contact_map()); formed
+  /// on request (the evaluation itself works on the two grid probes around it).
+  [[nodiscard]] const rail::RailPointProbe& rail_contact_probe() const;
   /// Δy = (wheel map) q_wheelset − e_Y·(rail crown probe displacement) (step 1): the wheelset
   /// row, 1 × wheelset DOFs (mean lateral motion of the two tape-circle points), and the crown probe.
   [[nodiscard]] Eigen::RowVectorXd lateral_shift_wheel_map() const {
@@ -212,11 +213,17 @@ class WheelRailCoupling {
       forces[count++] = force;
     }
   };
+  /// the rail contact point of the last evaluation, between its two grid probes
+  [[nodiscard]] rail::RailPointProbe::Between rail_contact_point() const {
+    return {reference_rail_.lower, reference_rail_.upper, reference_rail_.weight};
+  }
   /// The couple of add_normal_moment: the longitudinal force on the upper wheel grid neighbour
   /// of the reference (−fw on it, +fw on the lower one), N; the rail part into rail_forces.
   /// 0 (nothing added) if a reference point lies at the end of its probe grid.
   double normal_moment_couple(double moment, RailForces& rail_forces) const;
-  void kinematics(double t, const double* y);
+  /// with_rail_velocity: also the rail's material velocity at the geometric point (same pass over
+  /// the rail modes; place_reference() uses it when the reference is that point)
+  void kinematics(double t, const double* y, bool with_rail_velocity = false);
   /// Creepages of the last kinematics() at relative velocity v (m/s) of the contact points.
   [[nodiscard]] contact::Creepages creepages_for(const Eigen::Vector3d& relative_velocity) const;
   /// Normal problem (EKP or Hertz) only, at the last kinematics()' geometry.
@@ -257,7 +264,7 @@ class WheelRailCoupling {
   wheelset::PackedPointMap wheel_ref_top_rows_, wheel_ref_bottom_rows_;
   std::vector<wheelset::PackedPointMap> wheel_grid_rows_;
   RailheadProbes rail_grid_;
-  rail::RailPointProbe rail_point_;
+  mutable rail::RailPointProbe rail_point_;  // rail_contact_probe()'s interpolated copy
   // strip-law energy: the field and the geometric contact points where its normal force acts
   std::unique_ptr<contact::StripLawEnergyField> strip_law_;
   wheelset::PointKinematics wheel_geometric_;
@@ -277,6 +284,10 @@ class WheelRailCoupling {
   // probe-grid brackets around the reference point and d(profile coordinate)/ds (spin couple)
   WheelBracket reference_wheel_{};
   RailheadProbes::Bracket reference_rail_{};
+  // the geometric point's rail bracket and kinematics of the last kinematics()
+  RailheadProbes::Bracket geometric_rail_{};
+  rail::RailPointProbe::BetweenKinematics geometric_rail_kinematics_{};
+  bool geometric_rail_velocity_valid_ = false;
   double wheel_dS_ds_ = 1.0, rail_dR_ds_ = 1.0;
   Eigen::Vector3d contact_force_ = Eigen::Vector3d::Zero();  // contact solver's force on the wheel, track axes
   WheelRailContactState state_;
