@@ -81,7 +81,8 @@ TEST_CASE("wtsim contact --shift: patch maps and strip study at both ends of the
 }
 
 TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry and normal problem at the same shift") {
-  // rigid wheelset on cheap flexible rails: only the contact geometry matters here
+  // rigid wheelset on cheap flexible rails: only the contact geometry matters here; the normal
+  // model's energy on both sides (the EKP normal problem is what is compared)
   const auto c = wtsim::io::parse_case_text(R"([wheelset]
 model = "rigid"
 [track]
@@ -93,6 +94,7 @@ rail.f_max = 1500.0
 [contact]
 normal = "ekp"
 reference = "point"
+normal_energy = "model"
 )",
                                             "contact-shift-test");
   // reference = "point": the coupled state then reports the geometric contact point, as `wtsim contact` does
@@ -127,7 +129,7 @@ reference = "point"
       CAPTURE(w);
       CAPTURE(shift);
       const auto r = run_wtsim("contact --load 60e3 --side " + std::string(w == 0 ? "left" : "right") + " --shift " +
-                               shift_text(shift) + setup + " --json");
+                               shift_text(shift) + setup + " --normal-energy model --json");
       CAPTURE(r.output);
       REQUIRE(r.exit_code == 0);
       // same table, same lookup: equal to the printed precision (17 digits)
@@ -140,7 +142,7 @@ reference = "point"
       // printed precision too (no interpolation between them: both look up the same row pair)
       REQUIRE(st.approach > 0.0);
       const auto n = run_wtsim("contact --approach " + shift_text(st.approach) + " --side " +
-                               std::string(w == 0 ? "left" : "right") + " --shift " + shift_text(shift) + setup + " --json");
+                               std::string(w == 0 ? "left" : "right") + " --shift " + shift_text(shift) + setup + " --normal-energy model --json");
       CAPTURE(n.output);
       REQUIRE(n.exit_code == 0);
       CHECK(json_number(n.output, "normal_force") == doctest::Approx(st.normal_force).epsilon(1e-10));

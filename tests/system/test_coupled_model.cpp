@@ -730,6 +730,10 @@ TEST_CASE("coupled model: fixed-step IMEX ARK436 converges at about its order") 
   std::vector<double> N[3];
   for (int l = 0; l < 3; ++l) {
     auto ov = corrugation();
+    // Hertz's N(δ) is analytic; the strip law's (the default normal energy) is piecewise linear
+    // between the δ at which s-grid points enter the patch (trapezoid rule on the gap grid), and
+    // that kink caps the observed order of any method (measured 1.3 with it)
+    ov.push_back("contact.normal_energy=model");
     const double h = h0 / double(1 << l);
     ov.push_back("solver.step_control=fixed");
     ov.push_back("solver.fixed_step=" + std::to_string(h));

@@ -44,7 +44,7 @@ struct Args {
   bool json = false, strip_study = false, overwrite = false, zero_roll = false;
   bool potential_force = schema_boolean("contact.lateral_potential_force");
   CLI::Option *load_opt = nullptr, *approach_opt = nullptr, *creepage_opt = nullptr, *strips_opt = nullptr,
-              *cells_opt = nullptr, *vertical_load_opt = nullptr;
+              *cells_opt = nullptr, *vertical_load_opt = nullptr, *normal_energy_opt = nullptr;
 };
 
 contact::Creepages parse_creepages(const std::string& text) {
@@ -78,7 +78,9 @@ int run_contact(const Args& a) {
           "--reference '" + a.reference + "': error: expected point or patch");
   require(a.normal_energy == "model" || a.normal_energy == "strip_law",
           "--normal-energy '" + a.normal_energy + "': error: expected model or strip_law");
-  const bool strip_law = a.normal_energy == "strip_law";
+  // the half-space reference has its own energy: the strip-law default does not apply to it
+  const bool explicit_energy = a.normal_energy_opt != nullptr && a.normal_energy_opt->count() > 0;
+  const bool strip_law = a.normal_energy == "strip_law" && (a.normal != "halfspace" || explicit_energy);
   require(!strip_law || a.normal != "halfspace",
           "--normal-energy strip_law: error: not with --normal halfspace (the reference has its own energy)");
   // numeric ranges: checked while parsing (io/option_schema.cpp)
@@ -378,7 +380,7 @@ int run_contact(const Args& a) {
     w.key("normal_model").value(a.normal);
     w.key("contact_reference").value(a.reference);
     w.key("lateral_potential_force_included").value(with_potential);
-    w.key("normal_energy").value(a.normal_energy);
+    w.key("normal_energy").value(std::string(strip_law ? "strip_law" : "model"));
     w.key("side").value(a.side);
     w.key("shift").value(a.shift);
     w.key("has_second_contact").value(sample.has_second);
@@ -424,7 +426,7 @@ Command add_contact_command(CLI::App& app) {
                   "Include the lateral potential force in lateral_force_track (true/false; "
                   "contact.lateral_potential_force)")
       ->capture_default_str();
-  sub->add_option("--normal-energy", a->normal_energy,
+  a->normal_energy_opt = sub->add_option("--normal-energy", a->normal_energy,
                   "Normal force and lateral potential force: model (the normal model's N, EKP or Hertz) or strip_law "
                   "(one stored energy U(δ, Δy), conservative; contact.normal_energy)")
       ->capture_default_str();
