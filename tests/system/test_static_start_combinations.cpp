@@ -79,27 +79,28 @@ Outcome start(const std::string& wheelset, const std::string& rail, const std::s
   return o;
 }
 
-// Known failures of the strip-law starts, not fixed yet (issue #15; 6 of the 64 strip-law
-// starts, all with the flexible wheelset): EKP + point reference, rolling start (every rail and
-// support; falls back to the static start), and solid rails + Hertz + patch reference, static
-// start (both supports; stalls at 1e-6–4e-6 m). Cause found (not yet removed): in each the wheels
-// come to rest on the 0.1 mm table row (|Δy| = 0.99998e-4 m: the flexible wheelset's elastic
-// deformation and the rail's lateral deflection put them there), and the lateral potential force
-// has a kink at every row: its parts N ∂δ/∂Δy through the wheel's and the rail's displacement
-// gradient and the turning normal (several hundred N for the flexible wheelset) carry the table's
-// slopes dwheel_y/dΔy, drail_y/dΔy, dγ/dΔy, continuous but with jumping derivatives (the table is
-// a C¹ cubic in Δy), and the strip law's own U is C¹ in Δy — measured lateral stiffness 6e4 N/m
-// below the row and 8.5e5 N/m above it. Newton, with the Jacobian of one side, steps across, the
-// line search cuts back, and it stays at the kink. At 118 and 130 kN axle load (Δy off the row)
-// the same EKP + point rolling start converges in 4 iterations. Needs a C² interpolation in Δy of
-// the table's contact point and angle and of U. (The rigid-wheelset Hertz + patch static starts
-// that failed before converge since the strip-law field's pieces follow the rows' slopes,
-// strip_law_energy.hpp.)
-bool known_strip_law_failure(const std::string& wheelset, const std::string& rail, const std::string& normal,
-                             const std::string& reference, const std::string& kind, const std::string& energy) {
-  if (energy != "strip_law" || wheelset != "flexible") return false;
-  if (normal == "ekp" && reference == "point" && kind == "rolling") return true;
-  return rail == "solid" && normal == "hertz" && reference == "patch" && kind == "static";
+// Known failures of the strip-law starts, not fixed yet (issue #15; 2 of the 64 strip-law
+// starts, both flexible wheelset + solid rails + discrete support): EKP + point reference, rolling
+// start (falls back to the static start: its residual stalls at 6.7e-5), and Hertz + patch
+// reference, static start (stalls at 4e-7 m). Cause (found with the previous field, where 6 such
+// starts failed): the wheels come to rest on the 0.1 mm table row (|Δy| = 0.99998e-4 m: the
+// flexible wheelset's elastic deformation and the rail's lateral deflection put them there), and
+// the lateral potential force has a kink at every row: its parts N ∂δ/∂Δy through the wheel's and
+// the rail's displacement gradient and the turning normal (several hundred N for the flexible
+// wheelset) carry the table's slopes dwheel_y/dΔy, drail_y/dΔy, dγ/dΔy, continuous but with
+// jumping derivatives (the table is a C¹ cubic in Δy), and the strip law's U is C¹ in Δy
+// (measured lateral stiffness 6e4 N/m below the row, 8.5e5 N/m above it). Newton, with the
+// Jacobian of one side, steps across, the line search cuts back, and it stays at the kink. At 118
+// and 130 kN axle load (Δy off the row) the EKP + point rolling start converges in 4 iterations.
+// Needs a C² interpolation in Δy of the table's contact point and angle and of U. The
+// load-following field (strip_law_energy.hpp) with the strip law's own contact linearisation in
+// the block preconditioner took the other 6 of the earlier 8 failures off this list.
+bool known_strip_law_failure(const std::string& wheelset, const std::string& rail, const std::string& support,
+                             const std::string& normal, const std::string& reference, const std::string& kind,
+                             const std::string& energy) {
+  if (energy != "strip_law" || wheelset != "flexible" || rail != "solid" || support != "discrete") return false;
+  return (normal == "ekp" && reference == "point" && kind == "rolling") ||
+         (normal == "hertz" && reference == "patch" && kind == "static");
 }
 
 void run_combinations(const std::string& wheelset, const std::string& rail, const std::string& support) {
@@ -115,7 +116,7 @@ void run_combinations(const std::string& wheelset, const std::string& rail, cons
           INFO(label);
           MESSAGE(label << ": " << o.summary << "; |sum F_z - P| = " << o.vertical_error << " N (bound "
                         << o.vertical_bound << " N), " << seconds << " s");
-          if (known_strip_law_failure(wheelset, rail, normal, reference, kind, energy)) {
+          if (known_strip_law_failure(wheelset, rail, support, normal, reference, kind, energy)) {
             const bool started = o.converged && o.as_requested;
             WARN_MESSAGE(started, "known failure (issue #15, see known_strip_law_failure): " << label);
             continue;
