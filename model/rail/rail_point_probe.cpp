@@ -396,53 +396,14 @@ double RailPointProbe::lateral_displacement(double x, std::span<const double> q)
   return uy;
 }
 
-// The loop of material_velocities_n for the batch {point, upper, lower}, with the point's shape
-// values formed per pair and only the axial sums of the two ends.
-Eigen::Vector3d RailPointProbe::material_velocity_between(const Between& point, double x, std::span<const double> q,
-                                                          std::span<const double> qdot, double speed,
-                                                          double& lower_axial, double& upper_axial) {
-  check_between(point);
-  check_size(q.size(), point.lower->mode_count_, "q");
-  check_size(qdot.size(), point.lower->mode_count_, "qdot");
-  const double *lx = point.lower->ax_.data(), *ly = point.lower->ay_.data(), *lz = point.lower->az_.data();
-  const double *ux = point.upper->ax_.data(), *uy = point.upper->ay_.data(), *uz = point.upper->az_.data();
-  const double w = point.weight, wa = 1.0 - w;
-  double vx = 0, vy = 0, vz = 0, lower_vx = 0, upper_vx = 0;
-  point.lower->for_each_group(x, [&](const Group& g, double c, double s) {
-    if (g.n == 0) {
-      for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
-        const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
-        vx += ax * qdot[m];
-        vy += ay * qdot[m];
-        vz += az * qdot[m];
-        upper_vx += ux[i] * qdot[m];
-        lower_vx += lx[i] * qdot[m];
-      }
-      return;
-    }
-    const double vk = speed * g.k;
-    const double* qq = q.data() + g.mode_begin;
-    const double* dd = qdot.data() + g.mode_begin;
-    for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
-      const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
-      const double t1 = ec * c + es * s, t2 = ec * s - es * c;
-      const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
-      vx += ax * t2;
-      vy += ay * t1;
-      vz += az * t1;
-      upper_vx += ux[i] * t2;
-      lower_vx += lx[i] * t2;
-    }
-  });
-  lower_axial = lower_vx;
-  upper_axial = upper_vx;
-  return {vx, vy, vz};
-}
-
-// The loops of displacements_n<2>({lower, upper}) and material_velocity_between() in one pass:
-// every accumulator receives the same terms in the same order as there.
-RailPointProbe::BetweenKinematics RailPointProbe::kinematics_between(const Between& point, double x, std::span<const double> q,
-                                                                     std::span<const double> qdot, double speed) {
+// One pass over the modes for the point between two grid probes: the loop of
+// material_velocities_n for the batch {point, upper, lower}, with the point's shape values formed
+// per pair and only the axial sums of the two ends; WithEnds adds the loop of
+// displacements_n<2>({lower, upper}). Every accumulator receives the same terms in the same order
+// as in those loops (results bitwise theirs).
+template <bool WithEnds>
+RailPointProbe::BetweenKinematics RailPointProbe::between_pass(const Between& point, double x, std::span<const double> q,
+                                                               std::span<const double> qdot, double speed) {
   check_between(point);
   check_size(q.size(), point.lower->mode_count_, "q");
   check_size(qdot.size(), point.lower->mode_count_, "qdot");
@@ -454,8 +415,10 @@ RailPointProbe::BetweenKinematics RailPointProbe::kinematics_between(const Betwe
   point.lower->for_each_group(x, [&](const Group& g, double c, double s) {
     if (g.n == 0) {
       for (int i = g.pair_begin, m = g.mode_begin; i < g.pair_end; ++i, ++m) {
-        dlx += lx[i] * q[m], dly += ly[i] * q[m], dlz += lz[i] * q[m];
-        dux += ux[i] * q[m], duy += uy[i] * q[m], duz += uz[i] * q[m];
+        if constexpr (WithEnds) {
+          dlx += lx[i] * q[m], dly += ly[i] * q[m], dlz += lz[i] * q[m];
+          dux += ux[i] * q[m], duy += uy[i] * q[m], duz += uz[i] * q[m];
+        }
         const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
         vx += ax * qdot[m];
         vy += ay * qdot[m];
@@ -469,9 +432,11 @@ RailPointProbe::BetweenKinematics RailPointProbe::kinematics_between(const Betwe
     const double* qq = q.data() + g.mode_begin;
     const double* dd = qdot.data() + g.mode_begin;
     for (int i = g.pair_begin, j = 0; i < g.pair_end; ++i, j += 2) {
-      const double d1 = qq[j] * c + qq[j + 1] * s, d2 = qq[j] * s - qq[j + 1] * c;
-      dlx += lx[i] * d2, dly += ly[i] * d1, dlz += lz[i] * d1;
-      dux += ux[i] * d2, duy += uy[i] * d1, duz += uz[i] * d1;
+      if constexpr (WithEnds) {
+        const double d1 = qq[j] * c + qq[j + 1] * s, d2 = qq[j] * s - qq[j + 1] * c;
+        dlx += lx[i] * d2, dly += ly[i] * d1, dlz += lz[i] * d1;
+        dux += ux[i] * d2, duy += uy[i] * d1, duz += uz[i] * d1;
+      }
       const double ec = dd[j] - vk * qq[j + 1], es = dd[j + 1] + vk * qq[j];
       const double t1 = ec * c + es * s, t2 = ec * s - es * c;
       const double ax = wa * lx[i] + w * ux[i], ay = wa * ly[i] + w * uy[i], az = wa * lz[i] + w * uz[i];
@@ -483,6 +448,20 @@ RailPointProbe::BetweenKinematics RailPointProbe::kinematics_between(const Betwe
     }
   });
   return {{dlx, dly, dlz}, {dux, duy, duz}, {vx, vy, vz}, lower_vx, upper_vx};
+}
+
+Eigen::Vector3d RailPointProbe::material_velocity_between(const Between& point, double x, std::span<const double> q,
+                                                          std::span<const double> qdot, double speed,
+                                                          double& lower_axial, double& upper_axial) {
+  const BetweenKinematics k = between_pass<false>(point, x, q, qdot, speed);
+  lower_axial = k.lower_axial_velocity;
+  upper_axial = k.upper_axial_velocity;
+  return k.material_velocity;
+}
+
+RailPointProbe::BetweenKinematics RailPointProbe::kinematics_between(const Between& point, double x, std::span<const double> q,
+                                                                     std::span<const double> qdot, double speed) {
+  return between_pass<true>(point, x, q, qdot, speed);
 }
 
 void RailPointProbe::add_modal_forces(const Between& point, const Eigen::Vector3d& point_force,

@@ -116,6 +116,10 @@ class RailPointProbe {
   static void add_modal_forces_n(const Between& point, const RailPointProbe* const* probes, double x,
                                  const Eigen::Vector3d* forces, double* modal_forces);
   static void check_between(const Between& point);
+  /// the pass of material_velocity_between() (WithEnds = false) and kinematics_between() (true)
+  template <bool WithEnds>
+  static BetweenKinematics between_pass(const Between& point, double x, std::span<const double> q,
+                                        std::span<const double> qdot, double speed);
 
   std::vector<Group> groups_;
   std::vector<double> ax_, ay_, az_;  // scaled section-shape values of u_x, u_y, u_z at the point, per pair
