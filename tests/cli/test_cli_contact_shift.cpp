@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "io/case_file.hpp"
 #include "io/model_factory.hpp"
@@ -80,6 +81,18 @@ TEST_CASE("wtsim contact --shift: patch maps and strip study at both ends of the
   }
 }
 
+// The state y with the wheelset moved vertically so that wheel w has the approach `target` (m):
+// δ is linear in the wheelset's z, so one secant step is exact; z does not change the lateral shift.
+std::vector<double> at_approach(wtsim::system::CoupledModel& m, std::vector<double> y, int w, std::size_t vertical,
+                                double target) {
+  const double dz = 1e-5;
+  const double d0 = m.contact_state(w, 0.0, y.data()).approach;
+  y[vertical] += dz;
+  const double d1 = m.contact_state(w, 0.0, y.data()).approach;
+  y[vertical] += (target - d1) * dz / (d1 - d0);
+  return y;
+}
+
 TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry and normal problem at the same shift") {
   // rigid wheelset on cheap flexible rails: only the contact geometry matters here; the normal
   // model's energy on both sides (the EKP normal problem is what is compared)
@@ -114,14 +127,8 @@ normal_energy = "model"
     y[lateral] = y0 + wheelset_shift;
     for (int w = 0; w < 2; ++w) {
       // a lateral shift alone lifts the wheel off or presses it in (the rolling radius changes):
-      // move the wheelset vertically back to this wheel's static approach (δ is linear in z, so
-      // one secant step is exact; z does not change the lateral shift)
-      auto yw = y;
-      const double dz = 1e-5;
-      const double d0 = m->contact_state(w, 0.0, yw.data()).approach;
-      yw[vertical] += dz;
-      const double d1 = m->contact_state(w, 0.0, yw.data()).approach;
-      yw[vertical] += (static_approach[w] - d1) * dz / (d1 - d0);
+      // move the wheelset vertically back to this wheel's static approach
+      const auto yw = at_approach(*m, y, w, vertical, static_approach[w]);
       const auto st = m->contact_state(w, 0.0, yw.data());
       CHECK(st.approach == doctest::Approx(static_approach[w]).epsilon(1e-9));
       // --shift is toward the queried wheel: Δy for the left wheel, −Δy for the right one
@@ -196,12 +203,7 @@ normal_energy = "strip_law"
   for (double wheelset_shift : {0.0, -0.0025, -0.0003, 0.00027, 0.0011, 0.004}) {
     y[lateral] = y0 + wheelset_shift;
     for (int w = 0; w < 2; ++w) {
-      auto yw = y;  // back to this wheel's static approach (δ is linear in z: one secant step)
-      const double dz = 1e-5;
-      const double d0 = m->contact_state(w, 0.0, yw.data()).approach;
-      yw[vertical] += dz;
-      const double d1 = m->contact_state(w, 0.0, yw.data()).approach;
-      yw[vertical] += (static_approach[w] - d1) * dz / (d1 - d0);
+      const auto yw = at_approach(*m, y, w, vertical, static_approach[w]);  // back to its static approach
       const auto st = m->contact_state(w, 0.0, yw.data());
       REQUIRE(st.approach > 0.0);
       const double shift = w == 0 ? st.lateral_shift : -st.lateral_shift;
