@@ -81,6 +81,21 @@ TEST_CASE("wtsim contact --shift: patch maps and strip study at both ends of the
   }
 }
 
+// A rigid wheelset on cheap flexible rails (only the contact matters) with the given [contact] keys.
+wtsim::io::CaseParameters rigid_wheelset_case(const std::string& contact_keys, const std::string& name) {
+  return wtsim::io::parse_case_text("[wheelset]\nmodel = \"rigid\"\n[track]\nmodel = \"flexible\"\n"
+                                    "support = \"continuous\"\nwindow_length = 24.0\nrail.section = \"timoshenko\"\n"
+                                    "rail.f_max = 1500.0\n[contact]\n" + contact_keys,
+                                    name);
+}
+
+// `wtsim contact` options that place the wheelset on the case's track as the coupled model does.
+std::string track_geometry_options(const wtsim::io::CaseParameters& c) {
+  const auto section = wtsim::io::wheelset_parameters(c);
+  const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
+  return " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " + shift_text(back_to_back);
+}
+
 // The state y with the wheelset moved vertically so that wheel w has the approach `target` (m):
 // δ is linear in the wheelset's z, so one secant step is exact; z does not change the lateral shift.
 std::vector<double> at_approach(wtsim::system::CoupledModel& m, std::vector<double> y, int w, std::size_t vertical,
@@ -96,27 +111,13 @@ std::vector<double> at_approach(wtsim::system::CoupledModel& m, std::vector<doub
 TEST_CASE("wtsim contact --shift agrees with the coupled model's contact geometry and normal problem at the same shift") {
   // rigid wheelset on cheap flexible rails: only the contact geometry matters here; the normal
   // model's energy on both sides (the EKP normal problem is what is compared)
-  const auto c = wtsim::io::parse_case_text(R"([wheelset]
-model = "rigid"
-[track]
-model = "flexible"
-support = "continuous"
-window_length = 24.0
-rail.section = "timoshenko"
-rail.f_max = 1500.0
-[contact]
-normal = "ekp"
-reference = "point"
-normal_energy = "model"
-)",
-                                            "contact-shift-test");
+  const auto c = rigid_wheelset_case("normal = \"ekp\"\nreference = \"point\"\nnormal_energy = \"model\"\n",
+                                     "contact-shift-test");
   // reference = "point": the coupled state then reports the geometric contact point, as `wtsim contact` does
   auto owner = wtsim::io::build_model(c);
   auto* m = dynamic_cast<wtsim::system::CoupledModel*>(owner.get());
   REQUIRE(m != nullptr);
-  const auto section = wtsim::io::wheelset_parameters(c);
-  const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
-  const std::string setup = " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " + shift_text(back_to_back);
+  const std::string setup = track_geometry_options(c);
   auto y = m->static_equilibrium(0.0);
   const std::size_t lateral = m->wheelset_q_offset() + 0;   // rigid wheelset DOF 0: lateral y
   const std::size_t vertical = m->wheelset_q_offset() + 1;  // DOF 1: vertical z
@@ -171,27 +172,12 @@ normal_energy = "model"
 // rails, docs/model.md step 6), which rigid bodies do not have: they are taken out by their own
 // output channels, and their size is reported.
 TEST_CASE("wtsim contact --normal-energy strip_law gives the coupled model's lateral and vertical resultant") {
-  const auto c = wtsim::io::parse_case_text(R"([wheelset]
-model = "rigid"
-[track]
-model = "flexible"
-support = "continuous"
-window_length = 24.0
-rail.section = "timoshenko"
-rail.f_max = 1500.0
-[contact]
-normal = "ekp"
-tangential = "none"
-normal_energy = "strip_law"
-)",
-                                            "contact-strip-law-test");
+  const auto c = rigid_wheelset_case("normal = \"ekp\"\ntangential = \"none\"\nnormal_energy = \"strip_law\"\n",
+                                     "contact-strip-law-test");
   auto owner = wtsim::io::build_model(c);
   auto* m = dynamic_cast<wtsim::system::CoupledModel*>(owner.get());
   REQUIRE(m != nullptr);
-  const auto section = wtsim::io::wheelset_parameters(c);
-  const double back_to_back = 2.0 * (section.tape_circle_y - section.tape_circle_offset);
-  const std::string setup = " --gauge " + shift_text(c.real("track.gauge")) + " --back-to-back " +
-                            shift_text(back_to_back) + " --normal-energy strip_law --strip-law-calibration-load " +
+  const std::string setup = track_geometry_options(c) + " --normal-energy strip_law --strip-law-calibration-load " +
                             shift_text(0.5 * c.real("wheelset.axle_load"));
   auto y = m->static_equilibrium(0.0);
   const std::size_t lateral = m->wheelset_q_offset() + 0;   // rigid wheelset DOF 0: lateral y
