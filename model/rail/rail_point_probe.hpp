@@ -8,6 +8,7 @@
 /// angle; the rotation is folded into the stored shape values, so it costs nothing per call and
 /// θ = 0 reproduces the upright probe exactly.
 #include <array>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -45,6 +46,18 @@ class RailPointProbe {
   /// y (lateral) component of displacement(x, q) alone: the same sum, without the x and z ones
   [[nodiscard]] double lateral_displacement(double x, std::span<const double> q) const;
 
+  /// Binds the probe to one axial position x0 (m): the mode values Φ_m(x0) are stored per mode,
+  /// contiguous in q's order, so that every evaluation and force at exactly x = x0 is a set of
+  /// independent dot products (4 lanes, several accumulators; no cos/sin recurrence). The
+  /// contact points of the moving frame sit at a fixed x, so their probes are bound once. Calls
+  /// at any other x take the recurrence. The bound sums are ordered differently from the
+  /// recurrence's (they agree to round-off, not bitwise); the order is fixed, so results do not
+  /// depend on threads or on the CPU (the AVX2 clones use no FMA). assign_interpolated()
+  /// carries a common binding of its two probes.
+  void bind(double x);
+  /// true if bound to exactly x
+  [[nodiscard]] bool bound_at(double x) const { return bound_ && x == bound_x_; }
+
   /// A point between two probes of one basis, (1 − weight) lower + weight upper (paper §2.3),
   /// evaluated from the two probes' stored values inside the pass over the modes: no
   /// interpolated copy is formed (assign_interpolated() writes 3 values per pair per call). Its
@@ -66,6 +79,10 @@ class RailPointProbe {
     Eigen::Vector3d lower_displacement, upper_displacement;  // m
     Eigen::Vector3d material_velocity;                       // of the point between, m/s
     double lower_axial_velocity = 0.0, upper_axial_velocity = 0.0;  // m/s
+    /// material velocities of the two ends, m/s (bound probes only, else NaN): the velocity of
+    /// any other point between the same two is (1 − w) lower + w upper
+    Eigen::Vector3d lower_velocity = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    Eigen::Vector3d upper_velocity = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   };
   static BetweenKinematics kinematics_between(const Between& point, double x, std::span<const double> q,
                                               std::span<const double> qdot, double speed);
@@ -121,8 +138,24 @@ class RailPointProbe {
   static BetweenKinematics between_pass(const Between& point, double x, std::span<const double> q,
                                         std::span<const double> qdot, double speed);
 
+  // the bound forms (bind()): sums over the modes with the stored mode values
+  static bool all_bound(std::span<const RailPointProbe* const> probes, double x);
+  template <int N>
+  static void bound_displacements(const RailPointProbe* const* probes, const double* q, Eigen::Vector3d* out);
+  template <int N>
+  static void bound_material_velocities(const RailPointProbe* const* probes, const double* q, const double* qdot,
+                                        double speed, Eigen::Vector3d* out);
+  static void bound_add_modal_forces(const RailPointProbe* const* probes, const Eigen::Vector3d* forces, std::size_t count,
+                                     double* modal_forces);
+
   std::vector<Group> groups_;
   std::vector<double> ax_, ay_, az_;  // scaled section-shape values of u_x, u_y, u_z at the point, per pair
+  // binding: Φ_m(x0) components, phi_[c · mode_count_ + m] (c = x, y, z), and the convective
+  // coefficients of q̇ − V ∂/∂x in modal form: e_m = q̇_m + V (k_prev_m q_{m−1} + k_next_m q_{m+1})
+  // (cos mode of harmonic n: k_next = −k_n; sin mode: k_prev = +k_n; n = 0: both 0)
+  bool bound_ = false;
+  double bound_x_ = 0.0;  // m
+  std::vector<double> phi_, k_prev_, k_next_;
   double k1_ = 0.0;  // 2π/L
   int mode_count_ = 0;
 };

@@ -68,7 +68,10 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
   }
   for (int rail = 0; rail < 2; ++rail) {
     const double mirror = rail == 0 ? 1.0 : -1.0;  // the field side is −y on the right rail
-    for (const auto& p : outputs_.rail_points) output_probes_.push_back(track_->make_probe(rail, mirror * p.y, p.z));
+    for (const auto& p : outputs_.rail_points) {
+      output_probes_.push_back(track_->make_probe(rail, mirror * p.y, p.z));
+      output_probes_.back().bind(contact_.contact_x);  // sampled at the contact's x (output_values)
+    }
   }
 }
 

@@ -36,6 +36,10 @@ class RailheadProbes {
     bool inside;
   };
   [[nodiscard]] Bracket bracket(double rail_y) const;
+  /// Binds every probe to the axial position x (m) of the contact (RailPointProbe::bind)
+  void bind(double x) {
+    for (rail::RailPointProbe& p : probes_) p.bind(x);
+  }
   /// Grid spacing, m.
   [[nodiscard]] double step() const { return step_; }
   /// Work probe := linear interpolation at rail_y (clamped to the grid). No allocation.

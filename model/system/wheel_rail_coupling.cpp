@@ -71,6 +71,9 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
       solver_(settings.solver) {
   if (!(settings.speed > 0.0))
     throw std::invalid_argument("wheel-rail coupling: the speed must be > 0 m/s (got " + std::to_string(settings.speed) + ")");
+  // the contact sits at a fixed x of the moving frame: its rail probes store their mode values there
+  rail_crown_.bind(settings.contact_x);
+  rail_grid_.bind(settings.contact_x);
   if (!(settings.friction_coefficient > 0.0))
     throw std::invalid_argument("wheel-rail coupling: the friction coefficient must be > 0");
   // Δy reference: the tape circle at the top and the bottom of the wheel (roll moves them
@@ -243,11 +246,18 @@ void WheelRailCoupling::place_reference(const contact::ContactReferencePoint& re
   const bool neighbours = reference_wheel_.inside && reference_rail_.inside;
   double rail_lower_vx = 0.0, rail_upper_vx = 0.0;
   Eigen::Vector3d v_rail;
+  const auto& gk = geometric_rail_kinematics_;
   if (geometric_rail_velocity_valid_ && reference_rail_.lower == geometric_rail_.lower &&
       reference_rail_.weight == geometric_rail_.weight) {  // the reference is the geometric point: from kinematics()' pass
-    v_rail = geometric_rail_kinematics_.material_velocity;
-    rail_lower_vx = geometric_rail_kinematics_.lower_axial_velocity;
-    rail_upper_vx = geometric_rail_kinematics_.upper_axial_velocity;
+    v_rail = gk.material_velocity;
+    rail_lower_vx = gk.lower_axial_velocity;
+    rail_upper_vx = gk.upper_axial_velocity;
+  } else if (geometric_rail_velocity_valid_ && reference_rail_.lower == geometric_rail_.lower &&
+             std::isfinite(gk.lower_velocity.x())) {  // the same two grid probes (bound): interpolate their velocities
+    const double wr = reference_rail_.weight;
+    v_rail = (1.0 - wr) * gk.lower_velocity + wr * gk.upper_velocity;
+    rail_lower_vx = gk.lower_axial_velocity;
+    rail_upper_vx = gk.upper_axial_velocity;
   } else {
     v_rail = track_.material_velocity_between(rail, rail_contact_point(), x, y, rail_lower_vx, rail_upper_vx);
   }
