@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/core/simd_clones.hpp"
+
 namespace wtsim::support {
 
 namespace {
@@ -148,14 +150,17 @@ void DiscretePadForce::build_blocks() {
   };
   std::vector<std::array<std::vector<int>, 2>> members(static_cast<std::size_t>(nclass));
   std::vector<int> pair_of_mode(static_cast<std::size_t>(modes_), 0);
-  for (int p = 0; p < pairs_; ++p) {
-    const int n = pair_n_[static_cast<std::size_t>(p)], r = class_of(n);
-    for (int f = 0; f < (n == 0 ? 1 : 2); ++f) {
-      // class 0 holds n = 0, whose modes may mix an (odd) constant u_x with (even) transverse
-      // parts (degenerate rigid-body modes): one unsplit block there
-      members[static_cast<std::size_t>(r)][static_cast<std::size_t>(r == 0 ? 0 : f)].push_back(pair_mode_[static_cast<std::size_t>(p)] + f);
-      pair_of_mode[static_cast<std::size_t>(pair_mode_[static_cast<std::size_t>(p)] + f)] = p;
-    }
+  // Harmonic by harmonic, family by family, pair by pair: the cos (and the sin) modes of one
+  // harmonic are then one run of consecutive slots in the rotated vectors (rotate_into_blocks).
+  for (int n = 0; n <= n_max_; ++n) {
+    const int r = class_of(n);
+    for (int f = 0; f < (n == 0 ? 1 : 2); ++f)
+      for (int p = harmonic_first_pair_[static_cast<std::size_t>(n)]; p < harmonic_first_pair_[static_cast<std::size_t>(n + 1)]; ++p) {
+        // class 0 holds n = 0, whose modes may mix an (odd) constant u_x with (even) transverse
+        // parts (degenerate rigid-body modes): one unsplit block there
+        members[static_cast<std::size_t>(r)][static_cast<std::size_t>(r == 0 ? 0 : f)].push_back(pair_mode_[static_cast<std::size_t>(p)] + f);
+        pair_of_mode[static_cast<std::size_t>(pair_mode_[static_cast<std::size_t>(p)] + f)] = p;
+      }
   }
   // The probe of mode t (harmonic n, pair p) seen by mode o (harmonic n_o, pair p_o) reduces to
   // foot-channel Gram products: the congruent convolution at x_0 = 0 carries the unit field
@@ -262,8 +267,9 @@ void DiscretePadForce::build_blocks() {
   // is D K_cos D with D = ±1 for n ≡ ±r. The probe gives this to the last bit; it is checked,
   // and a class that does not satisfy it keeps its own sin block.
   auto blocks = std::make_shared<RotatedPadBlocks>();
-  rotated_slot_.assign(static_cast<std::size_t>(modes_), 0);
-  rotated_sign_.assign(static_cast<std::size_t>(modes_), 1.0);
+  // per mode: its slot in the rotated vectors and the sign D of its family there
+  std::vector<int> rotated_slot(static_cast<std::size_t>(modes_), 0);
+  std::vector<double> rotated_sign(static_cast<std::size_t>(modes_), 1.0);
   std::vector<int> harmonic_of_mode(static_cast<std::size_t>(modes_), 0);
   for (int p = 0; p < pairs_; ++p)
     for (int f = 0; f < (pair_n_[static_cast<std::size_t>(p)] == 0 ? 1 : 2); ++f)
@@ -288,12 +294,33 @@ void DiscretePadForce::build_blocks() {
       const auto n = static_cast<Eigen::Index>(list.size());
       const std::size_t offset = blocks->add(blk[static_cast<std::size_t>(f)].leftCols(n), blk[static_cast<std::size_t>(f)].rightCols(n), mirrored ? 2 : 1);
       for (std::size_t i = 0; i < list.size(); ++i) {
-        rotated_slot_[static_cast<std::size_t>(list[i])] = static_cast<int>(offset + i);
+        rotated_slot[static_cast<std::size_t>(list[i])] = static_cast<int>(offset + i);
         if (!mirrored) continue;
         const auto sin_mode = static_cast<std::size_t>(mem[1][i]);
-        rotated_slot_[sin_mode] = static_cast<int>(offset + list.size() + i);
-        rotated_sign_[sin_mode] = sign(static_cast<Eigen::Index>(i));
+        rotated_slot[sin_mode] = static_cast<int>(offset + list.size() + i);
+        rotated_sign[sin_mode] = sign(static_cast<Eigen::Index>(i));
       }
+    }
+  }
+  // Per harmonic: the slots of its cos and sin modes are runs of consecutive slots, one sign D
+  // for the harmonic, and its modes are consecutive (cos, sin) pairs in the modal vector.
+  runs_.assign(static_cast<std::size_t>(n_max_ + 1), HarmonicRun{});
+  for (int n = 0; n <= n_max_; ++n) {
+    const int p0 = harmonic_first_pair_[static_cast<std::size_t>(n)], p1 = harmonic_first_pair_[static_cast<std::size_t>(n + 1)];
+    HarmonicRun& run = runs_[static_cast<std::size_t>(n)];
+    run.pairs = p1 - p0;
+    if (run.pairs == 0) continue;
+    const int m0 = pair_mode_[static_cast<std::size_t>(p0)];
+    run.first_mode = m0;
+    run.cos_slot = rotated_slot[static_cast<std::size_t>(m0)];
+    run.sin_slot = n > 0 ? rotated_slot[static_cast<std::size_t>(m0 + 1)] : 0;
+    run.sign = n > 0 ? rotated_sign[static_cast<std::size_t>(m0 + 1)] : 1.0;
+    for (int i = 0; i < run.pairs; ++i) {
+      const int m = pair_mode_[static_cast<std::size_t>(p0 + i)];
+      bool ok = m == m0 + (n > 0 ? 2 : 1) * i && rotated_slot[static_cast<std::size_t>(m)] == run.cos_slot + i;
+      if (n > 0)
+        ok = ok && rotated_slot[static_cast<std::size_t>(m + 1)] == run.sin_slot + i && rotated_sign[static_cast<std::size_t>(m + 1)] == run.sign;
+      if (!ok) throw std::logic_error("discrete pad force: the modes of harmonic " + std::to_string(n) + " are not one run of class-block slots");
     }
   }
   rotated_q_.assign(blocks->vector_size(), 0.0);
@@ -305,59 +332,57 @@ void DiscretePadForce::build_blocks() {
 // Rotated coordinates of a pair at harmonic n, φ = k_n x_0: Z̃ = e^{iφ} Z with Z = q_c − i q_s,
 // i.e. q̃_c = q_c cos φ + q_s sin φ, q̃_s = q_s cos φ − q_c sin φ; material rate Ż − iVkZ
 // (q̇_c − Vk q_s, q̇_s + Vk q_c) likewise. The sin family enters the blocks as D q̃_s
-// (see build_blocks). Also forms the one-sided foot-integrated field e_ for the sleeper terms.
+// (see build_blocks), D folded into the harmonic's cos/sin. Per harmonic the cos (sin) modes
+// are one run of consecutive slots (HarmonicRun), so the stores are contiguous and the loop
+// vectorises. Also forms the one-sided foot-integrated field e_ for the sleeper terms.
+WTSIM_AVX2_CLONES
 void DiscretePadForce::rotate_into_blocks(double speed, std::span<const double> q, std::span<const double> qdot) {
   // two doubles as one SSE2 register: (cos, sin) family of a pair
   using Family = double __attribute__((vector_size(16), aligned(8)));
   // local pointers: the stores through rq, rv would otherwise force reloads of the members
   double* __restrict rq = rotated_q_.data();
   double* __restrict rv = rotated_v_.data();
-  const int* first_pair = harmonic_first_pair_.data();
-  const int* pair_mode = pair_mode_.data();
-  const int* slot = rotated_slot_.data();
-  const double* sign = rotated_sign_.data();
   const double* foot_sum = pair_foot_sum_.data();
   const double* qq = q.data();
   const double* dd = qdot.data();
   for (int n = 0; n <= n_max_; ++n) {
     const auto un = static_cast<std::size_t>(n);
-    const double vk = speed * n * k1_, co = cos_[un], si = sin_[un];
-    const int p_begin = first_pair[un], p_end = first_pair[un + 1];
+    const HarmonicRun& run = runs_[un];
+    const double vk = speed * n * k1_, co = cos_[un], si = sin_[un], dco = run.sign * co, dsi = run.sign * si;
+    const double* bs = foot_sum + static_cast<std::size_t>(harmonic_first_pair_[un]) * 3;
+    const double* qh = qq + run.first_mode;
+    const double* dh = dd + run.first_mode;
     // Σ_p bs_{c,p} (q_c, q_s) and Σ_p bs_{c,p} (q̇_c, q̇_s) over the pairs of harmonic n, each lane
     // the serial sum over the pairs in their order; a loop of its own, so that its six
     // accumulators stay in registers (with the rotation in the same loop they were spilled)
     Family sq0{0, 0}, sq1{0, 0}, sq2{0, 0}, sd0{0, 0}, sd1{0, 0}, sd2{0, 0};
     if (n == 0) {
-      for (int p = p_begin; p < p_end; ++p) {
-        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
-        const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
-        const auto sc = static_cast<std::size_t>(slot[m0]);
-        rq[sc] = qq[m0];
-        rv[sc] = dd[m0];
-        const Family x{qq[m0], 0.0}, v{dd[m0], 0.0};
+      for (int i = 0; i < run.pairs; ++i, bs += 3) {
+        rq[run.cos_slot + i] = qh[i];
+        rv[run.cos_slot + i] = dh[i];
+        const Family x{qh[i], 0.0}, v{dh[i], 0.0};
         sq0 += bs[0] * x, sq1 += bs[1] * x, sq2 += bs[2] * x;
         sd0 += bs[0] * v, sd1 += bs[1] * v, sd2 += bs[2] * v;
       }
     } else {
-      for (int p = p_begin; p < p_end; ++p) {
-        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
-        const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
+      for (int i = 0; i < run.pairs; ++i, bs += 3) {
         Family x, v;
-        __builtin_memcpy(&x, qq + m0, sizeof x);
-        __builtin_memcpy(&v, dd + m0, sizeof v);
+        __builtin_memcpy(&x, qh + 2 * i, sizeof x);
+        __builtin_memcpy(&v, dh + 2 * i, sizeof v);
         sq0 += bs[0] * x, sq1 += bs[1] * x, sq2 += bs[2] * x;
         sd0 += bs[0] * v, sd1 += bs[1] * v, sd2 += bs[2] * v;
       }
-      for (int p = p_begin; p < p_end; ++p) {
-        const auto m0 = static_cast<std::size_t>(pair_mode[p]);
-        const auto sc = static_cast<std::size_t>(slot[m0]), ss = static_cast<std::size_t>(slot[m0 + 1]);
-        const double d = sign[m0 + 1];
-        const double qc = qq[m0], qs = qq[m0 + 1];
-        const double vc = dd[m0] - vk * qs, vs = dd[m0 + 1] + vk * qc;
-        rq[sc] = qc * co + qs * si;
-        rq[ss] = d * (qs * co - qc * si);
-        rv[sc] = vc * co + vs * si;
-        rv[ss] = d * (vs * co - vc * si);
+      double* __restrict qc_out = rq + run.cos_slot;
+      double* __restrict qs_out = rq + run.sin_slot;
+      double* __restrict vc_out = rv + run.cos_slot;
+      double* __restrict vs_out = rv + run.sin_slot;
+      for (int i = 0; i < run.pairs; ++i) {
+        const double qc = qh[2 * i], qs = qh[2 * i + 1];
+        const double vc = dh[2 * i] - vk * qs, vs = dh[2 * i + 1] + vk * qc;
+        qc_out[i] = qc * co + qs * si;
+        qs_out[i] = qs * dco - qc * dsi;
+        vc_out[i] = vc * co + vs * si;
+        vs_out[i] = vs * dco - vc * dsi;
       }
     }
     // one-sided foot-integrated field for the sleeper reactions (unrotated): σ_c Σ_p bs (β Z + η Z_v),
@@ -373,37 +398,35 @@ void DiscretePadForce::rotate_into_blocks(double speed, std::span<const double> 
   }
 }
 
-// Block products, rotation back (Q_c = Q̃_c cos φ − Q̃_s sin φ, Q_s = Q̃_c sin φ + Q̃_s cos φ) and
-// the sleeper term into the rail: Y_p = Σ_c conj(σ_c) bs_{c,p} H_c(n); Q_c += Re Y, Q_s −= Im Y.
+// Block products, rotation back (Q_c = Q̃_c cos φ − Q̃_s sin φ, Q_s = Q̃_c sin φ + Q̃_s cos φ, with
+// D Q̃_s read from the blocks: D folded into cos/sin as above) and the sleeper term into the rail:
+// Y_p = Σ_c conj(σ_c) bs_{c,p} H_c(n); Q_c += Re Y, Q_s −= Im Y.
+WTSIM_AVX2_CLONES
 void DiscretePadForce::add_block_forces(std::span<double> modal_force) {
-  using Family = Eigen::Array2d;  // (real, imaginary) of the sleeper term
   rotated_blocks_->apply(rotated_q_.data(), rotated_v_.data(), rotated_force_.data());
   const double* rf = rotated_force_.data();
-  const int* first_pair = harmonic_first_pair_.data();
-  const int* pair_mode = pair_mode_.data();
-  const int* slot = rotated_slot_.data();
-  const double* sign = rotated_sign_.data();
   const double* foot_sum = pair_foot_sum_.data();
   double* __restrict force = modal_force.data();
   for (int n = 0; n <= n_max_; ++n) {
     const auto un = static_cast<std::size_t>(n);
-    const double co = cos_[un], si = sin_[un];
+    const HarmonicRun& run = runs_[un];
+    const double co = cos_[un], si = sin_[un], dco = run.sign * co, dsi = run.sign * si;
     const Complex* hs = hs_.data() + un * 3;
+    const double* bs = foot_sum + static_cast<std::size_t>(harmonic_first_pair_[un]) * 3;
+    double* fh = force + run.first_mode;
+    const double* a = rf + run.cos_slot;
+    if (n == 0) {
+      for (int i = 0; i < run.pairs; ++i, bs += 3) fh[i] += a[i] + (bs[0] * hs[0].real() + bs[1] * hs[1].real() + bs[2] * hs[2].real());
+      continue;
+    }
+    const double* b = rf + run.sin_slot;
     // conj(σ_x) = i for n > 0
-    const Family hx = n > 0 ? Family(-hs[0].imag(), hs[0].real()) : Family(hs[0].real(), hs[0].imag());
-    const Family hy(hs[1].real(), hs[1].imag()), hz(hs[2].real(), hs[2].imag());
-    for (int p = first_pair[un]; p < first_pair[un + 1]; ++p) {
-      const auto m0 = static_cast<std::size_t>(pair_mode[p]);
-      const double* bs = foot_sum + static_cast<std::size_t>(p) * 3;
-      const Family y = bs[0] * hx + bs[1] * hy + bs[2] * hz;
-      const double a = rf[slot[m0]];
-      if (n == 0) {
-        force[m0] += a + y(0);
-        continue;
-      }
-      const double b = sign[m0 + 1] * rf[slot[m0 + 1]];
-      force[m0] += a * co - b * si + y(0);
-      force[m0 + 1] += a * si + b * co - y(1);
+    const double hx_re = -hs[0].imag(), hx_im = hs[0].real();
+    for (int i = 0; i < run.pairs; ++i, bs += 3) {
+      const double y_re = bs[0] * hx_re + bs[1] * hs[1].real() + bs[2] * hs[2].real();
+      const double y_im = bs[0] * hx_im + bs[1] * hs[1].imag() + bs[2] * hs[2].imag();
+      fh[2 * i] += a[i] * co - b[i] * dsi + y_re;
+      fh[2 * i + 1] += a[i] * si + b[i] * dco - y_im;
     }
   }
 }

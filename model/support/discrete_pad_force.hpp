@@ -114,10 +114,15 @@ class DiscretePadForce {
   std::vector<Complex> e_;                // (n_max + 1) × 3 one-sided foot-integrated field Σ_i b_i W_{c,i}(n)
   std::vector<double> pair_foot_sum_;     // pairs × 3: Σ_i (B s)_{c,p,i}
   // fast path: the class blocks (time-invariant and read-only: copies of the force share them)
-  // and, per mode, its slot in the rotated vectors and the sign D of its family there
   std::shared_ptr<const RotatedPadBlocks> rotated_blocks_;
-  std::vector<int> rotated_slot_;
-  std::vector<double> rotated_sign_;
+  /// harmonic n: its modes [first_mode, first_mode + (n > 0 ? 2 : 1)·pairs) in the modal vector, the
+  /// slots of their cos (sin) family in the rotated vectors [cos_slot, cos_slot + pairs) (sin_slot …),
+  /// and the sign D of its sin family
+  struct HarmonicRun {
+    int first_mode = 0, pairs = 0, cos_slot = 0, sin_slot = 0;
+    double sign = 1.0;
+  };
+  std::vector<HarmonicRun> runs_;
   std::vector<double> rotated_q_, rotated_v_, rotated_force_;  // q̃, ṽ, Q̃ (work)
   std::vector<double> cos_, sin_;         // fast: cos/sin(k_n x_0), n = 0 … n_max
 };
