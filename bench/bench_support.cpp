@@ -15,6 +15,7 @@
 #include "model/rail/cyclic_rail_basis.hpp"
 #include "model/rail/safe_section.hpp"
 #include "model/support/discrete_pad_force.hpp"
+#include "model/support/rotated_pad_blocks.hpp"
 #include "model/system/track_system.hpp"
 
 using namespace wtsim;
@@ -193,6 +194,43 @@ void BM_track_support_forces_two_rails(benchmark::State& state) {
   }
 }
 
+// What bounds the class-block product (docs/performance.md, "Discrete pad forces"): the block
+// sizes of the full model's rails (60E1 SAFE, 48 m, 80 bays, 7 kHz: per rail 14 × 31, 16 × 32,
+// 9 × 33 mirrored blocks on two right-hand sides, one 32 and two 16 on one; 82 350 doubles, one
+// copy shared by both rails) with random coefficients; and blocks of 32 on two right-hand sides
+// only, Arg of them (Arg 0: the full model's sizes), so that the time per coefficient can be read from the data in L1/L2 (few
+// blocks) to beyond L2 (40 blocks: 656 KB).
+support::RotatedPadBlocks class_blocks(int blocks_of_32) {
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  support::RotatedPadBlocks b;
+  const auto add = [&](int n, int columns) {
+    b.add(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }), Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }), columns);
+  };
+  if (blocks_of_32 > 0) {
+    for (int i = 0; i < blocks_of_32; ++i) add(32, 2);
+    return b;
+  }
+  add(32, 1);
+  add(16, 1);
+  add(16, 1);
+  for (int i = 0; i < 14; ++i) add(31, 2);
+  for (int i = 0; i < 16; ++i) add(32, 2);
+  for (int i = 0; i < 9; ++i) add(33, 2);
+  return b;
+}
+
+void BM_pad_class_blocks(benchmark::State& state) {
+  const support::RotatedPadBlocks b = class_blocks(static_cast<int>(state.range(0)));
+  std::vector<double> q(b.vector_size(), 1e-6), v(q.size(), 1e-3), out(q.size(), 0.0);
+  for (auto _ : state) {
+    b.apply(q.data(), v.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["coefficients"] = static_cast<double>(b.stored_coefficients());
+  state.counters["bytes"] = 8.0 * static_cast<double>(b.stored_coefficients());
+}
+
 }  // namespace
 
 BENCHMARK(BM_pad_force_fast_one_rail)->Unit(benchmark::kMicrosecond);
@@ -200,4 +238,5 @@ BENCHMARK(BM_pad_force_general_one_rail)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pad_force_per_pad_quadrature_one_rail)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_track_support_forces_two_rails)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_track_implicit_product_two_rails)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_pad_class_blocks)->Arg(0)->Arg(2)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -571,9 +571,7 @@ void DiscretePadForce::sleeper_terms_fast(std::span<const double> d, std::span<c
   dft_.forward(h_work_.data(), h_re_.data(), h_im_.data());
   std::fill(a_re_.begin(), a_re_.end(), 0.0);
   std::fill(a_im_.begin(), a_im_.end(), 0.0);
-  for (int n = 0; n <= n_max_; ++n) {
-    const auto un = static_cast<std::size_t>(n);
-    const std::size_t r = un % S;
+  for (std::size_t un = 0, r = 0; un <= static_cast<std::size_t>(n_max_); ++un, r = r + 1 == S ? 0 : r + 1) {  // r = n mod S
     const bool mirrored = r > half;
     const std::size_t rr = mirrored ? S - r : r;
     const double scale = footprint_ * sinc_[un];
