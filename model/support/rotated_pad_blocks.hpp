@@ -5,9 +5,12 @@
 /// parity, rotated displacement q̃ and rotated material rate ṽ).
 ///
 /// Storage is chosen for the per-call product, the largest part of the explicit pad force:
-/// * one contiguous array for all blocks, row tile by row tile (16/8/4/2/1 rows), per column j
-///   K(tile, j) then C(tile, j): the product streams through it once, keeping a tile's outputs
-///   in registers (one pass over the coefficients, each output stored once);
+/// * one contiguous array for all blocks, row tile by row tile (16 rows; a block's last tile
+///   padded with zero rows to a multiple of 4), per column j K(tile, j) then C(tile, j): the
+///   product streams through it once, keeping a tile's outputs in registers (one pass over the
+///   coefficients, each output stored once). With the padding every tile is whole AVX2 vectors,
+///   and the product runs at the FMA throughput bound (docs/performance.md, "Discrete pad
+///   forces", bench_support BM_pad_class_blocks);
 /// * a block may serve two right-hand sides ("columns"): for 0 < r < S/2 the sin-family block
 ///   of a class equals D K_cos D with D = ±1 (sign of n ≡ ±r mod S), so the cos block is
 ///   applied to [q̃_cos, D q̃_sin], which halves the stored doubles.
@@ -32,7 +35,7 @@ class RotatedPadBlocks {
 
   /// length of the rotated vectors q̃, ṽ, Q̃ (all blocks and columns)
   [[nodiscard]] std::size_t vector_size() const { return vector_size_; }
-  /// stored doubles (cost measure: each is used for `columns` multiply-adds per call)
+  /// stored doubles, padding included (cost measure: each is used for `columns` multiply-adds per call)
   [[nodiscard]] std::size_t stored_coefficients() const { return coefficients_.size(); }
   /// whether apply() uses the AVX2/FMA kernel (rounding differs from the SSE2 one at 1e-16)
   [[nodiscard]] bool uses_fused_multiply_add() const { return fused_; }

@@ -59,7 +59,7 @@ TEST_CASE("pad kernels: rotated pad blocks equal dense products (all tile sizes,
     std::vector<int> columns;
     std::vector<std::size_t> offsets;
     for (int n = 1; n <= 37; ++n)
-      for (int cols = 1; cols <= 2; ++cols) {
+      for (int cols = 1; cols <= 2; ++cols) {  // n = 1 … 37: whole 16-row tiles and padded last tiles of 4, 8, 12, 16 rows
         K.push_back(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }));
         C.push_back(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(gen); }));
         columns.push_back(cols);
@@ -69,17 +69,24 @@ TEST_CASE("pad kernels: rotated pad blocks equal dense products (all tile sizes,
     for (double& x : q) x = u(gen);
     for (double& x : v) x = u(gen);
     blocks.apply(q.data(), v.data(), out.data());
-    double err = 0.0;
+    // Round-off bound of an m-term sum in any order (with or without fused multiply-adds):
+    // |computed − exact| ≤ γ_m Σ|terms|, γ_m = m u/(1 − m u), u = 2⁻⁵³; here m = 2n terms per
+    // output, and the reference (Eigen's product) has the same bound, hence 2γ_{2n}. The zero
+    // rows that pad a block's last tile add exact zeros and must not change that.
+    double worst = 0.0;  // largest error / bound over all outputs
     for (std::size_t b = 0; b < K.size(); ++b) {
       const Eigen::Index n = K[b].rows();
+      const double m = 2.0 * static_cast<double>(n), unit = std::ldexp(1.0, -53), gamma = m * unit / (1.0 - m * unit);
       for (int k = 0; k < columns[b]; ++k) {
         const std::size_t o = offsets[b] + static_cast<std::size_t>(k * n);
-        const Eigen::VectorXd ref = K[b] * Eigen::Map<const Eigen::VectorXd>(q.data() + o, n) + C[b] * Eigen::Map<const Eigen::VectorXd>(v.data() + o, n);
-        err = std::max(err, (ref - Eigen::Map<const Eigen::VectorXd>(out.data() + o, n)).cwiseAbs().maxCoeff());
+        const Eigen::Map<const Eigen::VectorXd> qb(q.data() + o, n), vb(v.data() + o, n), ob(out.data() + o, n);
+        const Eigen::VectorXd ref = K[b] * qb + C[b] * vb;
+        const Eigen::VectorXd magnitude = K[b].cwiseAbs() * qb.cwiseAbs() + C[b].cwiseAbs() * vb.cwiseAbs();
+        for (Eigen::Index i = 0; i < n; ++i) worst = std::max(worst, std::abs(ref(i) - ob(i)) / (2.0 * gamma * magnitude(i)));
       }
     }
-    MESSAGE("kernel " << std::string(blocks.uses_fused_multiply_add() ? "AVX2/FMA" : "SSE2") << ": max error " << err);
-    CHECK(err < 1e-13);
+    MESSAGE("kernel " << std::string(blocks.uses_fused_multiply_add() ? "AVX2/FMA" : "SSE2") << ": largest error / round-off bound " << worst);
+    CHECK(worst <= 1.0);
   }
 }
 
