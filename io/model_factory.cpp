@@ -120,6 +120,12 @@ solver::IntegratorOptions integrator_options(const CaseParameters& c) {
       c.text("solver.dense_output") == "lagrange" ? solver::DenseOutput::lagrange : solver::DenseOutput::hermite;
   o.dense_output_degree = int(c.integer("solver.dense_output_degree"));
   o.max_step = c.real("solver.max_step");
+  o.step_control.controller = solver::parse_step_controller(c.text("solver.step_controller"));
+  o.step_control.safety_factor = c.real("solver.safety_factor");
+  o.step_control.error_bias = c.real("solver.error_bias");
+  o.step_control.max_growth = c.real("solver.max_step_growth");
+  o.step_control.hold_lower = c.real("solver.step_hold_lower");
+  o.step_control.hold_upper = c.real("solver.step_hold_upper");
   o.max_steps_per_output = c.integer("solver.max_steps_per_output");
   o.implicit_linearisation = c.boolean("solver.implicit_contact");
   if (o.implicit_linearisation && o.method != solver::Method::imex_ark)

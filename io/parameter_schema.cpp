@@ -354,13 +354,33 @@ std::vector<ParameterSpec> build_schema() {
              "IMEX ARK pair (order 3, 4, 4, 5)"),
       choice("solver.erk_table", "DORMAND_PRINCE_7_4_5",
              {"HEUN_EULER_2_1_2", "BOGACKI_SHAMPINE_4_2_3", "ZONNEVELD_5_3_4", "ARK436L2SA_ERK_6_3_4", "CASH_KARP_6_4_5",
-              "DORMAND_PRINCE_7_4_5", "VERNER_8_5_6", "FEHLBERG_13_7_8", "FEHLBERG_6_4_5"},
-             "Explicit Runge-Kutta table for solver.method = erk"),
+              "DORMAND_PRINCE_7_4_5", "VERNER_8_5_6", "FEHLBERG_13_7_8", "FEHLBERG_6_4_5", "TSITOURAS_7_4_5",
+              "BOGACKI_SHAMPINE_8_4_5"},
+             "Explicit Runge-Kutta table for solver.method = erk: ARKODE's tables, and two 5(4) pairs entered as user "
+             "tables (TSITOURAS_7_4_5: Tsitouras 2011, 7 stages, FSAL; BOGACKI_SHAMPINE_8_4_5: Bogacki-Shampine 1996, "
+             "8 stages, FSAL, with its first error estimate only; docs/performance.md, \"Other 5(4) pairs and step "
+             "controllers\")"),
       choice("solver.step_control", "adaptive", {"adaptive", "fixed"},
              "Adaptive steps (error control by the tolerances) or fixed steps of solver.fixed_step"),
       real("solver.fixed_step", "s", 1e-5, above(0.0), at_most(1e-2), "Step size when solver.step_control = fixed"),
       real("solver.initial_step", "s", 0.0, at_least(0.0), at_most(1e-2), "First step (0: estimated by the integrator)"),
       real("solver.max_step", "s", 0.0, at_least(0.0), at_most(1.0), "Largest step (0: unlimited)"),
+      choice("solver.step_controller", "pid",
+             {"pid", "pi", "i", "explicit-gustafsson", "implicit-gustafsson", "imex-gustafsson"},
+             "Adaptive ARKODE steps: step-size controller (ARKODE's, with its default parameters): PID, PI, I "
+             "(error of the last step only), or Gustafsson's explicit, implicit or ImEx controller"),
+      real("solver.safety_factor", "1", 0.96, above(0.0), below(1.0),
+           "Adaptive ARKODE steps: the proposed step is multiplied by this factor"),
+      real("solver.error_bias", "1", 1.2, at_least(1.0), at_most(100.0),
+           "Adaptive ARKODE steps: the error estimate is multiplied by this factor before the test and the "
+           "controller (the same as dividing both tolerances by it)"),
+      real("solver.max_step_growth", "1", 20.0, above(1.0), at_most(1e4),
+           "Adaptive ARKODE steps: largest ratio of a step to the one before it"),
+      real("solver.step_hold_lower", "1", 1.0, above(0.0), at_most(1.0),
+           "Adaptive ARKODE steps: the step is kept unchanged while the controller's proposed ratio new/old is in "
+           "[solver.step_hold_lower, solver.step_hold_upper]"),
+      real("solver.step_hold_upper", "1", 1.5, at_least(1.0), at_most(100.0),
+           "Adaptive ARKODE steps: upper end of the band of proposed step ratios that keep the step unchanged"),
       real("solver.relative_tolerance", "1", 1e-6, above(0.0), below(1.0), "Relative tolerance of adaptive steps"),
       real("solver.absolute_tolerance", "1", 1e-10, above(0.0), at_most(1.0),
            "Absolute tolerance of adaptive steps on the displacement-type states (m, rad, modal coordinates "

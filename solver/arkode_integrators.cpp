@@ -7,7 +7,9 @@
 #include <array>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
+#include "solver/erk_tables.hpp"
 #include "solver/integrator_impl.hpp"
 #include "solver/low_rank_update.hpp"
 
@@ -47,7 +49,44 @@ constexpr std::array<const char*, 9> erk_tables = {
 std::string joined_erk_names() {
   std::string s;
   for (const char* n : erk_tables) s += (s.empty() ? "" : ", ") + std::string(n);
+  for (const ButcherTableau& t : user_erk_tables()) s += ", " + t.name;
   return s;
+}
+
+/// ARKStep's and ERKStep's controller setters (the same ARKODE adaptivity module behind both).
+struct ControllerCalls {
+  int (*method)(void*, int, int, int, compat::real*);
+  int (*safety)(void*, compat::real);
+  int (*bias)(void*, compat::real);
+  int (*growth)(void*, compat::real);
+  int (*bounds)(void*, compat::real, compat::real);
+};
+constexpr ControllerCalls arkstep_controller{ARKStepSetAdaptivityMethod, ARKStepSetSafetyFactor, ARKStepSetErrorBias,
+                                             ARKStepSetMaxGrowth, ARKStepSetFixedStepBounds};
+constexpr ControllerCalls erkstep_controller{ERKStepSetAdaptivityMethod, ERKStepSetSafetyFactor, ERKStepSetErrorBias,
+                                             ERKStepSetMaxGrowth, ERKStepSetFixedStepBounds};
+
+/// Every controller setting given explicitly (IntegratorOptions::step_control), so results do
+/// not change with SUNDIALS' defaults. ARKODE replaces out-of-range values silently by its
+/// defaults, so make_integrator() has checked them already. pq = 0: the exponents use the
+/// embedding's order p (the estimate is of the order-p solution's local error).
+void configure_controller(SundialsCommon& c, void* m, const ControllerCalls& f, const StepControl& s) {
+  c.check(f.method(m, int(s.controller), 1, 0, nullptr), "SetAdaptivityMethod");
+  c.check(f.safety(m, s.safety_factor), "SetSafetyFactor");
+  c.check(f.bias(m, s.error_bias), "SetErrorBias");
+  c.check(f.growth(m, s.max_growth), "SetMaxGrowth");
+  c.check(f.bounds(m, s.hold_lower, s.hold_upper), "SetFixedStepBounds");
+}
+
+/// A table of solver/erk_tables.hpp given to ERKStep (which keeps its own copy).
+void set_user_table(SundialsCommon& c, void* m, const ButcherTableau& t) {
+  std::vector<compat::real> A(t.a.begin(), t.a.end()), b(t.b.begin(), t.b.end()), d(t.d.begin(), t.d.end()),
+      cc(t.c.begin(), t.c.end());
+  ARKodeButcherTable B = ARKodeButcherTable_Create(t.stages, t.order, t.embedded_order, cc.data(), A.data(), b.data(), d.data());
+  if (!B) throw std::runtime_error("ARKodeButcherTable_Create failed for " + t.name);
+  const int flag = ERKStepSetTable(m, B);
+  ARKodeButcherTable_Free(B);
+  c.check(flag, "ERKStepSetTable");
 }
 
 class ArkImexIntegrator final : public Integrator {
@@ -194,11 +233,7 @@ class ArkImexIntegrator final : public Integrator {
       c_.check(ARKStepSVtolerances(m, o.relative_tolerance, atol.get()), "ARKStepSVtolerances");  // copied
     else
       c_.check(ARKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ARKStepSStolerances");
-    // Controller set explicitly (PID with its standard parameters, safety 0.96, keep h when
-    // the proposed growth is in [1, 1.5]) so results do not change with SUNDIALS' defaults.
-    c_.check(ARKStepSetAdaptivityMethod(m, 0, 1, 0, nullptr), "ARKStepSetAdaptivityMethod");
-    c_.check(ARKStepSetSafetyFactor(m, 0.96), "ARKStepSetSafetyFactor");
-    c_.check(ARKStepSetFixedStepBounds(m, 1.0, 1.5), "ARKStepSetFixedStepBounds");
+    configure_controller(c_, m, arkstep_controller, o.step_control);
     if (o.step > 0.0) c_.check(ARKStepSetInitStep(m, o.step), "ARKStepSetInitStep");
     if (o.max_step > 0.0) c_.check(ARKStepSetMaxStep(m, o.max_step), "ARKStepSetMaxStep");
   }
@@ -215,14 +250,18 @@ class ErkIntegrator final : public Integrator {
  public:
   ErkIntegrator(system::FirstOrderSystem& sys, const IntegratorOptions& o, double t0, std::span<const double> y0)
       : c_(sys, t0, y0) {
-    if (std::find(erk_tables.begin(), erk_tables.end(), o.table) == erk_tables.end())
+    const ButcherTableau* user_table = find_user_erk_table(o.table);
+    if (!user_table && std::find(erk_tables.begin(), erk_tables.end(), o.table) == erk_tables.end())
       throw std::invalid_argument("unknown ERK table '" + o.table + "' (expected one of " + joined_erk_names() + ")");
     mem_.reset(ERKStepCreate(full_rhs, t0, c_.state.get(), c_.context.get()));
     if (!mem_) throw std::runtime_error("ERKStepCreate failed");
     void* m = mem_.get();
     c_.check(ERKStepSetUserData(m, &c_.adapter), "ERKStepSetUserData");
     c_.check(ERKStepSetErrHandlerFn(m, keep_solver_message, &c_.adapter), "ERKStepSetErrHandlerFn");
-    c_.check(ERKStepSetTableName(m, ("ARKODE_" + o.table).c_str()), "ERKStepSetTableName");
+    if (user_table)
+      set_user_table(c_, m, *user_table);
+    else
+      c_.check(ERKStepSetTableName(m, ("ARKODE_" + o.table).c_str()), "ERKStepSetTableName");
     c_.check(ERKStepSetMaxNumSteps(m, o.max_steps_per_output), "ERKStepSetMaxNumSteps");
     if (sys.event_count() > 0) c_.check(ERKStepRootInit(m, sys.event_count(), event_functions), "ERKStepRootInit");
     if (o.fixed_step) {
@@ -236,9 +275,7 @@ class ErkIntegrator final : public Integrator {
         c_.check(ERKStepSVtolerances(m, o.relative_tolerance, atol.get()), "ERKStepSVtolerances");  // copied
       else
         c_.check(ERKStepSStolerances(m, o.relative_tolerance, o.absolute_tolerance), "ERKStepSStolerances");
-      c_.check(ERKStepSetAdaptivityMethod(m, 0, 1, 0, nullptr), "ERKStepSetAdaptivityMethod");
-      c_.check(ERKStepSetSafetyFactor(m, 0.96), "ERKStepSetSafetyFactor");
-      c_.check(ERKStepSetFixedStepBounds(m, 1.0, 1.5), "ERKStepSetFixedStepBounds");
+      configure_controller(c_, m, erkstep_controller, o.step_control);
       if (o.step > 0.0) c_.check(ERKStepSetInitStep(m, o.step), "ERKStepSetInitStep");
       if (o.max_step > 0.0) c_.check(ERKStepSetMaxStep(m, o.max_step), "ERKStepSetMaxStep");
     }

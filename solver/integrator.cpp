@@ -41,6 +41,27 @@ std::string method_name(Method m) {
   return "?";
 }
 
+StepController parse_step_controller(const std::string& name) {
+  for (StepController c : {StepController::pid, StepController::pi, StepController::i,
+                           StepController::explicit_gustafsson, StepController::implicit_gustafsson,
+                           StepController::imex_gustafsson})
+    if (name == step_controller_name(c)) return c;
+  throw std::invalid_argument("unknown step controller '" + name +
+                              "' (expected pid, pi, i, explicit-gustafsson, implicit-gustafsson or imex-gustafsson)");
+}
+
+std::string step_controller_name(StepController c) {
+  switch (c) {
+    case StepController::pid: return "pid";
+    case StepController::pi: return "pi";
+    case StepController::i: return "i";
+    case StepController::explicit_gustafsson: return "explicit-gustafsson";
+    case StepController::implicit_gustafsson: return "implicit-gustafsson";
+    case StepController::imex_gustafsson: return "imex-gustafsson";
+  }
+  return "?";
+}
+
 std::unique_ptr<Integrator> make_integrator(system::FirstOrderSystem& system, const IntegratorOptions& options,
                                             double t0, std::span<const double> y0) {
   if (y0.size() != system.size()) throw std::invalid_argument("make_integrator: initial state has the wrong length");
@@ -52,6 +73,14 @@ std::unique_ptr<Integrator> make_integrator(system::FirstOrderSystem& system, co
     throw std::invalid_argument("the absolute tolerance of the rates must be >= 0 (0: the displacements' one)");
   if (options.dense_output_degree < 0 || options.dense_output_degree > 5)
     throw std::invalid_argument("the dense output degree must be 0 ... 5");
+  // ARKODE would replace any of these silently by its default
+  const StepControl& sc = options.step_control;
+  if (!(sc.safety_factor > 0.0 && sc.safety_factor < 1.0))
+    throw std::invalid_argument("the step controller's safety factor must be in (0, 1)");
+  if (!(sc.error_bias >= 1.0)) throw std::invalid_argument("the error bias must be >= 1");
+  if (!(sc.max_growth > 1.0)) throw std::invalid_argument("the largest step growth must be > 1");
+  if (!(sc.hold_lower > 0.0 && sc.hold_lower <= 1.0 && sc.hold_upper >= 1.0))
+    throw std::invalid_argument("the step hold band [lower, upper] must have 0 < lower <= 1 <= upper");
   switch (options.method) {
     case Method::imex_ark: return detail::make_arkode_imex(system, options, t0, y0);
     case Method::erk: return detail::make_arkode_erk(system, options, t0, y0);

@@ -28,11 +28,30 @@ enum class Method { imex_ark, erk, cvode_bdf, cvode_adams };
 /// ends, no f evaluations (less accurate over unequal steps).
 enum class DenseOutput { hermite, lagrange };
 
+/// ARKODE's step-size controllers (SUNDIALS 6.4 ARK/ERKStepSetAdaptivityMethod 0 … 5, each with
+/// its default parameters): PID (k1 0.58, k2 0.21, k3 0.1), PI (0.8, 0.31), I (1), explicit
+/// Gustafsson (0.367, 0.268), implicit Gustafsson (0.98, 0.95), ImEx Gustafsson (both).
+enum class StepController { pid, pi, i, explicit_gustafsson, implicit_gustafsson, imex_gustafsson };
+
+/// How adaptive ARKODE steps follow the error estimate ε (the WRMS norm of the embedded local
+/// error, × error_bias): h_new = safety_factor · h · ε^(−k1/p) … (controller), capped at
+/// max_growth · h; kept at h while h_new / h ∈ [hold_lower, hold_upper]. The defaults are
+/// ARKODE's (set explicitly, so results do not move with SUNDIALS' defaults).
+struct StepControl {
+  StepController controller = StepController::pid;
+  double safety_factor = 0.96;  ///< in (0, 1)
+  double error_bias = 1.2;      ///< ≥ 1 (SUNDIALS 6.4: 1.2); ε·bias with (rtol, atol) = ε with (rtol, atol)/bias
+  double max_growth = 20.0;     ///< > 1, largest h_new / h after an accepted step
+  double hold_lower = 1.0;      ///< ≤ 1
+  double hold_upper = 1.5;      ///< ≥ 1
+};
+
 struct IntegratorOptions {
   Method method = Method::imex_ark;
   /// imex-ark: ARK2, ARK324L2SA, ARK436L2SA, ARK437L2SA, ARK548L2SA, ARK548L2SAb;
   /// erk: HEUN_EULER_2_1_2, BOGACKI_SHAMPINE_4_2_3, ZONNEVELD_5_3_4, CASH_KARP_6_4_5,
-  /// DORMAND_PRINCE_7_4_5, VERNER_8_5_6, FEHLBERG_13_7_8 (ARKODE table names without prefix).
+  /// DORMAND_PRINCE_7_4_5, VERNER_8_5_6, FEHLBERG_13_7_8 (ARKODE table names without prefix),
+  /// and the user tables of solver/erk_tables.hpp (TSITOURAS_7_4_5, BOGACKI_SHAMPINE_8_4_5).
   std::string table = "ARK436L2SA";
   bool fixed_step = false;
   double step = 1e-5;          ///< s, fixed step (fixed_step) or initial step (0 = estimate)
@@ -46,6 +65,7 @@ struct IntegratorOptions {
   DenseOutput dense_output = DenseOutput::hermite;
   int dense_output_degree = 3;  ///< 0 … 5
   double max_step = 0.0;       ///< s, 0 = unlimited
+  StepControl step_control;    ///< adaptive ARKODE steps only
   long max_steps_per_output = 100000;
   /// imex-ark: integrate the system's linearised explicit part (the contact stiffness and creep
   /// damping) implicitly, as a low-rank update of the factorisation of I − γJ
@@ -115,5 +135,8 @@ std::unique_ptr<Integrator> make_integrator(system::FirstOrderSystem& system, co
 
 Method parse_method(const std::string& name);  ///< "imex-ark" | "erk" | "cvode-bdf" | "cvode-adams"
 std::string method_name(Method m);
+/// "pid" | "pi" | "i" | "explicit-gustafsson" | "implicit-gustafsson" | "imex-gustafsson"
+StepController parse_step_controller(const std::string& name);
+std::string step_controller_name(StepController c);
 
 }  // namespace wtsim::solver

@@ -48,8 +48,11 @@ TEST_CASE("adaptive integrators reproduce a damped oscillator within their toler
   const Eigen::VectorXd ex = sys.exact(T, y0);
   for (auto [method, table] : {std::pair{solver::Method::imex_ark, "ARK436L2SA"},
                                std::pair{solver::Method::erk, "DORMAND_PRINCE_7_4_5"},
+                               std::pair{solver::Method::erk, "TSITOURAS_7_4_5"},
+                               std::pair{solver::Method::erk, "BOGACKI_SHAMPINE_8_4_5"},
                                std::pair{solver::Method::cvode_bdf, ""}, std::pair{solver::Method::cvode_adams, ""}}) {
     CAPTURE(solver::method_name(method));
+    CAPTURE(std::string(table));
     solver::IntegratorOptions o;
     o.method = method;
     o.table = table;
@@ -70,7 +73,8 @@ TEST_CASE("fixed-step convergence orders match theory") {
     LinearTestSystem sys(Eigen::MatrixXd::Zero(2, 2), oscillator(w, 0.02));
     const Eigen::VectorXd ex = sys.exact(T, y0);
     for (auto [table, order] : {std::pair{"HEUN_EULER_2_1_2", 2}, std::pair{"BOGACKI_SHAMPINE_4_2_3", 3},
-                                std::pair{"ZONNEVELD_5_3_4", 4}, std::pair{"DORMAND_PRINCE_7_4_5", 5}}) {
+                                std::pair{"ZONNEVELD_5_3_4", 4}, std::pair{"DORMAND_PRINCE_7_4_5", 5},
+                                std::pair{"TSITOURAS_7_4_5", 5}, std::pair{"BOGACKI_SHAMPINE_8_4_5", 5}}) {
       CAPTURE(std::string(table));
       solver::IntegratorOptions o;
       o.method = solver::Method::erk;
