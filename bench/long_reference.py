@@ -6,7 +6,7 @@ not say how the errors grow.
 
 usage: bench/long_reference.py [CASE] [--wtsim build/wtsim] [--set key=value ...] [--work-dir DIR]
                                [--setting 'LABEL=key=value;key=value' ...] [--pair 'LABEL A|LABEL B' ...]
-                               [-o table.md] [--update-docs docs/performance.md]
+                               [-o table.md] [--update-docs docs/performance.md] [--section NAME]
 
 Every run is a whole `wtsim run CASE` with solver.threads = 1 and the case's own end time and
 run-in, plus the setting's overrides (bench/work_precision.py's run_case: CPU = user + system of
@@ -17,7 +17,10 @@ dynamic rms). --pair compares two settings with each other (e.g. the explicit an
 to see which one carries their difference). With --work-dir the runs are kept and reused when a
 later call asks for the same case and overrides (a settings file next to each run). The table
 also gives the right-hand side evaluations (nfe) and CPU time of each run relative to the second
-setting (the cases' integrator before the change), the expected gain of the Table 2 row."""
+setting (the cases' integrator before the change), the expected gain of the Table 2 row, and the nfe
+scaled to the second setting's lateral rms error as an order-5 method's would be (nfe ∝ error^(−1/5)
+at a fixed order: the cost at equal accuracy, to compare pairs and controllers run at one
+tolerance). --section names the generated block of --update-docs (default long_reference)."""
 import argparse
 import os
 import sys
@@ -63,6 +66,7 @@ def main():
     p.add_argument("--work-dir", default="")
     p.add_argument("-o", "--output", default="")
     p.add_argument("--update-docs", default="")
+    p.add_argument("--section", default="long_reference", help="marker name of the generated block in --update-docs")
     a = p.parse_args()
     sets = a.set or ["track.rail.f_max=7000"]
     settings = [parse_variant(s) for s in (a.setting or DEFAULT_SETTINGS)]
@@ -71,6 +75,7 @@ def main():
     lines = [f"Command: `bench/long_reference.py {os.path.relpath(os.path.abspath(a.case), root)}"
              + "".join(f" --set {s}" for s in a.set)
              + "".join(f" --setting '{s}'" for s in a.setting) + "".join(f" --pair '{s}'" for s in a.pair)
+             + (f" --section {a.section}" if a.section != "long_reference" else "")
              + f"`; load average at the start {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores (one thread per run; "
              "CPU times are noisy under load, nfe is exact).", ""]
     with tempfile.TemporaryDirectory() as scratch:
@@ -90,13 +95,15 @@ def main():
         lines += [f"Reference: {ref_label} ({runs[ref_label][3]}, {ref_cost}). Errors of the "
                   "left wheel's contact forces relative to the reference's dynamic rms; ratios against "
                   f"\"{base_label}\".", "",
-                  "| setting | vertical rms / max | lateral rms / max | longitudinal rms / max | nfe | nfe ratio | CPU (s) | CPU ratio | statistics |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+                  "| setting | vertical rms / max | lateral rms / max | longitudinal rms / max | nfe | nfe ratio | nfe ratio at equal lateral error | CPU (s) | CPU ratio | statistics |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        base_lateral = errors(a.wtsim, runs[base_label][0], ref)["lateral"][0]
         for label, _ in settings[1:]:
             out, cpu, wall, stats = runs[label]
             e = errors(a.wtsim, out, ref)
+            equal_error = nfe(stats) / base_nfe * (e["lateral"][0] / base_lateral) ** 0.2
             lines.append(f"| {label} | " + " | ".join(f"{e[k][0]:.2e} / {e[k][1]:.2e}" for k in ("vertical", "lateral", "longitudinal"))
-                         + f" | {nfe(stats)} | {nfe(stats) / base_nfe:.3f} | {cpu:.1f} | {cpu / base_cpu:.2f} | {stats} |")
+                         + f" | {nfe(stats)} | {nfe(stats) / base_nfe:.3f} | {equal_error:.3f} | {cpu:.1f} | {cpu / base_cpu:.2f} | {stats} |")
         if a.pair:
             lines += ["", "| run A − run B | vertical rms / max | lateral rms / max | longitudinal rms / max |", "|---|---|---|---|"]
             for pair in a.pair:
@@ -105,7 +112,7 @@ def main():
                 lines.append(f"| {la} − {lb} | " + " | ".join(f"{e[k][0]:.2e} / {e[k][1]:.2e}" for k in ("vertical", "lateral", "longitudinal")) + " |")
     report(lines, a.output)
     if a.update_docs:
-        update_section(a.update_docs, "long_reference", "\n".join(lines) + "\n")
+        update_section(a.update_docs, a.section, "\n".join(lines) + "\n", script="long_reference")
 
 
 if __name__ == "__main__":

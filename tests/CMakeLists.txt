@@ -43,6 +43,18 @@ foreach(case_file ${WTSIM_GROWTH_CASES})
   set_tests_properties(growth_case_check_${case_id} growth_case_run_${case_id} PROPERTIES
                        ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
 endforeach()
+# The user ERK tables (solver/erk_tables.cpp) and the controller keys on a whole coupled model:
+# a short quickstart run with each table completes (the paper cases use them at full length).
+foreach(table TSITOURAS_7_4_5 BOGACKI_SHAMPINE_8_4_5)
+  add_test(NAME erk_table_run_${table}
+           COMMAND wtsim run ${CMAKE_SOURCE_DIR}/cases/quickstart.toml --set solver.method=\"erk\"
+                   --set solver.erk_table=\"${table}\" --set solver.step_controller=\"pi\"
+                   --set solver.safety_factor=0.9 --set solver.step_hold_upper=1.2
+                   --set solver.end_time=0.002 --set solver.run_in_distance=0 --progress none
+                   --overwrite -o ${CMAKE_BINARY_DIR}/case_runs/erk_table_${table}.nc)
+  set_tests_properties(erk_table_run_${table} PROPERTIES FIXTURES_REQUIRED case_runs_dir
+                       ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")
+endforeach()
 add_test(NAME case_runs_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/case_runs)
 set_tests_properties(case_runs_dir PROPERTIES FIXTURES_SETUP case_runs_dir)
 

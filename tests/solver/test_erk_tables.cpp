@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <complex>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -109,7 +110,44 @@ Residual residual(const Tableau& t, const Vec& w, const Tree& tree) {
   return {sum - 1.0 / tree.density, n * eps / (1 - n * eps) * scale + eps / tree.density};
 }
 
+/// R(z) = 1 + z bᵀ (I − zA)⁻¹ 1, the stability function (A strictly lower triangular: forward
+/// substitution).
+std::complex<double> stability_function(const solver::ButcherTableau& t, std::complex<double> z) {
+  const auto s = std::size_t(t.stages);
+  std::vector<std::complex<double>> k(s);
+  std::complex<double> sum = 0.0;
+  for (std::size_t i = 0; i < s; ++i) {
+    k[i] = 1.0;
+    for (std::size_t j = 0; j < i; ++j) k[i] += z * t.a[i * s + j] * k[j];
+    sum += t.b[i] * k[i];
+  }
+  return 1.0 + z * sum;
+}
+
+/// First |z| on the ray z = x·direction (step 1e-4) where |R(z)| exceeds 1 + 1e-12.
+double axis_limit(const solver::ButcherTableau& t, std::complex<double> direction) {
+  double x = 1e-4;
+  while (std::abs(stability_function(t, x * direction)) <= 1.0 + 1e-12) x += 1e-4;
+  return x;
+}
+
 }  // namespace
+
+TEST_CASE("user ERK tables: stability on the imaginary and the negative real axis") {
+  // Where each stability region leaves the axes (docs/performance.md quotes these; Dormand–Prince's
+  // are 0.997 i and −3.307, bench/erk_stability.py). An undamped mode ω is integrated without
+  // growth while ω h stays below the imaginary limit; a wrong coefficient moves the limits.
+  const solver::ButcherTableau& tsit = *solver::find_user_erk_table("TSITOURAS_7_4_5");
+  const solver::ButcherTableau& bs = *solver::find_user_erk_table("BOGACKI_SHAMPINE_8_4_5");
+  const double tsit_imag = axis_limit(tsit, {0, 1}), tsit_real = axis_limit(tsit, {-1, 0});
+  const double bs_imag = axis_limit(bs, {0, 1}), bs_real = axis_limit(bs, {-1, 0});
+  MESSAGE("TSITOURAS_7_4_5: imaginary axis to ", tsit_imag, ", real axis to -", tsit_real);
+  MESSAGE("BOGACKI_SHAMPINE_8_4_5: imaginary axis to ", bs_imag, ", real axis to -", bs_real);
+  CHECK(tsit_imag == doctest::Approx(0.478).epsilon(2e-3));
+  CHECK(tsit_real == doctest::Approx(3.507).epsilon(1e-3));
+  CHECK(bs_imag == doctest::Approx(1.664).epsilon(1e-3));
+  CHECK(bs_real == doctest::Approx(3.988).epsilon(1e-3));
+}
 
 TEST_CASE("user ERK tables: order conditions to round-off (order 5, embedded order 4), FSAL") {
   REQUIRE(solver::user_erk_tables().size() == 2);
