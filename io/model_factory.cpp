@@ -123,6 +123,9 @@ solver::IntegratorOptions integrator_options(const CaseParameters& c) {
   o.step_control.controller = solver::parse_step_controller(c.text("solver.step_controller"));
   o.step_control.safety_factor = c.real("solver.safety_factor");
   o.step_control.error_bias = c.real("solver.error_bias");
+  if (o.step_control.error_bias > 0.0 && o.step_control.error_bias < 1.0)
+    c.reject("solver.error_bias", "expected 0 (the method's default) or a value in [1, 100], got " +
+                                      std::to_string(o.step_control.error_bias));
   o.step_control.max_growth = c.real("solver.max_step_growth");
   o.step_control.hold_lower = c.real("solver.step_hold_lower");
   o.step_control.hold_upper = c.real("solver.step_hold_upper");

@@ -371,9 +371,10 @@ std::vector<ParameterSpec> build_schema() {
              "(error of the last step only), or Gustafsson's explicit, implicit or ImEx controller"),
       real("solver.safety_factor", "1", 0.96, above(0.0), below(1.0),
            "Adaptive ARKODE steps: the proposed step is multiplied by this factor"),
-      real("solver.error_bias", "1", 1.2, at_least(1.0), at_most(100.0),
-           "Adaptive ARKODE steps: the error estimate is multiplied by this factor before the test and the "
-           "controller (the same as dividing both tolerances by it)"),
+      real("solver.error_bias", "1", 0.0, at_least(0.0), at_most(100.0),
+           "Adaptive ARKODE steps: the error estimate is multiplied by this factor (>= 1) before the test and "
+           "the controller (the same as dividing both tolerances by it); 0: the method's SUNDIALS 6.4 default, "
+           "1.2 for erk, 1.5 for imex-ark"),
       real("solver.max_step_growth", "1", 20.0, above(1.0), at_most(1e4),
            "Adaptive ARKODE steps: largest ratio of a step to the one before it"),
       real("solver.step_hold_lower", "1", 1.0, above(0.0), at_most(1.0),

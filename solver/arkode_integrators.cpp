@@ -60,11 +60,14 @@ struct ControllerCalls {
   int (*bias)(void*, compat::real);
   int (*growth)(void*, compat::real);
   int (*bounds)(void*, compat::real, compat::real);
+  /// SUNDIALS 6.4's own error bias of the module (measured: with it set explicitly the adaptive
+  /// runs are bitwise those of the default; ERKStep's differs from ARKStep's)
+  double default_error_bias;
 };
 constexpr ControllerCalls arkstep_controller{ARKStepSetAdaptivityMethod, ARKStepSetSafetyFactor, ARKStepSetErrorBias,
-                                             ARKStepSetMaxGrowth, ARKStepSetFixedStepBounds};
+                                             ARKStepSetMaxGrowth, ARKStepSetFixedStepBounds, 1.5};
 constexpr ControllerCalls erkstep_controller{ERKStepSetAdaptivityMethod, ERKStepSetSafetyFactor, ERKStepSetErrorBias,
-                                             ERKStepSetMaxGrowth, ERKStepSetFixedStepBounds};
+                                             ERKStepSetMaxGrowth, ERKStepSetFixedStepBounds, 1.2};
 
 /// Every controller setting given explicitly (IntegratorOptions::step_control), so results do
 /// not change with SUNDIALS' defaults. ARKODE replaces out-of-range values silently by its
@@ -73,7 +76,7 @@ constexpr ControllerCalls erkstep_controller{ERKStepSetAdaptivityMethod, ERKStep
 void configure_controller(SundialsCommon& c, void* m, const ControllerCalls& f, const StepControl& s) {
   c.check(f.method(m, int(s.controller), 1, 0, nullptr), "SetAdaptivityMethod");
   c.check(f.safety(m, s.safety_factor), "SetSafetyFactor");
-  c.check(f.bias(m, s.error_bias), "SetErrorBias");
+  c.check(f.bias(m, s.error_bias > 0.0 ? s.error_bias : f.default_error_bias), "SetErrorBias");
   c.check(f.growth(m, s.max_growth), "SetMaxGrowth");
   c.check(f.bounds(m, s.hold_lower, s.hold_upper), "SetFixedStepBounds");
 }

@@ -77,7 +77,8 @@ std::unique_ptr<Integrator> make_integrator(system::FirstOrderSystem& system, co
   const StepControl& sc = options.step_control;
   if (!(sc.safety_factor > 0.0 && sc.safety_factor < 1.0))
     throw std::invalid_argument("the step controller's safety factor must be in (0, 1)");
-  if (!(sc.error_bias >= 1.0)) throw std::invalid_argument("the error bias must be >= 1");
+  if (!(sc.error_bias == 0.0 || sc.error_bias >= 1.0))
+    throw std::invalid_argument("the error bias must be >= 1 (or 0: the method's default)");
   if (!(sc.max_growth > 1.0)) throw std::invalid_argument("the largest step growth must be > 1");
   if (!(sc.hold_lower > 0.0 && sc.hold_lower <= 1.0 && sc.hold_upper >= 1.0))
     throw std::invalid_argument("the step hold band [lower, upper] must have 0 < lower <= 1 <= upper");

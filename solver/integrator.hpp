@@ -40,8 +40,10 @@ enum class StepController { pid, pi, i, explicit_gustafsson, implicit_gustafsson
 struct StepControl {
   StepController controller = StepController::pid;
   double safety_factor = 0.96;  ///< in (0, 1)
-  double error_bias = 1.2;      ///< ≥ 1 (SUNDIALS 6.4: 1.2); ε·bias with (rtol, atol) = ε with (rtol, atol)/bias
-  double max_growth = 20.0;     ///< > 1, largest h_new / h after an accepted step
+  /// ≥ 1, or 0: the method's own SUNDIALS 6.4 default (ERKStep 1.2, ARKStep 1.5), set
+  /// explicitly. ε·bias at (rtol, atol) is exactly ε at (rtol, atol)/bias.
+  double error_bias = 0.0;
+  double max_growth = 20.0;     ///< > 1, largest h_new / h after an accepted step (ARKODE's 20)
   double hold_lower = 1.0;      ///< ≤ 1
   double hold_upper = 1.5;      ///< ≥ 1
 };
