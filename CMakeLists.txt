@@ -19,10 +19,7 @@ option(WTSIM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 # means zero reports. -O1 keeps the instrumented unit tests and case runs affordable in CI while
 # keeping the stack traces exact; asserts (Eigen's index checks) stay on. -g1 (line tables only,
 # placed after the build type's -g so that it wins) is all a symbolized report needs and is much
-# cheaper to compile than full debug information of the Eigen templates. The libraries and wtsim
-# are a unity build (WTSIM_SANITIZE_UNITY, batches of WTSIM_SANITIZE_UNITY_BATCH sources; the
-# exceptions and why in cmake/sanitize_unity.cmake): every Eigen/STL header is parsed and every
-# common template instantiated once per batch instead of once per source.
+# cheaper to compile than full debug information of the Eigen templates.
 option(WTSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(WTSIM_SANITIZE)
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -33,14 +30,20 @@ if(WTSIM_SANITIZE)
     # write their reports to the job's files (checked by tests/sanitize/canary.cpp).
     add_link_options(-static-libasan -static-libubsan)
   endif()
-  option(WTSIM_SANITIZE_UNITY "Unity build of the sanitizer tree (cold build time)" ON)
-  set(WTSIM_SANITIZE_UNITY_BATCH 16 CACHE STRING "Sources per unity batch in the sanitizer tree")
-  option(WTSIM_SANITIZE_UNITY_TESTS "Unity build of wtsim_tests too (with WTSIM_SANITIZE_UNITY)" ON)
-  if(WTSIM_SANITIZE_UNITY)
-    set(CMAKE_UNITY_BUILD ON)
-    set(CMAKE_UNITY_BUILD_BATCH_SIZE ${WTSIM_SANITIZE_UNITY_BATCH})
-  endif()
 endif()
+
+# Unity builds, for cold builds (CI, scripts/setup.sh): every Eigen/STL/doctest header is parsed
+# and every common template instantiated and optimised once per batch of WTSIM_UNITY_BATCH
+# sources instead of once per source (measured in docs/performance.md "CI wall time"). The
+# exceptions and why: cmake/sanitize_unity.cmake. Off by default in a developer's Release tree,
+# where an incremental rebuild would recompile a whole batch and ccache would miss across
+# worktrees. WTSIM_UNITY: the libraries and wtsim (on in the sanitizer tree only: in the Release
+# tree it would change the inlining of the simulator itself, i.e. the binary whose speed
+# docs/performance.md reports); WTSIM_UNITY_TESTS: wtsim_tests (test code only; scripts/setup.sh
+# turns it on for the Release tree too).
+option(WTSIM_UNITY "Unity build of the libraries and wtsim (default: on in the sanitizer tree)" ${WTSIM_SANITIZE})
+option(WTSIM_UNITY_TESTS "Unity build of wtsim_tests (default: on in the sanitizer tree)" ${WTSIM_SANITIZE})
+set(WTSIM_UNITY_BATCH 16 CACHE STRING "Sources per unity batch (WTSIM_UNITY, WTSIM_UNITY_TESTS)")
 
 add_library(wtsim_warnings INTERFACE)
 target_compile_options(wtsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -78,9 +81,7 @@ if(WTSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(WTSIM_SANITIZE AND WTSIM_SANITIZE_UNITY)
-  include(cmake/sanitize_unity.cmake)  # the sources that cannot share a unity batch
-endif()
+include(cmake/sanitize_unity.cmake)  # WTSIM_UNITY / WTSIM_UNITY_TESTS: the batches and what stays out
 if(WTSIM_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

@@ -14,7 +14,7 @@ tree=${TREE:-$(mktemp -d "$src/build-asan-timing.XXXX")}
 jobs=${JOBS:-$(nproc)}
 warm=()
 if [ -n "${1:-}" ]; then warm=(--warm-cache "$(realpath "$1")"); fi
-# EXTRA_CMAKE_ARGS: e.g. "-DWTSIM_SANITIZE_UNITY_TESTS=OFF" to time the other build layout
+# EXTRA_CMAKE_ARGS: e.g. "-DWTSIM_UNITY_TESTS=OFF" to time the other build layout
 cmake -S "$src" -B "$tree" -DCMAKE_BUILD_TYPE=Debug -DWTSIM_SANITIZE=ON -DWTSIM_BUILD_BENCH=OFF \
   -DCMAKE_CXX_COMPILER_LAUNCHER= ${EXTRA_CMAKE_ARGS:-} >/dev/null
 # two steps, so that the CPU time of the libraries + wtsim and of the unit tests are told apart

@@ -1,0 +1,187 @@
+#!/usr/bin/python3
+"""Where the CI run's time goes (docs/performance.md "CI wall time").
+
+  tools/ci_timing.py run --work DIR [--repo PATH] [--rev REV]
+      a fresh clone of REV (default main) of PATH (default this checkout) in DIR/src, then its
+      `.ci/run` unchanged, as CI runs it: empty compiler cache (CCACHE_DIR=DIR/ccache) and modal
+      cache (WTSIM_CACHE_DIR=DIR/modal_cache, a fresh machine's ~/.cache/wtsim), with
+      cmake/compile_timer.sh as compiler and linker launcher (CMAKE_CXX_{COMPILER,LINKER}_LAUNCHER
+      from the environment) writing DIR/compile_times.txt; the whole run under /usr/bin/time
+      (DIR/ci_time.txt), its output in DIR/ci.log.
+  tools/ci_timing.py report --work DIR [--doc docs/performance.md]
+      the tables from those files: CPU seconds (user + sys, load-independent) and wall seconds
+      per phase (Release build, sanitizer build, ctest with the sanitizer job in it), per target
+      and the heaviest translation units and tests; with --doc, written into the section
+      "## CI wall time" of that page (replacing it, or appended at the end).
+"""
+import argparse
+import collections
+import os
+import re
+import subprocess
+import sys
+import time
+
+SECTION = "## CI wall time"
+
+
+def run(args):
+    work = os.path.abspath(args.work)
+    os.makedirs(work, exist_ok=True)
+    src = os.path.join(work, "src")
+    if os.path.exists(src):
+        sys.exit(f"ci_timing: {src} exists: give an empty --work directory")
+    repo = os.path.abspath(args.repo)
+    subprocess.run(["git", "clone", "-q", "--no-hardlinks", repo, src], check=True)
+    subprocess.run(["git", "-C", src, "checkout", "-q", args.rev], check=True)
+    commit = subprocess.run(["git", "-C", src, "rev-parse", "--short", "HEAD"], check=True,
+                            capture_output=True, text=True).stdout.strip()
+    env = dict(os.environ)
+    for key in ("CCACHE_BASEDIR", "CMAKE_CXX_COMPILER_LAUNCHER", "CMAKE_CXX_LINKER_LAUNCHER",
+                "BUILD_DIR", "ASAN_BUILD_DIR", "JOBS", "WTSIM_SANITIZE_BUILD"):
+        env.pop(key, None)
+    launcher = os.path.join(src, "cmake", "compile_timer.sh")
+    env.update(CI="true", CCACHE_DIR=os.path.join(work, "ccache"),
+               WTSIM_CACHE_DIR=os.path.join(work, "modal_cache"),
+               WTSIM_COMPILE_TIMES=os.path.join(work, "compile_times.txt"),
+               CMAKE_CXX_COMPILER_LAUNCHER=launcher, CMAKE_CXX_LINKER_LAUNCHER=launcher)
+    with open(os.path.join(work, "run_info.txt"), "w") as f:
+        f.write(f"commit {commit}\nstart {time.time():.3f}\n")
+    with open(os.path.join(work, "ci.log"), "w") as log:
+        rc = subprocess.run(["/usr/bin/time", "-f", "%e %U %S", "-o", os.path.join(work, "ci_time.txt"),
+                             "bash", ".ci/run"], cwd=src, env=env, stdin=subprocess.DEVNULL,
+                            stdout=log, stderr=subprocess.STDOUT).returncode
+    with open(os.path.join(work, "run_info.txt"), "a") as f:
+        f.write(f"end {time.time():.3f}\nexit {rc}\n")
+    print(f"ci_timing: .ci/run exit {rc}; tools/ci_timing.py report --work {args.work}")
+    return rc
+
+
+def read_compile_times(path, src):
+    """Per tree: list of (cpu_s, wall_s, start, end, output relative to the tree)."""
+    trees = collections.defaultdict(list)
+    with open(path) as f:
+        for line in f:
+            parts = line.split(maxsplit=5)
+            if len(parts) != 6:
+                continue
+            user, sys_, wall, start, end, output = parts
+            rel = os.path.relpath(output.strip(), src)
+            tree, _, inner = rel.partition("/")
+            trees[tree].append((float(user) + float(sys_), float(wall), float(start), float(end), inner))
+    return trees
+
+
+def target_of(inner):
+    m = re.search(r"CMakeFiles/([^/]+)\.dir/", inner)
+    if m:
+        return m.group(1)
+    return "link: " + os.path.basename(inner)
+
+
+def read_ctest_log(path):
+    """(name, seconds) of every test in ctest's LastTest.log, and the sanitize test's output."""
+    tests, sanitize_out = [], []
+    name, in_sanitize = None, False
+    with open(path, errors="replace") as f:
+        for line in f:
+            m = re.match(r"^\d+/\d+ Testing: (.*)$", line)
+            if m:
+                name = m.group(1)
+                in_sanitize = name == "sanitize"
+                continue
+            m = re.match(r"^Test time =\s*([0-9.]+) sec", line)
+            if m and name is not None:
+                tests.append((name, float(m.group(1))))
+                name, in_sanitize = None, False
+                continue
+            if in_sanitize and line.startswith("sanitize:"):
+                sanitize_out.append(line.strip())
+    return tests, sanitize_out
+
+
+def fmt(x):
+    return f"{x:,.0f}".replace(",", " ")
+
+
+def report(args):
+    work = os.path.abspath(args.work)
+    src = os.path.join(work, "src")
+    info = dict(line.split(maxsplit=1) for line in open(os.path.join(work, "run_info.txt")) if line.strip())
+    wall_total, user_total, sys_total = map(float, open(os.path.join(work, "ci_time.txt")).read().split()[-3:])
+    cpu_total = user_total + sys_total
+    trees = read_compile_times(os.path.join(work, "compile_times.txt"), src)
+    tests, sanitize_out = read_ctest_log(os.path.join(src, "build", "Testing", "Temporary", "LastTest.log"))
+    start = float(info["start"])
+    builds_end = max(r[3] for rows in trees.values() for r in rows)
+    out = [SECTION, "",
+           f"One run of `.ci/run` on a fresh clone (commit {info['commit'].strip()}, exit {info['exit'].strip()}) with an "
+           "empty compiler cache and modal cache, timed by `tools/ci_timing.py run --work DIR` and tabulated by "
+           "`tools/ci_timing.py report --work DIR --doc docs/performance.md` (the compile and link times come from "
+           "cmake/compile_timer.sh as launcher). CPU seconds are user + sys, which the load of a shared machine "
+           "hardly changes; the wall seconds were measured on whatever load there was, and CPU / 2 is the wall "
+           "time the phase needs on 2 idle cores.", "",
+           "| phase | CPU s | CPU / 2 (s) | measured wall s |", "|---|---:|---:|---:|"]
+    build_cpu = 0.0
+    names = {"build": "Release build (`build`)", "build-asan": "sanitizer build (`build-asan`)"}
+    for tree in sorted(trees):
+        rows = trees[tree]
+        cpu = sum(r[0] for r in rows)
+        build_cpu += cpu
+        wall = max(r[3] for r in rows) - min(r[2] for r in rows)
+        out.append(f"| {names.get(tree, tree)}: {len(rows)} compiles and links | {fmt(cpu)} | {fmt(cpu / 2)} | {fmt(wall)} |")
+    rest_cpu = cpu_total - build_cpu
+    out.append(f"| everything else: configure, ctest (the sanitizer job included) | {fmt(rest_cpu)} | {fmt(rest_cpu / 2)} | "
+               f"{fmt(start + wall_total - builds_end)} (after the last link) |")
+    out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
+    out += ["", "Per target (CPU s of its compiles; `link:` rows are the executables' links):", "",
+            "| target | " + " | ".join(sorted(trees)) + " |", "|---|" + "---:|" * len(trees)]
+    per_target = {tree: collections.Counter() for tree in trees}
+    for tree, rows in trees.items():
+        for r in rows:
+            per_target[tree][target_of(r[4])] += r[0]
+    all_targets = sorted(set().union(*per_target.values()), key=lambda t: -sum(per_target[x][t] for x in trees))
+    for t in all_targets:
+        out.append(f"| {t} | " + " | ".join(fmt(per_target[tree][t]) if t in per_target[tree] else "–" for tree in sorted(trees)) + " |")
+    for tree in sorted(trees):
+        heaviest = sorted(trees[tree], key=lambda r: -r[0])[:8]
+        out += ["", f"Heaviest compiles in `{tree}` (CPU s): " +
+                "; ".join(f"{os.path.basename(r[4]).replace('.o', '')} {r[0]:.0f}" for r in heaviest) + "."]
+    test_sum = sum(t for _, t in tests)
+    out += ["", f"ctest: {len(tests)} tests, {fmt(test_sum)} s summed over their own wall times (two at a time; "
+            "`sanitize` alone). Longest:", "", "| test | s |", "|---|---:|"]
+    for name, t in sorted(tests, key=lambda x: -x[1])[:12]:
+        out.append(f"| {name} | {t:.0f} |")
+    if sanitize_out:
+        out += ["", "The sanitizer job's own summary (its ctest output):", ""]
+        out += [f"    {line}" for line in sanitize_out if re.search(r"took|warmed|unit test cases|clean|FAILED", line)]
+    text = "\n".join(out) + "\n"
+    if args.doc:
+        page = open(args.doc).read()
+        i = page.find("\n" + SECTION + "\n")
+        if i >= 0:
+            j = page.find("\n## ", i + 1)
+            page = page[:i + 1] + text + (page[j:] if j >= 0 else "")
+        else:
+            page = page.rstrip("\n") + "\n\n" + text
+        open(args.doc, "w").write(page)
+    else:
+        sys.stdout.write(text)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--work", required=True)
+    r.add_argument("--repo", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    r.add_argument("--rev", default="main")
+    q = sub.add_parser("report")
+    q.add_argument("--work", required=True)
+    q.add_argument("--doc")
+    args = p.parse_args()
+    sys.exit(run(args) if args.cmd == "run" else report(args))
+
+
+if __name__ == "__main__":
+    main()
