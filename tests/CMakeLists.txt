@@ -23,7 +23,10 @@ foreach(case_file ${WTSIM_CASES})
   add_test(NAME case_run_${case_id}
            COMMAND wtsim run ${case_file} --set solver.end_time=0.002 --set solver.run_in_distance=0 --progress none
                    --overwrite -o ${CMAKE_BINARY_DIR}/case_runs/${case_id}.nc)
-  set_tests_properties(case_run_${case_id} PROPERTIES FIXTURES_REQUIRED case_runs_dir)
+  # DEPENDS: the run starts after the check, which has built the case's modal bases into the
+  # shared cache below; side by side under ctest -j2 both built them (11 s of CPU each for
+  # fig09_solid_continuous_ekp). The run still runs when the check fails.
+  set_tests_properties(case_run_${case_id} PROPERTIES FIXTURES_REQUIRED case_runs_dir DEPENDS case_check_${case_id})
   # modal bases of the flexible-track cases are built once and shared through this cache
   set_tests_properties(case_check_${case_id} case_run_${case_id} PROPERTIES
                        ENVIRONMENT "WTSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/modal_cache")

@@ -8,7 +8,11 @@
       cmake/compile_timer.sh as compiler and linker launcher (CMAKE_CXX_{COMPILER,LINKER}_LAUNCHER
       from the environment) writing DIR/compile_times.txt; the whole run under /usr/bin/time
       (DIR/ci_time.txt), its output in DIR/ci.log.
-  tools/ci_timing.py report --work DIR [--doc docs/performance.md]
+  tools/ci_timing.py sample --build DIR --every N -o FILE
+      compiles every N-th test source of a configured tree without unity batches (its
+      compile_commands.json) once, writing "user sys wall source" lines: a cheap estimate of
+      what wtsim_tests costs without unity batches (report --non-unity-sample FILE).
+  tools/ci_timing.py report --work DIR [--non-unity-sample FILE] [--doc docs/performance.md]
       the tables from those files: CPU seconds (user + sys, load-independent) and wall seconds
       per phase (Release build, sanitizer build, ctest with the sanitizer job in it), per target
       and the heaviest translation units and tests; with --doc, written into the section
@@ -57,6 +61,27 @@ def run(args):
     return rc
 
 
+def sample(args):
+    import json
+    import shlex
+    build = os.path.abspath(args.build)
+    entries = sorted((e for e in json.load(open(os.path.join(build, "compile_commands.json")))
+                      if "/tests/" in e["file"] and "/Unity/" not in e["file"] and "/tests/sanitize/" not in e["file"]),
+                     key=lambda e: e["file"])
+    if not entries:
+        sys.exit(f"ci_timing: no test sources outside unity batches in {build}/compile_commands.json")
+    out = os.path.abspath(args.o)
+    open(out, "w").close()
+    for e in entries[::args.every]:
+        parts = shlex.split(e["command"])
+        parts[parts.index("-o") + 1] = os.path.join(os.path.dirname(out), "ci_timing_sample.o")
+        subprocess.run(["/usr/bin/time", "-f", f"%U %S %e {e['file']}", "-a", "-o", out] + parts,
+                       cwd=e["directory"], check=True)
+    with open(out, "a") as f:
+        f.write(f"# of {len(entries)}\n")
+    return 0
+
+
 def read_compile_times(path, src):
     """Per tree: list of (cpu_s, wall_s, start, end, output relative to the tree)."""
     trees = collections.defaultdict(list)
@@ -73,6 +98,8 @@ def read_compile_times(path, src):
 
 
 def target_of(inner):
+    if "CMakeScratch" in inner or "CMakeTmp" in inner:
+        return "configure checks (try_compile)"
     m = re.search(r"CMakeFiles/([^/]+)\.dir/", inner)
     if m:
         return m.group(1)
@@ -108,14 +135,21 @@ def report(args):
     work = os.path.abspath(args.work)
     src = os.path.join(work, "src")
     info = dict(line.split(maxsplit=1) for line in open(os.path.join(work, "run_info.txt")) if line.strip())
-    wall_total, user_total, sys_total = map(float, open(os.path.join(work, "ci_time.txt")).read().split()[-3:])
-    cpu_total = user_total + sys_total
-    trees = read_compile_times(os.path.join(work, "compile_times.txt"), src)
-    tests, sanitize_out = read_ctest_log(os.path.join(src, "build", "Testing", "Temporary", "LastTest.log"))
     start = float(info["start"])
+    finished = "exit" in info
+    if finished:
+        wall_total, user_total, sys_total = map(float, open(os.path.join(work, "ci_time.txt")).read().split()[-3:])
+        cpu_total = user_total + sys_total
+    else:  # a run still going: what it has done so far
+        wall_total, cpu_total = time.time() - start, None
+    trees = read_compile_times(os.path.join(work, "compile_times.txt"), src)
+    log_dir = os.path.join(src, "build", "Testing", "Temporary")
+    logs = [os.path.join(log_dir, n) for n in ("LastTest.log", "LastTest.log.tmp") if os.path.exists(os.path.join(log_dir, n))]
+    tests, sanitize_out = read_ctest_log(logs[0]) if logs else ([], [])
     builds_end = max(r[3] for rows in trees.values() for r in rows)
     out = [SECTION, "",
-           f"One run of `.ci/run` on a fresh clone (commit {info['commit'].strip()}, exit {info['exit'].strip()}) with an "
+           f"One run of `.ci/run` on a fresh clone (commit {info['commit'].strip()}, "
+           + (f"exit {info['exit'].strip()}" if finished else f"**not finished**: {wall_total:.0f} s into the run") + ") with an "
            "empty compiler cache and modal cache, timed by `tools/ci_timing.py run --work DIR` and tabulated by "
            "`tools/ci_timing.py report --work DIR --doc docs/performance.md` (the compile and link times come from "
            "cmake/compile_timer.sh as launcher). CPU seconds are user + sys, which the load of a shared machine "
@@ -130,10 +164,13 @@ def report(args):
         build_cpu += cpu
         wall = max(r[3] for r in rows) - min(r[2] for r in rows)
         out.append(f"| {names.get(tree, tree)}: {len(rows)} compiles and links | {fmt(cpu)} | {fmt(cpu / 2)} | {fmt(wall)} |")
-    rest_cpu = cpu_total - build_cpu
-    out.append(f"| everything else: configure, ctest (the sanitizer job included) | {fmt(rest_cpu)} | {fmt(rest_cpu / 2)} | "
-               f"{fmt(start + wall_total - builds_end)} (after the last link) |")
-    out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
+    if finished:
+        rest_cpu = cpu_total - build_cpu
+        out.append(f"| everything else: configure, ctest (the sanitizer job included) | {fmt(rest_cpu)} | {fmt(rest_cpu / 2)} | "
+                   f"{fmt(start + wall_total - builds_end)} (after the last link) |")
+        out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
+    else:
+        out.append(f"| the run so far (not finished) | – | – | {fmt(wall_total)} |")
     out += ["", "Per target (CPU s of its compiles; `link:` rows are the executables' links):", "",
             "| target | " + " | ".join(sorted(trees)) + " |", "|---|" + "---:|" * len(trees)]
     per_target = {tree: collections.Counter() for tree in trees}
@@ -147,6 +184,14 @@ def report(args):
         heaviest = sorted(trees[tree], key=lambda r: -r[0])[:8]
         out += ["", f"Heaviest compiles in `{tree}` (CPU s): " +
                 "; ".join(f"{os.path.basename(r[4]).replace('.o', '')} {r[0]:.0f}" for r in heaviest) + "."]
+    if args.non_unity_sample:
+        rows = [line.split(maxsplit=3) for line in open(args.non_unity_sample) if line.strip() and not line.startswith("#")]
+        total = int(re.search(r"# of (\d+)", open(args.non_unity_sample).read()).group(1))
+        mean = sum(float(r[0]) + float(r[1]) for r in rows) / len(rows)
+        unity = per_target.get("build", {}).get("wtsim_tests", 0.0)
+        out += ["", f"wtsim_tests without unity batches (`tools/ci_timing.py sample`: {len(rows)} of its {total} sources compiled "
+                f"one by one with the Release flags, mean {mean:.1f} CPU s): about {fmt(mean * total)} CPU s, against "
+                f"{fmt(unity)} CPU s in unity batches above."]
     test_sum = sum(t for _, t in tests)
     out += ["", f"ctest: {len(tests)} tests, {fmt(test_sum)} s summed over their own wall times (two at a time; "
             "`sanitize` alone). Longest:", "", "| test | s |", "|---|---:|"]
@@ -178,9 +223,14 @@ def main():
     r.add_argument("--rev", default="main")
     q = sub.add_parser("report")
     q.add_argument("--work", required=True)
+    q.add_argument("--non-unity-sample")
     q.add_argument("--doc")
+    m = sub.add_parser("sample")
+    m.add_argument("--build", required=True)
+    m.add_argument("--every", type=int, default=9)
+    m.add_argument("-o", required=True)
     args = p.parse_args()
-    sys.exit(run(args) if args.cmd == "run" else report(args))
+    sys.exit({"run": run, "report": report, "sample": sample}[args.cmd](args))
 
 
 if __name__ == "__main__":
