@@ -197,6 +197,13 @@ def report(args):
             "`sanitize` alone). Longest:", "", "| test | s |", "|---|---:|"]
     for name, t in sorted(tests, key=lambda x: -x[1])[:12]:
         out.append(f"| {name} | {t:.0f} |")
+    status = os.path.join(src, "build-asan", "sanitize_logs", "status.txt")
+    if os.path.exists(status):
+        items = [line.split() for line in open(status) if line.strip()]
+        items.sort(key=lambda r: -float(r[0]))
+        out += ["", f"Sanitizer job: {len(items)} processes (one per test file and paper case), "
+                f"{fmt(sum(float(r[0]) for r in items))} s summed over their wall times; longest: " +
+                "; ".join(f"{r[1]} {float(r[0]):.0f} s" for r in items[:10]) + "."]
     if sanitize_out:
         out += ["", "The sanitizer job's own summary (its ctest output):", ""]
         out += [f"    {line}" for line in sanitize_out if re.search(r"took|warmed|unit test cases|clean|FAILED", line)]
