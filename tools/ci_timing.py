@@ -8,6 +8,10 @@
       cmake/compile_timer.sh as compiler and linker launcher (CMAKE_CXX_{COMPILER,LINKER}_LAUNCHER
       from the environment) writing DIR/compile_times.txt; the whole run under /usr/bin/time
       (DIR/ci_time.txt), its output in DIR/ci.log.
+  tools/ci_timing.py ctest --work DIR [--label-exclude sanitize]
+      ctest -j2 once more in that clone's Release tree on its own (same environment, under
+      /usr/bin/time: DIR/ctest_time.txt, output DIR/ctest.log): the test phase of a run whose
+      ctest was not reached or that should be told apart from the sanitizer job.
   tools/ci_timing.py sample --build DIR --every N -o FILE
       compiles every N-th test source of a configured tree without unity batches (its
       compile_commands.json) once, writing "user sys wall source" lines: a cheap estimate of
@@ -40,15 +44,7 @@ def run(args):
     subprocess.run(["git", "-C", src, "checkout", "-q", args.rev], check=True)
     commit = subprocess.run(["git", "-C", src, "rev-parse", "--short", "HEAD"], check=True,
                             capture_output=True, text=True).stdout.strip()
-    env = dict(os.environ)
-    for key in ("CCACHE_BASEDIR", "CMAKE_CXX_COMPILER_LAUNCHER", "CMAKE_CXX_LINKER_LAUNCHER",
-                "BUILD_DIR", "ASAN_BUILD_DIR", "JOBS", "WTSIM_SANITIZE_BUILD"):
-        env.pop(key, None)
-    launcher = os.path.join(src, "cmake", "compile_timer.sh")
-    env.update(CI="true", CCACHE_DIR=os.path.join(work, "ccache"),
-               WTSIM_CACHE_DIR=os.path.join(work, "modal_cache"),
-               WTSIM_COMPILE_TIMES=os.path.join(work, "compile_times.txt"),
-               CMAKE_CXX_COMPILER_LAUNCHER=launcher, CMAKE_CXX_LINKER_LAUNCHER=launcher)
+    env = run_env(work, src)
     with open(os.path.join(work, "run_info.txt"), "w") as f:
         f.write(f"commit {commit}\nstart {time.time():.3f}\n")
     with open(os.path.join(work, "ci.log"), "w") as log:
@@ -58,6 +54,26 @@ def run(args):
     with open(os.path.join(work, "run_info.txt"), "a") as f:
         f.write(f"end {time.time():.3f}\nexit {rc}\n")
     print(f"ci_timing: .ci/run exit {rc}; tools/ci_timing.py report --work {args.work}")
+    return rc
+
+
+def run_env(work, src):
+    env = run_env(work, src)
+    return env
+
+
+def ctest(args):
+    work = os.path.abspath(args.work)
+    src = os.path.join(work, "src")
+    cmd = ["ctest", "--test-dir", os.path.join(src, "build"), "--output-on-failure", "-j2"]
+    if args.label_exclude:
+        cmd += ["-LE", args.label_exclude]
+    with open(os.path.join(work, "ctest.log"), "w") as log:
+        rc = subprocess.run(["/usr/bin/time", "-f", "%e %U %S", "-o", os.path.join(work, "ctest_time.txt")] + cmd,
+                            env=run_env(work, src), stdin=subprocess.DEVNULL, stdout=log,
+                            stderr=subprocess.STDOUT).returncode
+    with open(os.path.join(work, "ctest_time.txt"), "a") as f:
+        f.write(f"# exit {rc}, ctest {' '.join(cmd[1:])}\n")
     return rc
 
 
@@ -171,6 +187,13 @@ def report(args):
         out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
     else:
         out.append(f"| the run so far (not finished) | – | – | {fmt(wall_total)} |")
+    ctest_time = os.path.join(work, "ctest_time.txt")
+    if os.path.exists(ctest_time):
+        lines = open(ctest_time).read().splitlines()
+        wall, user, sys_ = map(float, [x for x in lines if not x.startswith("#")][-1].split()[-3:])
+        note = [x for x in lines if x.startswith("#")]
+        out.append(f"| ctest on its own afterwards (`tools/ci_timing.py ctest`; {note[-1][2:] if note else ''}) | "
+                   f"{fmt(user + sys_)} | {fmt((user + sys_) / 2)} | {fmt(wall)} |")
     out += ["", "Per target (CPU s of its compiles; `link:` rows are the executables' links):", "",
             "| target | " + " | ".join(sorted(trees)) + " |", "|---|" + "---:|" * len(trees)]
     per_target = {tree: collections.Counter() for tree in trees}
@@ -232,12 +255,15 @@ def main():
     q.add_argument("--work", required=True)
     q.add_argument("--non-unity-sample")
     q.add_argument("--doc")
+    c = sub.add_parser("ctest")
+    c.add_argument("--work", required=True)
+    c.add_argument("--label-exclude")
     m = sub.add_parser("sample")
     m.add_argument("--build", required=True)
     m.add_argument("--every", type=int, default=9)
     m.add_argument("-o", required=True)
     args = p.parse_args()
-    sys.exit({"run": run, "report": report, "sample": sample}[args.cmd](args))
+    sys.exit({"run": run, "report": report, "ctest": ctest, "sample": sample}[args.cmd](args))
 
 
 if __name__ == "__main__":
