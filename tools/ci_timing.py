@@ -87,14 +87,13 @@ def sample(args):
     if not entries:
         sys.exit(f"ci_timing: no test sources outside unity batches in {build}/compile_commands.json")
     out = os.path.abspath(args.o)
-    open(out, "w").close()
+    with open(out, "w") as f:
+        f.write(f"# of {len(entries)}\n")
     for e in entries[::args.every]:
         parts = shlex.split(e["command"])
         parts[parts.index("-o") + 1] = os.path.join(os.path.dirname(out), "ci_timing_sample.o")
         subprocess.run(["/usr/bin/time", "-f", f"%U %S %e {e['file']}", "-a", "-o", out] + parts,
                        cwd=e["directory"], check=True)
-    with open(out, "a") as f:
-        f.write(f"# of {len(entries)}\n")
     return 0
 
 
@@ -209,7 +208,10 @@ def report(args):
                 "; ".join(f"{os.path.basename(r[4]).replace('.o', '')} {r[0]:.0f}" for r in heaviest) + "."]
     if args.non_unity_sample:
         rows = [line.split(maxsplit=3) for line in open(args.non_unity_sample) if line.strip() and not line.startswith("#")]
-        total = int(re.search(r"# of (\d+)", open(args.non_unity_sample).read()).group(1))
+        total = re.search(r"# of (\d+)", open(args.non_unity_sample).read())
+        if not total or not rows:
+            sys.exit(f"ci_timing: {args.non_unity_sample} is not a finished `sample` output")
+        total = int(total.group(1))
         mean = sum(float(r[0]) + float(r[1]) for r in rows) / len(rows)
         unity = per_target.get("build", {}).get("wtsim_tests", 0.0)
         out += ["", f"wtsim_tests without unity batches (`tools/ci_timing.py sample`: {len(rows)} of its {total} sources compiled "
@@ -230,6 +232,7 @@ def report(args):
     if sanitize_out:
         out += ["", "The sanitizer job's own summary (its ctest output):", ""]
         out += [f"    {line}" for line in sanitize_out if re.search(r"took|warmed|unit test cases|clean|FAILED", line)]
+    out += ["", notes(per_target.get("build", {}))]
     text = "\n".join(out) + "\n"
     if args.doc:
         page = open(args.doc).read()
@@ -242,6 +245,28 @@ def report(args):
         open(args.doc, "w").write(page)
     else:
         sys.stdout.write(text)
+
+
+def notes(release):
+    """What CI runs and what was done about its time (issue #18, session 6): fixed text, with the
+    Release tree's measured numbers filled in."""
+    bench = sum(v for k, v in release.items() if "bench_" in k)
+    return f"""What runs: `.ci/run` = `scripts/setup.sh` (missing packages; the Release tree `build`, everything
+including the Google benchmarks; the sanitizer tree `build-asan`, only wtsim, wtsim_tests and the
+canary, in unity batches) and then `ctest -j2`, where the test `sanitize` (tests/sanitize/run.sh:
+the instrumented unit tests, one process per test file, and a 2 ms run of every paper case) runs
+first and alone, and the other tests two at a time.
+
+Cut in issue #18 session 6, keeping every check: the Release tree of `scripts/setup.sh` compiles
+wtsim_tests in the sanitizer tree's unity batches (`-DWTSIM_UNITY_TESTS=ON`; test code only, so the
+simulator binary is unchanged); each `case_run_*` test waits for its `case_check_*` (ctest
+`DEPENDS`), which has built the case's modal bases into the shared cache, instead of building them
+a second time beside it. Tried and left out: precompiled headers (GCC 12) saved only a fraction of
+a second on the sample sources compiled with and without one (Eigen's front end is a small part of
+a Release compile; the PCH load costs nearly as much) and would make ccache miss without its PCH
+sloppiness settings; a unity build of the Release libraries would change the inlining of the
+binary whose speed this page reports. The benchmarks (bench/, {fmt(bench)} CPU s of compiles and
+links) are built but not run by CI; keeping them built keeps them compiling."""
 
 
 def main():
