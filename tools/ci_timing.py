@@ -167,9 +167,11 @@ def report(args):
            + (f"exit {info['exit'].strip()}" if finished else f"**not finished**: {wall_total:.0f} s into the run") + ") with an "
            "empty compiler cache and modal cache, timed by `tools/ci_timing.py run --work DIR` and tabulated by "
            "`tools/ci_timing.py report --work DIR --doc docs/performance.md` (the compile and link times come from "
-           "cmake/compile_timer.sh as launcher). CPU seconds are user + sys, which the load of a shared machine "
-           "hardly changes; the wall seconds were measured on whatever load there was, and CPU / 2 is the wall "
-           "time the phase needs on 2 idle cores.", "",
+           "cmake/compile_timer.sh as launcher). CPU seconds are user + sys: far steadier than wall seconds on a "
+           "shared machine, though contention still inflates them (the same sources compiled in two runs at a "
+           "load of about 14 differed by tens of percent), so they are upper bounds for an idle machine; the wall "
+           "seconds were measured on whatever load there was, and CPU / 2 is the wall time the phase needs on "
+           "2 idle cores.", "",
            "| phase | CPU s | CPU / 2 (s) | measured wall s |", "|---|---:|---:|---:|"]
     build_cpu = 0.0
     names = {"build": "Release build (`build`)", "build-asan": "sanitizer build (`build-asan`)"}
