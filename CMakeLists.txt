@@ -32,15 +32,14 @@ if(WTSIM_SANITIZE)
   endif()
 endif()
 
-# Unity builds, for cold builds (CI, scripts/setup.sh): every Eigen/STL/doctest header is parsed
-# and every common template instantiated and optimised once per batch of WTSIM_UNITY_BATCH
-# sources instead of once per source (measured in docs/performance.md "CI wall time"). The
-# exceptions and why: cmake/sanitize_unity.cmake. Off by default in a developer's Release tree,
-# where an incremental rebuild would recompile a whole batch and ccache would miss across
-# worktrees. WTSIM_UNITY: the libraries and wtsim (on in the sanitizer tree only: in the Release
-# tree it would change the inlining of the simulator itself, i.e. the binary whose speed
-# docs/performance.md reports); WTSIM_UNITY_TESTS: wtsim_tests (test code only; scripts/setup.sh
-# turns it on for the Release tree too).
+# Unity builds, for the sanitizer tree's cold build (CI): every Eigen/STL/doctest header is parsed
+# and every common template instantiated once per batch of WTSIM_UNITY_BATCH sources instead of
+# once per source. Off in a Release tree: at -O3 a batch of test files took more
+# CPU than its files compiled one by one (docs/performance.md "CI wall time"), an incremental
+# rebuild would recompile a whole batch, ccache would miss across worktrees, and batches of the
+# libraries would change the inlining of the binary whose speed docs/performance.md reports.
+# The exceptions and why: cmake/sanitize_unity.cmake. WTSIM_UNITY: the libraries and wtsim;
+# WTSIM_UNITY_TESTS: wtsim_tests.
 option(WTSIM_UNITY "Unity build of the libraries and wtsim (default: on in the sanitizer tree)" ${WTSIM_SANITIZE})
 option(WTSIM_UNITY_TESTS "Unity build of wtsim_tests (default: on in the sanitizer tree)" ${WTSIM_SANITIZE})
 set(WTSIM_UNITY_BATCH 16 CACHE STRING "Sources per unity batch (WTSIM_UNITY, WTSIM_UNITY_TESTS)")

@@ -1,6 +1,5 @@
 # Unity batches (CMakeLists.txt: WTSIM_UNITY for the libraries and wtsim, WTSIM_UNITY_TESTS for
-# wtsim_tests; both on in the sanitizer tree, the tests' also in scripts/setup.sh's Release tree),
-# and the sources kept out of them.
+# wtsim_tests; both on by default in the sanitizer tree only), and the sources kept out of them.
 # Libraries and wtsim: each source listed below defines, in an anonymous namespace of the same
 # namespace, a name that another source of its target also defines (e.g. `constexpr double pi`, a
 # local `num`/`vec` helper, the SUNDIALS callback tables, the CLI `Args` structs), which is a

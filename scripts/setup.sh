@@ -2,8 +2,7 @@
 # Set up wtsim on a Debian 12 machine: install the Debian packages that are missing
 # (apt-get update only when something must be installed), configure and build (Release).
 # Usage: scripts/setup.sh [--no-build | --no-sanitize | --sanitize]
-#   (no option): the Release build in BUILD_DIR (default build; the test binary a unity build,
-#               WTSIM_UNITY_TESTS, for the cold build time), then the sanitizer tree
+#   (no option): the Release build in BUILD_DIR (default build), then the sanitizer tree
 #               ASAN_BUILD_DIR (default build-asan): -fsanitize=address,undefined at -O1 -g1, a
 #               unity build of only the targets its job runs (wtsim, wtsim_tests, sanitize_canary).
 #               The ctest test `sanitize` of the Release build runs tests/sanitize/run.sh in it
@@ -60,6 +59,6 @@ sanitize_tree=$(realpath -m "$asan_dir")
 # opted out: no tree for the ctest test `sanitize` (it then reports "skipped", even where an old
 # build-asan exists)
 if [ "${1:-}" = "--no-sanitize" ] || [ "${WTSIM_SANITIZE_BUILD:-1}" = 0 ]; then sanitize_tree=""; fi
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DWTSIM_UNITY_TESTS=ON "-DWTSIM_SANITIZE_BUILD_DIR=$sanitize_tree" >/dev/null
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "-DWTSIM_SANITIZE_BUILD_DIR=$sanitize_tree" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 if [ -n "$sanitize_tree" ]; then build_sanitizer_tree; fi

@@ -12,10 +12,11 @@
       ctest -j2 once more in that clone's Release tree on its own (same environment, under
       /usr/bin/time: DIR/ctest_time.txt, output DIR/ctest.log): the test phase of a run whose
       ctest was not reached or that should be told apart from the sanitizer job.
-  tools/ci_timing.py sample --build DIR --every N -o FILE
-      compiles every N-th test source of a configured tree without unity batches (its
-      compile_commands.json) once, writing "user sys wall source" lines: a cheap estimate of
-      what wtsim_tests costs without unity batches (report --non-unity-sample FILE).
+  tools/ci_timing.py sample --build DIR (--every N | --unity-batch UNITY_CXX) -o FILE
+      compiles every N-th test source, or every source of one unity batch of the timed run, of a
+      configured tree without unity batches (its compile_commands.json) once, writing "user sys
+      wall source" lines: what wtsim_tests, or that batch, costs compiled one by one
+      (report --non-unity-sample FILE).
   tools/ci_timing.py report --work DIR [--non-unity-sample FILE] [--doc docs/performance.md]
       the tables from those files: CPU seconds (user + sys, load-independent) and wall seconds
       per phase (Release build, sanitizer build, ctest with the sanitizer job in it), per target
@@ -87,9 +88,15 @@ def sample(args):
     if not entries:
         sys.exit(f"ci_timing: no test sources outside unity batches in {build}/compile_commands.json")
     out = os.path.abspath(args.o)
+    if args.unity_batch:
+        members = re.findall(r'#include "[^"]*/(tests/[^"]+\.cpp)"', open(args.unity_batch).read())
+        chosen = [e for e in entries if any(e["file"].endswith("/" + m) for m in members)]
+        header = f"# unity batch {os.path.basename(args.unity_batch)}: {len(members)}"
+    else:
+        chosen, header = entries[::args.every], f"# of {len(entries)}"
     with open(out, "w") as f:
-        f.write(f"# of {len(entries)}\n")
-    for e in entries[::args.every]:
+        f.write(header + "\n")
+    for e in chosen:
         parts = shlex.split(e["command"])
         parts[parts.index("-o") + 1] = os.path.join(os.path.dirname(out), "ci_timing_sample.o")
         subprocess.run(["/usr/bin/time", "-f", f"%U %S %e {e['file']}", "-a", "-o", out] + parts,
@@ -155,8 +162,8 @@ def report(args):
     if finished:
         wall_total, user_total, sys_total = map(float, open(os.path.join(work, "ci_time.txt")).read().split()[-3:])
         cpu_total = user_total + sys_total
-    else:  # a run still going: what it has done so far
-        wall_total, cpu_total = time.time() - start, None
+    else:  # a run still going, or stopped by hand: what it did until then
+        wall_total, cpu_total = float(info.get("killed", f"{time.time()}").split()[0]) - start, None
     trees = read_compile_times(os.path.join(work, "compile_times.txt"), src)
     log_dir = os.path.join(src, "build", "Testing", "Temporary")
     logs = [os.path.join(log_dir, n) for n in ("LastTest.log", "LastTest.log.tmp") if os.path.exists(os.path.join(log_dir, n))]
@@ -164,7 +171,7 @@ def report(args):
     builds_end = max(r[3] for rows in trees.values() for r in rows)
     out = [SECTION, "",
            f"One run of `.ci/run` on a fresh clone (commit {info['commit'].strip()}, "
-           + (f"exit {info['exit'].strip()}" if finished else f"**not finished**: {wall_total:.0f} s into the run") + ") with an "
+           + (f"exit {info['exit'].strip()}" if finished else f"**not finished**: stopped {wall_total:.0f} s into the run") + ") with an "
            "empty compiler cache and modal cache, timed by `tools/ci_timing.py run --work DIR` and tabulated by "
            "`tools/ci_timing.py report --work DIR --doc docs/performance.md` (the compile and link times come from "
            "cmake/compile_timer.sh as launcher). CPU seconds are user + sys: far steadier than wall seconds on a "
@@ -180,14 +187,15 @@ def report(args):
         cpu = sum(r[0] for r in rows)
         build_cpu += cpu
         wall = max(r[3] for r in rows) - min(r[2] for r in rows)
-        out.append(f"| {names.get(tree, tree)}: {len(rows)} compiles and links | {fmt(cpu)} | {fmt(cpu / 2)} | {fmt(wall)} |")
+        done = "" if finished else ", up to the stop"
+        out.append(f"| {names.get(tree, tree)}: {len(rows)} compiles and links{done} | {fmt(cpu)} | {fmt(cpu / 2)} | {fmt(wall)} |")
     if finished:
         rest_cpu = cpu_total - build_cpu
         out.append(f"| everything else: configure, ctest (the sanitizer job included) | {fmt(rest_cpu)} | {fmt(rest_cpu / 2)} | "
                    f"{fmt(start + wall_total - builds_end)} (after the last link) |")
         out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
     else:
-        out.append(f"| the run so far (not finished) | – | – | {fmt(wall_total)} |")
+        out.append(f"| the run until it was stopped (not finished) | – | – | {fmt(wall_total)} |")
     ctest_time = os.path.join(work, "ctest_time.txt")
     if os.path.exists(ctest_time):
         lines = open(ctest_time).read().splitlines()
@@ -195,6 +203,10 @@ def report(args):
         note = [x for x in lines if x.startswith("#")]
         out.append(f"| ctest on its own afterwards (`tools/ci_timing.py ctest`; {note[-1][2:] if note else ''}) | "
                    f"{fmt(user + sys_)} | {fmt((user + sys_) / 2)} | {fmt(wall)} |")
+    if not finished:
+        missing = [n for t, n in (("build-asan", "the sanitizer build"),) if t not in trees] + ([] if tests else ["ctest (the sanitizer job included)"])
+        if missing:
+            out += ["", "The run was stopped before " + " and ".join(missing) + ": not measured here."]
     out += ["", "Per target (CPU s of its compiles; `link:` rows are the executables' links):", "",
             "| target | " + " | ".join(sorted(trees)) + " |", "|---|" + "---:|" * len(trees)]
     per_target = {tree: collections.Counter() for tree in trees}
@@ -208,7 +220,16 @@ def report(args):
         heaviest = sorted(trees[tree], key=lambda r: -r[0])[:8]
         out += ["", f"Heaviest compiles in `{tree}` (CPU s): " +
                 "; ".join(f"{os.path.basename(r[4]).replace('.o', '')} {r[0]:.0f}" for r in heaviest) + "."]
-    if args.non_unity_sample:
+    batch = re.search(r"# unity batch (\S+): (\d+)", open(args.non_unity_sample).read()) if args.non_unity_sample else None
+    if batch:
+        rows = [line.split(maxsplit=3) for line in open(args.non_unity_sample) if line.strip() and not line.startswith("#")]
+        one_by_one = sum(float(r[0]) + float(r[1]) for r in rows)
+        name = batch.group(1).removesuffix(".cxx") + ".cxx.o"
+        in_batch = [r[0] for r in trees.get("build", []) if r[4].endswith("/" + name)]
+        out += ["", f"wtsim_tests' unity batch {batch.group(1)} ({batch.group(2)} test files) with the Release flags: "
+                f"{fmt(sum(in_batch)) if in_batch else '?'} CPU s as one batch, {fmt(one_by_one)} CPU s for "
+                f"{len(rows)} of its files compiled one by one (`tools/ci_timing.py sample --unity-batch`)."]
+    elif args.non_unity_sample:
         rows = [line.split(maxsplit=3) for line in open(args.non_unity_sample) if line.strip() and not line.startswith("#")]
         total = re.search(r"# of (\d+)", open(args.non_unity_sample).read())
         if not total or not rows:
@@ -220,7 +241,7 @@ def report(args):
                 f"one by one with the Release flags, mean {mean:.1f} CPU s): about {fmt(mean * total)} CPU s, against "
                 f"{fmt(unity)} CPU s in unity batches above."]
     test_sum = sum(t for _, t in tests)
-    out += ["", f"ctest: {len(tests)} tests, {fmt(test_sum)} s summed over their own wall times (two at a time; "
+    out += [] if not tests else ["", f"ctest: {len(tests)} tests, {fmt(test_sum)} s summed over their own wall times (two at a time; "
             "`sanitize` alone). Longest:", "", "| test | s |", "|---|---:|"]
     for name, t in sorted(tests, key=lambda x: -x[1])[:12]:
         out.append(f"| {name} | {t:.0f} |")
@@ -259,16 +280,17 @@ canary, in unity batches) and then `ctest -j2`, where the test `sanitize` (tests
 the instrumented unit tests, one process per test file, and a 2 ms run of every paper case) runs
 first and alone, and the other tests two at a time.
 
-Cut in issue #18 session 6, keeping every check: the Release tree of `scripts/setup.sh` compiles
-wtsim_tests in the sanitizer tree's unity batches (`-DWTSIM_UNITY_TESTS=ON`; test code only, so the
-simulator binary is unchanged); each `case_run_*` test waits for its `case_check_*` (ctest
-`DEPENDS`), which has built the case's modal bases into the shared cache, instead of building them
-a second time beside it. Tried and left out: precompiled headers (GCC 12) saved only a fraction of
-a second on the sample sources compiled with and without one (Eigen's front end is a small part of
-a Release compile; the PCH load costs nearly as much) and would make ccache miss without its PCH
-sloppiness settings; a unity build of the Release libraries would change the inlining of the
-binary whose speed this page reports. The benchmarks (bench/, {fmt(bench)} CPU s of compiles and
-links) are built but not run by CI; keeping them built keeps them compiling."""
+Cut in issue #18 session 6, keeping every check: each `case_run_*` test waits for its
+`case_check_*` (ctest `DEPENDS`), which has built the case's modal bases into the shared cache,
+instead of building the same bases a second time beside it. Tried and left out: the sanitizer
+tree's unity batches for wtsim_tests in the Release tree (`-DWTSIM_UNITY_TESTS=ON`, still an
+option): at -O3 the batch compared above took more CPU as one batch than its files one by one, and
+being one process it cannot use the second core; precompiled headers (GCC 12) saved only a
+fraction of a second on sample sources compiled with and without one (Eigen's front end is a small
+part of a Release compile; loading the PCH costs nearly as much) and would make ccache miss without
+its PCH sloppiness settings; a unity build of the Release libraries would change the inlining of
+the binary whose speed this page reports. The benchmarks (bench/, {fmt(bench)} CPU s of compiles
+and links) are built but not run by CI; keeping them built keeps them compiling."""
 
 
 def main():
@@ -288,6 +310,7 @@ def main():
     m = sub.add_parser("sample")
     m.add_argument("--build", required=True)
     m.add_argument("--every", type=int, default=9)
+    m.add_argument("--unity-batch")
     m.add_argument("-o", required=True)
     args = p.parse_args()
     sys.exit({"run": run, "report": report, "ctest": ctest, "sample": sample}[args.cmd](args))
