@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "model/contact/contact_geometry_conicity.hpp"
+#include "model/core/simd_clones.hpp"
 
 namespace wtsim::contact {
 
@@ -258,6 +259,19 @@ bool interp_walk(const std::vector<FramePoint>& w, double sign, double q, std::s
   h = (1 - u) * w[k].h + u * w[k + 1].h;
   aux = (1 - u) * w[k].aux + u * w[k + 1].aux;
   return true;
+}
+
+// out[j] = Σ_r W[r] column[rows[r] · n + j], j < n: one interpolated row of a per-s column (the
+// lookup's hot loop; the two clones round identically).
+WTSIM_AVX2_CLONES void combine_rows_n(const double* r0, const double* r1, const double* r2, const double* r3,
+                                      double w0, double w1, double w2, double w3, std::size_t n,
+                                      double* __restrict out) {
+  for (std::size_t j = 0; j < n; ++j) out[j] = w0 * r0[j] + w1 * r1[j] + w2 * r2[j] + w3 * r3[j];
+}
+void combine_rows(const std::vector<double>& column, std::size_t n, const std::size_t (&rows)[4], const double (&W)[4],
+                  double* out) {
+  const double* c = column.data();
+  combine_rows_n(c + rows[0] * n, c + rows[1] * n, c + rows[2] * n, c + rows[3] * n, W[0], W[1], W[2], W[3], n, out);
 }
 
 std::size_t bracket_index(const std::vector<double>& v, double x) {
@@ -558,11 +572,11 @@ void ContactGeometryTable::build(const ProfileCurve* wheels[2], const ProfileCur
   }
 }
 
-ContactLookupWorkspace ContactGeometryTable::make_workspace() const {
+ContactLookupWorkspace ContactGeometryTable::make_workspace(bool with_surface_slope) const {
   ContactLookupWorkspace ws;
   ws.separation.assign(s_.size(), 0.0);
   ws.longitudinal_curvature.assign(s_.size(), 0.0);
-  ws.surface_slope.assign(s_.size(), 0.0);
+  if (with_surface_slope) ws.surface_slope.assign(s_.size(), 0.0);
   return ws;
 }
 
@@ -578,7 +592,7 @@ ContactGeometryTable::TangentWeights ContactGeometryTable::row_tangent(WheelSide
 void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace& ws, ContactSample& out) const {
   if (!(dy >= dy_.front() && dy <= dy_.back())) throw OutOfTableRange(dy, dy_.front(), dy_.back());
   if (ws.separation.size() != s_.size() || ws.longitudinal_curvature.size() != s_.size() ||
-      ws.surface_slope.size() != s_.size()) {
+      (!ws.surface_slope.empty() && ws.surface_slope.size() != s_.size())) {
     throw std::invalid_argument("contact table lookup: workspace does not match the table's s-grid (use make_workspace())");
   }
   const ContactTableSide& c = side_[static_cast<int>(w)];
@@ -613,28 +627,10 @@ void ContactGeometryTable::lookup(WheelSide w, double dy, ContactLookupWorkspace
   auto cub = [&](const std::vector<double>& v) { return W[0] * v[im] + W[1] * v[i0] + W[2] * v[i1] + W[3] * v[i2]; };
   auto der = [&](const std::vector<double>& v) { return D[0] * v[im] + D[1] * v[i0] + D[2] * v[i1] + D[3] * v[i2]; };
   auto lin = [&](const std::vector<double>& v) { return (1.0 - u) * v[i0] + u * v[i1]; };
-  const std::size_t ns = s_.size();
-  const double* sm = c.separation.data() + im * ns;
-  const double* s0 = c.separation.data() + i0 * ns;
-  const double* s1 = c.separation.data() + i1 * ns;
-  const double* s2 = c.separation.data() + i2 * ns;
-  const double* km = c.longitudinal_curvature_s.data() + im * ns;
-  const double* k0 = c.longitudinal_curvature_s.data() + i0 * ns;
-  const double* k1 = c.longitudinal_curvature_s.data() + i1 * ns;
-  const double* k2 = c.longitudinal_curvature_s.data() + i2 * ns;
-  double* __restrict so = ws.separation.data();
-  double* __restrict ko = ws.longitudinal_curvature.data();
-  const double w0 = W[0], w1 = W[1], w2 = W[2], w3 = W[3];
-  for (std::size_t j = 0; j < ns; ++j) so[j] = w0 * sm[j] + w1 * s0[j] + w2 * s1[j] + w3 * s2[j];
-  for (std::size_t j = 0; j < ns; ++j) ko[j] = w0 * km[j] + w1 * k0[j] + w2 * k1[j] + w3 * k2[j];
-  {
-    const double* am = c.surface_slope.data() + im * ns;
-    const double* a0 = c.surface_slope.data() + i0 * ns;
-    const double* a1 = c.surface_slope.data() + i1 * ns;
-    const double* a2 = c.surface_slope.data() + i2 * ns;
-    double* __restrict ao = ws.surface_slope.data();
-    for (std::size_t j = 0; j < ns; ++j) ao[j] = w0 * am[j] + w1 * a0[j] + w2 * a1[j] + w3 * a2[j];
-  }
+  const std::size_t rows[4] = {im, i0, i1, i2};
+  combine_rows(c.separation, s_.size(), rows, W, ws.separation.data());
+  combine_rows(c.longitudinal_curvature_s, s_.size(), rows, W, ws.longitudinal_curvature.data());
+  if (!ws.surface_slope.empty()) combine_rows(c.surface_slope, s_.size(), rows, W, ws.surface_slope.data());
   out.gap.contact_angle = cub(c.contact_angle);
   out.gap.rolling_radius = cub(c.rolling_radius);
   out.gap.s = s_;

@@ -222,8 +222,10 @@ class ContactGeometryTable {
   /// m, track-frame Y of the rail origin (crown) for each side (0 = left)
   double rail_origin_y(WheelSide w) const { return rail_y0_[static_cast<int>(w)]; }
 
-  /// Allocates buffers of the s-grid size (call once, outside the time loop).
-  ContactLookupWorkspace make_workspace() const;
+  /// Allocates buffers of the s-grid size (call once, outside the time loop). Without
+  /// `with_surface_slope`, lookups leave the sample's gap.surface_slope empty (only the patch
+  /// contact reference reads it; one of the three per-s interpolations saved).
+  ContactLookupWorkspace make_workspace(bool with_surface_slope = true) const;
 
   /// Interpolate wheel `w` at Δy (m): cubic Hermite between rows with the tangents of
   /// row_tangent (C¹ in Δy, so the contact energy's gradient, i.e. the lateral potential force,

@@ -41,6 +41,10 @@ void ContactPatchField::clear_tangential() {
   std::fill_n(traction_y.begin(), nc, 0.0);
   std::fill_n(work_density.begin(), nc, 0.0);
   std::fill_n(slip.begin(), nc, std::uint8_t{0});
+  reset_tangential_totals();
+}
+
+void ContactPatchField::reset_tangential_totals() {
   fx = fy = mz = wear_number = frictional_work = 0.0;
   for (int p = 0; p < n_patches; ++p) {
     auto& s = patches[p];
@@ -50,6 +54,11 @@ void ContactPatchField::clear_tangential() {
 
 void ContactPatchField::clear() {
   clear_tangential();
+  reset_totals();
+}
+
+void ContactPatchField::reset_totals() {
+  fx = fy = mz = wear_number = frictional_work = 0.0;
   n_patches = 0;
   approach = normal_force = area = 0.0;
   std::fill(patches.begin(), patches.end(), PatchSummary{});

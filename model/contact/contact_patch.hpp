@@ -67,6 +67,23 @@ struct ContactPatchField {
   void clear();
   /// Zero the tangential results only (tractions, slip map, forces).
   void clear_tangential();
+  /// Zero the totals and the patch summaries (n_patches = 0) but not the cell arrays: for a
+  /// normal solver that writes every cell it makes valid with set_normal_cell (one pass over the
+  /// cells instead of a clearing pass and a filling pass).
+  void reset_totals();
+  /// Cell c of a normal solution: its geometry and pressure, and zero tangential results.
+  void set_normal_cell(int c, double x, double s, double dx, double p) {
+    const auto i = static_cast<std::size_t>(c);
+    cell_x[i] = x;
+    cell_s[i] = s;
+    cell_dx[i] = dx;
+    pressure[i] = p;
+    traction_x[i] = traction_y[i] = work_density[i] = 0.0;
+    slip[i] = 0;
+  }
+  /// Zero the totals of the tangential results (forces, per-patch tangential summaries), not the
+  /// cell arrays: for a tangential solver that writes every valid cell.
+  void reset_tangential_totals();
   /// Multiply the normal pressure (cells, totals, patch forces and peaks) by `factor` ≥ 0, keeping
   /// the patch shape: a normal problem whose force comes from elsewhere (strip_law_energy.hpp).
   void scale_normal_pressure(double factor);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,50 @@ double inverse_distance_primitive(double x, double y) {
   return ((x > 0.0) == (y > 0.0)) ? v : -v;
 }
 
+// Every sample finite and s strictly ascending, in one branch-free pass (it runs on every
+// solve, so it must vectorise); validate_gap looks for the offending sample only if it fails.
+bool gap_samples_valid(const ContactGapView& g) {
+  constexpr double largest = std::numeric_limits<double>::max();
+  const double *s = g.s.data(), *h = g.separation.data(), *k = g.longitudinal_curvature.data();
+  const std::size_t n = g.s.size();
+  unsigned bad = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    bad |= unsigned(!(std::abs(s[i]) <= largest)) | unsigned(!(std::abs(h[i]) <= largest)) |
+           unsigned(!(std::abs(k[i]) <= largest));
+  for (std::size_t i = 1; i < n; ++i) bad |= unsigned(!(s[i] > s[i - 1]));
+  return bad == 0;
+}
+
+// G(X) = F(X, S2) − F(X, S1) for one strip's lateral cell edges S1 < S2, so that the exact
+// integral over the cell [X1, X2] × [S1, S2] is G(X2) − G(X1) and consecutive cells share G at
+// their common edge. With F = sx sy (ax ln((ay + r)/ax) + ay ln((ax + r)/ay)) (the primitive
+// above), the two X terms combine into one logarithm: ln((a2 + r2)/(a1 + r1)) when S1, S2 have
+// the same sign, ln((a2 + r2)(a1 + r1)/ax²) when they straddle 0, so an edge costs three
+// logarithms instead of four (the same exact value, other roundings).
+class StripEdgeIntegral {
+ public:
+  StripEdgeIntegral(double S1, double S2)
+      : a1_(std::abs(S1)), a2_(std::abs(S2)), sg1_(sign(S1)), sg2_(sign(S2)), S1sq_(S1 * S1), S2sq_(S2 * S2) {}
+  double operator()(double X) const {
+    const double ax = std::abs(X);
+    if (ax == 0.0) return 0.0;  // F(0, y) = 0
+    const double X2 = X * X;
+    const double r1 = std::sqrt(X2 + S1sq_), r2 = std::sqrt(X2 + S2sq_);
+    double v;  // ax-terms: sg2 ax ln((a2 + r2)/ax) − sg1 ax ln((a1 + r1)/ax)
+    if (sg1_ == sg2_) v = sg2_ * ax * std::log((a2_ + r2) / (a1_ + r1));
+    else if (sg1_ == 0.0) v = sg2_ * ax * std::log((a2_ + r2) / ax);
+    else if (sg2_ == 0.0) v = -sg1_ * ax * std::log((a1_ + r1) / ax);
+    else v = sg2_ * ax * std::log((a2_ + r2) * (a1_ + r1) / X2);  // sg1 = −sg2
+    if (a2_ > 0.0) v += sg2_ * a2_ * std::log((ax + r2) / a2_);
+    if (a1_ > 0.0) v -= sg1_ * a1_ * std::log((ax + r1) / a1_);
+    return X > 0.0 ? v : -v;
+  }
+
+ private:
+  static double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+  double a1_, a2_, sg1_, sg2_, S1sq_, S2sq_;
+};
+
 void validate_gap(const ContactGapView& g) {
   const std::size_t n = g.s.size();
   if (n < 3)
@@ -34,6 +79,7 @@ void validate_gap(const ContactGapView& g) {
                                 std::to_string(g.longitudinal_curvature.size()) + ") must have the same length");
   if (!std::isfinite(g.contact_angle))
     throw std::invalid_argument("EKP: contact angle must be finite, got " + num(g.contact_angle));
+  if (gap_samples_valid(g)) return;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(g.s[i]) || !std::isfinite(g.separation[i]) || !std::isfinite(g.longitudinal_curvature[i]))
       throw std::invalid_argument("EKP: contact gap sample " + std::to_string(i) + " is not finite");
@@ -73,8 +119,8 @@ double unit_displacement(const ContactPatchField& field, int p, double ds, doubl
       const double Xc = x0 - k * dx;
       const double X2c = Xc * Xc;
       const double r2 = X2c + Sc2;
-      const double inv_r = 1.0 / std::sqrt(r2);
-      return inv_r + (cx * (2.0 * X2c - Sc2) + cs * (2.0 * Sc2 - X2c)) * inv_r / (r2 * r2);
+      const double inv_r = 1.0 / std::sqrt(r2), inv_r2 = inv_r * inv_r;  // one division per cell
+      return inv_r + (cx * (2.0 * X2c - Sc2) + cs * (2.0 * Sc2 - X2c)) * (inv_r * inv_r2 * inv_r2);
     };
     // Cells closer than 3 h (index range [k_lo, k_hi], empty when the strip is far): exact
     // rectangle integral within 2 h, smoothstep blend toward the far-field rule between 2 h and
@@ -100,7 +146,8 @@ double unit_displacement(const ContactPatchField& field, int p, double ds, doubl
     }
     if (k < nc) acc0 += pk[k] * far_rule(k);
     double strip_u = (acc0 + acc1) * dx * ds;
-    double cached_x = 0.0, f1_cached = 0.0, f2_cached = 0.0;
+    const StripEdgeIntegral G(S1, S2);
+    double cached_x = 0.0, g_cached = 0.0;
     bool have_cache = false;
     for (int q2 = k_lo; q2 <= k_hi; ++q2) {
       // Consecutive cells share an edge: reuse the previous lower edge bit-for-bit.
@@ -114,21 +161,12 @@ double unit_displacement(const ContactPatchField& field, int p, double ds, doubl
       }
       const double t = std::sqrt(dist2) / hmax - 2.0;
       const double w_far = t <= 0.0 ? 0.0 : t * t * (3.0 - 2.0 * t);
-      double f2_hi, f1_hi;  // F(X2, S2), F(X2, S1)
-      if (have_cache) {
-        f2_hi = f2_cached;
-        f1_hi = f1_cached;
-      } else {
-        f2_hi = inverse_distance_primitive(X2, S2);
-        f1_hi = inverse_distance_primitive(X2, S1);
-      }
-      const double f2_lo = inverse_distance_primitive(X1, S2), f1_lo = inverse_distance_primitive(X1, S1);
-      double I = (1.0 - w_far) * (f2_hi - f2_lo - f1_hi + f1_lo);
+      const double g_hi = have_cache ? g_cached : G(X2), g_lo = G(X1);
+      double I = (1.0 - w_far) * (g_hi - g_lo);
       if (w_far > 0.0) I += w_far * far_rule(q2) * dx * ds;  // dist > 2 h here: r > 0
       strip_u += pk[q2] * I;
       cached_x = X1;
-      f2_cached = f2_lo;
-      f1_cached = f1_lo;
+      g_cached = g_lo;
       have_cache = true;
     }
     u_unit += strip_u;
@@ -157,7 +195,7 @@ void EkpNormalSolver::solve(const ContactGapView& gap, double approach, double y
                             ContactPatchField& field) const {
   if (!std::isfinite(approach)) throw std::invalid_argument("EKP: approach must be finite, got " + num(approach));
   if (!std::isfinite(yaw)) throw std::invalid_argument("EKP: yaw angle must be finite, got " + num(yaw));
-  field.clear();
+  field.reset_totals();  // the cells made valid below are all written (set_normal_cell)
   field.side = side;
   if (!(approach > 0.0)) return;  // separated surfaces: no contact, not an error
   validate_gap(gap);
@@ -226,12 +264,8 @@ void EkpNormalSolver::solve(const ContactGapView& gap, double approach, double y
       field.strip_x_leading[js] = xc + a;
       const double dx = 2.0 * a / nc;
       for (int k = 0; k < nc; ++k) {
-        const int c = js * nc + k;
         const double u = 1.0 - (2.0 * k + 1.0) / nc;
-        field.cell_x[c] = xc + a * u;
-        field.cell_s[c] = sj;
-        field.cell_dx[c] = dx;
-        field.pressure[c] = a * field.unit_shape[k];
+        field.set_normal_cell(js * nc + k, xc + a * u, sj, dx, a * field.unit_shape[k]);
       }
       sum_a2 += a * a;
       max_a = std::max(max_a, a);

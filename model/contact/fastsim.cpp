@@ -1,12 +1,24 @@
 #include "model/contact/fastsim.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
 #include "model/contact/kalker_coefficients.hpp"
 
 namespace wtsim::contact {
+namespace {
+// Tangential results of cells [first, first + count) without contact: zero.
+void zero_tangential_cells(ContactPatchField& field, int first, int count) {
+  const auto b = static_cast<std::size_t>(first), n = static_cast<std::size_t>(count);
+  std::fill_n(field.traction_x.begin() + b, n, 0.0);
+  std::fill_n(field.traction_y.begin() + b, n, 0.0);
+  std::fill_n(field.work_density.begin() + b, n, 0.0);
+  std::fill_n(field.slip.begin() + b, n, std::uint8_t{0});
+}
+}  // namespace
 
 Fastsim::Fastsim(const FastsimSettings& settings) : settings_(settings) {
   if (!(settings.youngs_modulus > 0.0) || !std::isfinite(settings.youngs_modulus))
@@ -22,7 +34,9 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, do
   if (!std::isfinite(cr.longitudinal) || !std::isfinite(cr.lateral) || !std::isfinite(cr.spin))
     throw std::invalid_argument("FASTSIM: creepages must be finite, got xi = " + std::to_string(cr.longitudinal) +
                                 ", eta = " + std::to_string(cr.lateral) + ", phi = " + std::to_string(cr.spin) + " 1/m");
-  field.clear_tangential();
+  // Every valid cell is written below (a strip or patch without contact gets zeros), so only the
+  // totals need resetting: no clearing pass over the cell arrays.
+  field.reset_tangential_totals();
   const double xi = cr.longitudinal, eta = cr.lateral, phi = cr.spin;
   const double sigma = lateral_sign(field.side);
   const int ns = field.strips_per_patch(), nc = field.cells_per_strip();
@@ -30,7 +44,10 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, do
   for (int p = 0; p < field.n_patches; ++p) {
     auto& sum = field.patches[p];
     const double ae = sum.equivalent_semi_axis_x, be = sum.equivalent_semi_axis_y;
-    if (!(ae > 0.0 && be > 0.0)) continue;
+    if (!(ae > 0.0 && be > 0.0)) {
+      zero_tangential_cells(field, p * ns * nc, ns * nc);
+      continue;
+    }
     auto flex = fastsim_flexibilities(ae, be, shear_modulus_, settings_.poisson_ratio);
     if (settings_.flexibility == FlexibilityModel::single_weighted) {
       const double L = weighted_flexibility(flex, std::sqrt(ae * be), xi, eta, phi);
@@ -42,7 +59,10 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, do
       const int js = p * ns + j;
       const double xl = field.strip_x_leading[js];
       const double len = xl - field.strip_x_trailing[js];
-      if (len <= 0.0) continue;
+      if (len <= 0.0) {
+        zero_tangential_cells(field, js * nc, nc);
+        continue;
+      }
       const double y = sigma * (field.strip_s[js] - spin_pole_s);  // from the spin pole
       const double ds = field.strip_width[js];
       const double dx = len / nc;
@@ -62,6 +82,8 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, do
           px = qx;
           py = qy;
           adhesion_area += dA;
+          field.slip[c] = 0;
+          field.work_density[c] = 0.0;
         } else {
           const double scale = bound / std::sqrt(q2);
           px = qx * scale;

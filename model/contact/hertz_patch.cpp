@@ -7,7 +7,7 @@
 namespace wtsim::contact {
 
 void fill_hertz_patch(const HertzSolution& hz, WheelSide side, ContactPatchField& field) {
-  field.clear();
+  field.reset_totals();  // every cell made valid below is written (set_normal_cell)
   field.side = side;
   if (!hz.in_contact()) return;
   const double a = hz.semi_axis_x, b = hz.semi_axis_y;
@@ -25,10 +25,8 @@ void fill_hertz_patch(const HertzSolution& hz, WheelSide side, ContactPatchField
     for (int k = 0; k < nc; ++k) {
       const int c = j * nc + k;
       const double x = aj - (k + 0.5) * dx;
-      field.cell_x[c] = x;
-      field.cell_s[c] = sj;
-      field.cell_dx[c] = dx;
-      field.pressure[c] = hz.max_pressure * std::sqrt(std::max(0.0, 1.0 - (x / a) * (x / a) - (sj / b) * (sj / b)));
+      field.set_normal_cell(c, x, sj, dx,
+                            hz.max_pressure * std::sqrt(std::max(0.0, 1.0 - (x / a) * (x / a) - (sj / b) * (sj / b))));
       discrete_load += field.pressure[c] * dx * ds;
     }
     max_len = std::max(max_len, 2.0 * aj);

@@ -22,7 +22,7 @@ ContactPotentialGradient::ContactPotentialGradient(const contact::ContactGeometr
       poisson_ratio_(s.poisson_ratio),
       ekp_(contact::EkpSettings{s.youngs_modulus, s.poisson_ratio, s.virtual_penetration_factor}),
       field_(s.max_patches, s.strips, s.cells_per_strip),
-      workspace_(table.make_workspace()) {}
+      workspace_(table.make_workspace(false)) {}  // the shifted gap's normal problem only
 
 double ContactPotentialGradient::hertz(const contact::ContactSample& sample, double approach) const {
   if (!(approach > 0.0) || sample.piece_constant) return 0.0;

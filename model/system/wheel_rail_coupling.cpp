@@ -67,7 +67,7 @@ WheelRailCoupling::WheelRailCoupling(const WheelRailCouplingSettings& settings,
       rail_geometric_(rail_grid_.make_work_probe()),
       rigid_path_(*table_, settings.side),
       potential_(*table_, settings.side, settings.solver),
-      lookup_ws_(table_->make_workspace()),
+      lookup_ws_(table_->make_workspace(settings.reference == contact::ContactReference::patch)),  // the slope: patch reference only
       solver_(settings.solver) {
   if (!(settings.speed > 0.0))
     throw std::invalid_argument("wheel-rail coupling: the speed must be > 0 m/s (got " + std::to_string(settings.speed) + ")");
