@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "model/contact/hertz.hpp"
+#include "model/core/simd_clones.hpp"
 
 namespace wtsim::contact {
 namespace {
@@ -25,18 +25,32 @@ double inverse_distance_primitive(double x, double y) {
   return ((x > 0.0) == (y > 0.0)) ? v : -v;
 }
 
-// Every sample finite and s strictly ascending, in one branch-free pass (it runs on every
-// solve, so it must vectorise); validate_gap looks for the offending sample only if it fails.
+// Every sample finite and s strictly ascending, branch-free in blocks of four (it runs on every
+// solve); validate_gap looks for the offending sample only if it fails. 0·x is 0 for finite x
+// and NaN otherwise, so a sum of them stays 0 exactly when every sample is finite.
+WTSIM_AVX2_CLONES bool gap_samples_valid_n(const double* s, const double* h, const double* k, std::size_t n) {
+  using core::at4;
+  using core::Vec4;
+  using Mask4 = long long __attribute__((vector_size(32)));
+  Vec4 zero_if_finite = {0.0, 0.0, 0.0, 0.0};
+  Mask4 descending = {0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 5 <= n; i += 4) {
+    const Vec4 si = at4(s + i);
+    zero_if_finite += si * 0.0 + at4(h + i) * 0.0 + at4(k + i) * 0.0;
+    descending |= at4(s + i + 1) <= si;
+  }
+  double tail = 0.0;
+  bool ok = true;
+  for (; i < n; ++i) {
+    tail += s[i] * 0.0 + h[i] * 0.0 + k[i] * 0.0;
+    if (i + 1 < n) ok = ok && s[i + 1] > s[i];
+  }
+  for (int l = 0; l < 4; ++l) ok = ok && zero_if_finite[l] == 0.0 && descending[l] == 0;
+  return ok && tail == 0.0;
+}
 bool gap_samples_valid(const ContactGapView& g) {
-  constexpr double largest = std::numeric_limits<double>::max();
-  const double *s = g.s.data(), *h = g.separation.data(), *k = g.longitudinal_curvature.data();
-  const std::size_t n = g.s.size();
-  unsigned bad = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    bad |= unsigned(!(std::abs(s[i]) <= largest)) | unsigned(!(std::abs(h[i]) <= largest)) |
-           unsigned(!(std::abs(k[i]) <= largest));
-  for (std::size_t i = 1; i < n; ++i) bad |= unsigned(!(s[i] > s[i - 1]));
-  return bad == 0;
+  return gap_samples_valid_n(g.s.data(), g.separation.data(), g.longitudinal_curvature.data(), g.s.size());
 }
 
 // G(X) = F(X, S2) − F(X, S1) for one strip's lateral cell edges S1 < S2, so that the exact
