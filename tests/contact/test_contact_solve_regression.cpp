@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "model/contact/contact_geometry_table.hpp"
+#include "model/contact/contact_reference.hpp"
 #include "model/contact/contact_solver.hpp"
 #include "model/contact/hertz.hpp"
 #include "model/geometry/s1002_wheel.hpp"
@@ -210,6 +211,33 @@ TEST_CASE("Contact solve regression: S1002 / UIC60 lookups, EKP, FASTSIM and Her
   CHECK(n == all.size());
   CHECK(two_patch > 0);  // the flange-root shifts exercise the two-patch path
   MESSAGE("largest relative difference " << worst << " over " << n << " cases (" << two_patch << " with two patches)");
+}
+
+}  // namespace test_contact_solve_regression
+
+namespace test_contact_solve_regression {
+
+TEST_CASE("Contact table lookup without the surface slope: the same gap, the slope left empty, the point reference") {
+  const auto& t = table();
+  auto with = t.make_workspace(), without = t.make_workspace(false);
+  contact::ContactSample a, b;
+  for (double dy : {-5.3e-3, 0.0, 2.05e-3, 4.9e-3}) {
+    CAPTURE(dy);
+    t.lookup(WheelSide::left, dy, with, a);
+    t.lookup(WheelSide::left, dy, without, b);
+    CHECK(a.gap.surface_slope.size() == a.gap.s.size());
+    CHECK(b.gap.surface_slope.empty());
+    for (std::size_t j = 0; j < a.gap.s.size(); ++j) {  // bitwise: the same row combination
+      CHECK(a.gap.separation[j] == b.gap.separation[j]);
+      CHECK(a.gap.longitudinal_curvature[j] == b.gap.longitudinal_curvature[j]);
+    }
+    contact::ContactPatchField field(4, 19, 20);
+    const contact::EkpNormalSolver ekp({E, nu, 0.5});
+    ekp.solve_for_load(b.gap, 78e3, 0.0, WheelSide::left, field);
+    const auto ref = contact::contact_reference(contact::ContactReference::patch, b.gap, field);
+    CHECK(ref.s == 0.0);  // no slope: the point reference (contact_reference.hpp)
+    CHECK(ref.contact_angle == b.gap.contact_angle);
+  }
 }
 
 }  // namespace test_contact_solve_regression
