@@ -14,6 +14,7 @@
 ///     track +Y (left) on both wheels. Tangential forces and creepages use (x, y).
 /// Forces are those exerted *by the rail on the wheel*, in the contact frame: N along +n,
 /// Fx along x, Fy along y, spin moment Mz about n through the contact point (x = y = 0).
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -71,7 +72,9 @@ struct ContactPatchField {
   /// normal solver that writes every cell it makes valid with set_normal_cell (one pass over the
   /// cells instead of a clearing pass and a filling pass).
   void reset_totals();
-  /// Cell c of a normal solution: its geometry and pressure, and zero tangential results.
+  /// Cell c of a normal solution: its geometry and pressure, and zero tractions and work density
+  /// (the slip map by clear_slip over the strip: a byte store in this loop may alias every
+  /// buffer pointer, which then would be reloaded per cell).
   void set_normal_cell(int c, double x, double s, double dx, double p) {
     const auto i = static_cast<std::size_t>(c);
     cell_x[i] = x;
@@ -79,7 +82,10 @@ struct ContactPatchField {
     cell_dx[i] = dx;
     pressure[i] = p;
     traction_x[i] = traction_y[i] = work_density[i] = 0.0;
-    slip[i] = 0;
+  }
+  /// Slip map of cells [first, first + count): adhesion (0).
+  void clear_slip(int first, int count) {
+    std::fill_n(slip.begin() + first, count, std::uint8_t{0});
   }
   /// Zero the totals of the tangential results (forces, per-patch tangential summaries), not the
   /// cell arrays: for a tangential solver that writes every valid cell.

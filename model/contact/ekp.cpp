@@ -209,7 +209,7 @@ void EkpNormalSolver::solve(const ContactGapView& gap, double approach, double y
                             ContactPatchField& field) const {
   if (!std::isfinite(approach)) throw std::invalid_argument("EKP: approach must be finite, got " + num(approach));
   if (!std::isfinite(yaw)) throw std::invalid_argument("EKP: yaw angle must be finite, got " + num(yaw));
-  field.reset_totals();  // the cells made valid below are all written (set_normal_cell)
+  field.reset_totals();  // the cells made valid below are all written (set_normal_cell, clear_slip)
   field.side = side;
   if (!(approach > 0.0)) return;  // separated surfaces: no contact, not an error
   validate_gap(gap);
@@ -281,6 +281,7 @@ void EkpNormalSolver::solve(const ContactGapView& gap, double approach, double y
         const double u = 1.0 - (2.0 * k + 1.0) / nc;
         field.set_normal_cell(js * nc + k, xc + a * u, sj, dx, a * field.unit_shape[k]);
       }
+      field.clear_slip(js * nc, nc);
       sum_a2 += a * a;
       max_a = std::max(max_a, a);
       area += 2.0 * a * ds;

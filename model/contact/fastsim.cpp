@@ -68,34 +68,42 @@ void Fastsim::solve(const Creepages& cr, double mu, ContactPatchField& field, do
       const double dx = len / nc;
       const double dA = dx * ds;
       double px = 0.0, py = 0.0, x_prev = xl;
-      for (int k = 0; k < nc; ++k) {
-        const int c = js * nc + k;
-        const double x = field.cell_x[c];
+      // the strip's cells through local pointers: the byte stores of the slip map may alias any
+      // buffer pointer in memory, which would be reloaded per cell
+      const int c0 = js * nc;
+      const double* cell_x = field.cell_x.data() + c0;
+      const double* pressure = field.pressure.data() + c0;
+      double* traction_x = field.traction_x.data() + c0;
+      double* traction_y = field.traction_y.data() + c0;
+      double* work_density = field.work_density.data() + c0;
+      std::uint8_t* slip = field.slip.data() + c0;
+      for (int c = 0; c < nc; ++c) {
+        const double x = cell_x[c];
         const double h = x_prev - x;  // dx/2 for the first cell, dx afterwards
         const double x_mid = 0.5 * (x_prev + x);
         // Elastic trial step from the upstream point (adhesion).
         const double qx = px - h * (gx - gs * y);
         const double qy = py - h * (gy + gs * x_mid);
-        const double bound = mu * field.pressure[c];
+        const double bound = mu * pressure[c];
         const double q2 = qx * qx + qy * qy;
         if (q2 <= bound * bound) {
           px = qx;
           py = qy;
           adhesion_area += dA;
-          field.slip[c] = 0;
-          field.work_density[c] = 0.0;
+          slip[c] = 0;
+          work_density[c] = 0.0;
         } else {
           const double scale = bound / std::sqrt(q2);
           px = qx * scale;
           py = qy * scale;
-          field.slip[c] = 1;
+          slip[c] = 1;
           // Slip per unit rolling distance s = L (p − p_trial) / h; work density −p·s ≥ 0.
           const double sx = flex.l1 * (px - qx) / h, sy = flex.l2 * (py - qy) / h;
-          field.work_density[c] = -(px * sx + py * sy);
-          work += field.work_density[c] * dA;
+          work_density[c] = -(px * sx + py * sy);
+          work += work_density[c] * dA;
         }
-        field.traction_x[c] = px;
-        field.traction_y[c] = py;
+        traction_x[c] = px;
+        traction_y[c] = py;
         fx += px * dA;
         fy += py * dA;
         mz += (x * py - y * px) * dA;

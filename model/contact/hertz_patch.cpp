@@ -7,7 +7,7 @@
 namespace wtsim::contact {
 
 void fill_hertz_patch(const HertzSolution& hz, WheelSide side, ContactPatchField& field) {
-  field.reset_totals();  // every cell made valid below is written (set_normal_cell)
+  field.reset_totals();  // every cell made valid below is written (set_normal_cell, clear_slip)
   field.side = side;
   if (!hz.in_contact()) return;
   const double a = hz.semi_axis_x, b = hz.semi_axis_y;
@@ -29,6 +29,7 @@ void fill_hertz_patch(const HertzSolution& hz, WheelSide side, ContactPatchField
                             hz.max_pressure * std::sqrt(std::max(0.0, 1.0 - (x / a) * (x / a) - (sj / b) * (sj / b))));
       discrete_load += field.pressure[c] * dx * ds;
     }
+    field.clear_slip(j * nc, nc);
     max_len = std::max(max_len, 2.0 * aj);
     area += 2.0 * aj * ds;
   }
