@@ -107,8 +107,10 @@ int implicit_part(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
 int full_rhs(compat::real t, N_Vector y, N_Vector ydot, void* user_data) {
   return guarded(user_data, t, ydot, [&](RhsAdapter& a) {
     double* d = N_VGetArrayPointer(ydot);
-    a.system->explicit_rhs(t, N_VGetArrayPointer(y), d);
-    a.apply_implicit_operator(N_VGetArrayPointer(y), d, false);
+    const double* state = N_VGetArrayPointer(y);
+    if (a.system->full_rhs(t, state, d, a.rows)) return;  // J·y inside the model's own fork
+    a.system->explicit_rhs(t, state, d);
+    a.apply_implicit_operator(state, d, false);
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include "model/system/contact_linearisation.hpp"
 #include "model/system/contact_stiffness_diagonal.hpp"
+#include "model/system/row_compressed_operator.hpp"
 #include "model/system/static_start_preconditioner.hpp"
 
 #include <algorithm>
@@ -70,6 +71,19 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     const double mirror = rail == 0 ? 1.0 : -1.0;  // the field side is −y on the right rail
     for (const auto& p : outputs_.rail_points) output_probes_.push_back(track_->make_probe(rail, mirror * p.y, p.z));
   }
+  for (auto& a : wheel_accelerations_) a.assign(nw, 0.0);
+  // full_rhs applies J by row ranges (each rail's, the wheelset's): valid if no entry of J links
+  // two of them (true by construction: the rails and the wheelset are coupled only by f_E)
+  auto range_of = [&](std::size_t row) {
+    for (int r = 0; r < 2; ++r)
+      if (row >= track_->q_offset(r) && row < track_->rail_end(r)) return r;
+    return row >= wheelset_q_offset() ? 2 : -1;
+  };
+  rails_independent_in_j_ = track_->rail_end(0) <= track_->q_offset(1) && track_->rail_end(1) <= wheelset_q_offset();
+  for (int c = 0; c < operator_.cols && rails_independent_in_j_; ++c)
+    for (int k = operator_.col_ptr[std::size_t(c)]; k < operator_.col_ptr[std::size_t(c) + 1]; ++k)
+      if (range_of(std::size_t(operator_.row_index[std::size_t(k)])) != range_of(std::size_t(c)) || range_of(std::size_t(c)) < 0)
+        rails_independent_in_j_ = false;
 }
 
 std::string CoupledModel::state_name(std::size_t i) const {
@@ -81,28 +95,52 @@ std::string CoupledModel::state_name(std::size_t i) const {
   throw std::out_of_range("coupled model: state index " + std::to_string(i) + " >= size " + std::to_string(size_));
 }
 
-void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) {
-  // Wheel w runs on rail w. Each half zeroes its rail's rows and adds the pad forces there, and
-  // computes its contact without writing ydot, so the halves touch disjoint memory and can run
-  // on two threads; the contact forces are added afterwards in a fixed order.
-  auto rail_and_contact = [&](int side) {
-    track_->explicit_rhs_of_rail(side, t, y, ydot);
-    wheels_[std::size_t(side)]->evaluate(t, y, nullptr);
-  };
-  fork_join_->run([&] { rail_and_contact(0); }, [&] { rail_and_contact(1); });
-  track_->add_point_loads(ydot);
-  wheelset_rows_from_contacts(ydot);
+void CoupledModel::explicit_rhs(double t, const double* y, double* ydot) { evaluate_rhs(t, y, ydot, nullptr); }
+
+bool CoupledModel::full_rhs(double t, const double* y, double* ydot, const RowCompressedOperator& rows) {
+  if (!rails_independent_in_j_ || rows.row_ptr.size() != size_ + 1) return false;
+  evaluate_rhs(t, y, ydot, &rows);
+  return true;
 }
 
-void CoupledModel::wheelset_rows_from_contacts(double* ydot) const {
+void CoupledModel::evaluate_rhs(double t, const double* y, double* ydot, const RowCompressedOperator* rows) {
+  // Wheel w runs on rail w. Each side writes only its rail's rows and its own wheelset
+  // accumulator (side 1 also the wheelset rows of J·y), so the sides touch disjoint memory and
+  // run on two threads; the wheelset rows add both contacts afterwards in a fixed order.
+  fork_join_->run([&] { rail_and_contact(0, t, y, ydot, rows); }, [&] { rail_and_contact(1, t, y, ydot, rows); });
+  add_wheelset_loads(ydot);
+}
+
+void CoupledModel::rail_and_contact(int side, double t, const double* y, double* ydot, const RowCompressedOperator* rows) {
+  if (rows != nullptr) {  // the rail's rows of J·y first (they replace the zero fill), then f_E onto them
+    rows->apply_rows(std::int64_t(track_->q_offset(side)), std::int64_t(track_->rail_end(side)), y, ydot, true);
+    track_->add_explicit_of_rail(side, t, y, ydot);
+  } else {
+    track_->explicit_rhs_of_rail(side, t, y, ydot);
+  }
+  track_->add_point_loads_of_rail(side, ydot);
+  auto& qddot = wheel_accelerations_[std::size_t(side)];
+  std::fill(qddot.begin(), qddot.end(), 0.0);
+  WheelRailCoupling& wheel = *wheels_[std::size_t(side)];
+  wheel.evaluate(t, y, nullptr);
+  wheel.apply_forces(ydot, qddot.data());
+  if (side == 1) {  // the wheelset's rows of J·y (one diagonal block), or zero
+    if (rows != nullptr)
+      rows->apply_rows(std::int64_t(wheelset_q_offset()), std::int64_t(size_), y, ydot, true);
+    else
+      std::fill(ydot + wheelset_q_offset(), ydot + size_, 0.0);
+  }
+}
+
+void CoupledModel::add_wheelset_loads(double* ydot) const {
   const auto& a0 = wheelset_->constant_acceleration();
   const std::size_t nw = std::size_t(wheelset_->dof_count());
-  std::fill(ydot + wheelset_q_offset(), ydot + wheelset_v_offset(), 0.0);
-  for (std::size_t i = 0; i < nw; ++i) ydot[wheelset_v_offset() + i] = a0[Eigen::Index(i)];
+  double* qddot = ydot + wheelset_v_offset();
+  const double* left = wheel_accelerations_[0].data();
+  const double* right = wheel_accelerations_[1].data();
+  for (std::size_t i = 0; i < nw; ++i) qddot[i] = ((qddot[i] + a0[Eigen::Index(i)]) + left[i]) + right[i];
   if (drive_torque_ != 0.0)  // I β̈ = M_y + T on the spin coordinate
-    ydot[wheelset_v_offset() + std::size_t(wheelset_->spin_coordinate())] +=
-        drive_torque_ * wheelset_->spin_acceleration_per_torque();
-  for (const auto& w : wheels_) w->apply_forces(ydot);
+    qddot[std::size_t(wheelset_->spin_coordinate())] += drive_torque_ * wheelset_->spin_acceleration_per_torque();
 }
 
 bool CoupledModel::linearise_explicit_part(double t, const double* y, LowRankOperator& L) {
@@ -116,7 +154,8 @@ bool CoupledModel::linearise_explicit_part(double t, const double* y, LowRankOpe
 }
 
 void CoupledModel::event_functions(double t, const double* y, double* g) {
-  for (int w = 0; w < 2; ++w) g[w] = wheels_[std::size_t(w)]->approach(t, y);
+  // the two wheels' kinematics are independent (as in evaluate_rhs): one per thread
+  fork_join_->run([&] { g[0] = wheels_[0]->approach(t, y); }, [&] { g[1] = wheels_[1]->approach(t, y); });
 }
 
 std::string CoupledModel::event_name(int i, bool rising) const {

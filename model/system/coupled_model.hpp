@@ -9,6 +9,7 @@
 /// wheelset constant loads (weight, sprung load, centrifugal) and the two contacts.
 /// The wheelset centre runs at the moving-frame position x = contact_x of both rails; the
 /// material track coordinate under it is X = V t (roughness, sleeper passing).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +75,9 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::string state_name(std::size_t i) const override;
   [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
   void explicit_rhs(double t, const double* y, double* ydot) override;
+  /// J y + f_E in one fork: each rail's rows of J·y, then its pad forces, point loads and contact
+  /// forces on the thread of that rail; the wheelset rows after the join.
+  bool full_rhs(double t, const double* y, double* ydot, const RowCompressedOperator& rows) override;
   /// The contacts' normal stiffness and creep damping at (t, y), rank 3 per wheel in contact
   /// (contact_linearisation.hpp).
   bool linearise_explicit_part(double t, const double* y, LowRankOperator& L) override;
@@ -120,9 +124,16 @@ class CoupledModel final : public SimulationModel {
 
  private:
   std::vector<PositionVelocityPair> position_pairs() const;
-  /// The wheelset rows of explicit_rhs (constant accelerations + contact forces), after the
-  /// contacts were evaluated; the other rows of ydot receive the contact reactions only.
-  void wheelset_rows_from_contacts(double* ydot) const;
+  /// The right-hand side on the fork–join: rails (+ their rows of J·y when `rows` is given) and
+  /// contacts per side, the wheelset rows after the join.
+  void evaluate_rhs(double t, const double* y, double* ydot, const RowCompressedOperator* rows);
+  /// One side of evaluate_rhs: the rows of rail `side` (J·y of them or zero, pad forces, point
+  /// loads), contact `side` evaluated and its forces on that rail, its wheelset accelerations
+  /// into wheel_accelerations_[side]; side 1 also the wheelset rows of J·y (when `rows` is given).
+  void rail_and_contact(int side, double t, const double* y, double* ydot, const RowCompressedOperator* rows);
+  /// The wheelset rows after both sides: q̈ += constant accelerations, driving torque and the two
+  /// contacts' accelerations (onto J·y, or onto zero for explicit_rhs).
+  void add_wheelset_loads(double* ydot) const;
   std::vector<double> stiffness_diagonal(double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y);
   void initial_wheelset_guess(double t0, std::vector<double>& y);
   /// one attempt at the start (rolling or static, see static_equilibrium()); sets static_report_
@@ -148,6 +159,8 @@ class CoupledModel final : public SimulationModel {
   CscMatrix operator_;
   StaticSolveReport static_report_;
   std::vector<double> linearisation_scratch_;  // track rows, zero between uses
+  std::array<std::vector<double>, 2> wheel_accelerations_;  // wheelset q̈ from each contact (evaluate_rhs)
+  bool rails_independent_in_j_ = false;  // J couples no rail with another row range: full_rhs fuses
   bool rolling_start_ = true;
   double rolling_spin_rate_ = 0.0;  // steady rate of the spin coordinate found by the rolling start
   double drive_torque_ = 0.0;       // N m about +Y on the spin coordinate (CoupledContactSetup)

@@ -24,6 +24,8 @@ class RecoverableError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct RowCompressedOperator;  // model/system/row_compressed_operator.hpp
+
 class FirstOrderSystem {
  public:
   virtual ~FirstOrderSystem() = default;
@@ -36,6 +38,15 @@ class FirstOrderSystem {
   /// Writes f_E(t, y) into ydot (length size()); no allocation.
   virtual void explicit_rhs(double t, const double* y, double* ydot) = 0;
 
+  /// ydot = J y + f_E(t, y) in one pass, for the integrators that need the whole right-hand side
+  /// (ERK, CVODE). `rows` is J in compressed rows (RowCompressedOperator::from_csc of
+  /// implicit_operator()). A model whose subsystems are independent in J can apply each one's
+  /// rows of J inside the fork that evaluates its explicit part (no zero fill, no second fork).
+  /// Returns false (ydot untouched) if the model has no fused form: the integrator then adds J·y
+  /// to explicit_rhs. Default: false.
+  virtual bool full_rhs(double /*t*/, const double* /*y*/, double* /*ydot*/, const RowCompressedOperator& /*rows*/) {
+    return false;
+  }
   /// Optional stiff part of f_E linearised at (t, y) as a low-rank operator L (e.g. the contact
   /// stiffness and creep damping): an IMEX integrator may then integrate
   ///   ẏ = (J + L) y + (f_E − L y),

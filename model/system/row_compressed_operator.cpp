@@ -174,6 +174,63 @@ void find_unit_runs(std::int64_t rows, RowCompressedOperator& R) {
   }
 }
 
+// the maximal runs of row pairs with the pattern of PairRun (after the panels and unit runs: a
+// row with three entries is neither), their values moved out of the compressed rows
+void find_pair_runs(std::int64_t rows, RowCompressedOperator& R) {
+  using Run = RowCompressedOperator::PairRun;
+  auto entries = [&](std::int64_t r) { return R.row_ptr[std::size_t(r) + 1] - R.row_ptr[std::size_t(r)]; };
+  auto col = [&](std::int64_t r, int j) { return R.col_index[std::size_t(R.row_ptr[std::size_t(r)] + j)]; };
+  // row r as local row k of a run with columns (q_col, v_col)
+  auto fits = [&](std::int64_t r, std::int64_t k, int q_col, int v_col) {
+    const std::int64_t e = k & ~std::int64_t(1);
+    return entries(r) == 3 && col(r, 0) == q_col + k && col(r, 1) == v_col + e && col(r, 2) == v_col + e + 1 &&
+           q_col + k < v_col + e;
+  };
+  std::vector<Run> runs;
+  for (std::int64_t r = 0; r + 1 < rows;) {
+    if (entries(r) != 3 || col(r, 2) != col(r, 1) + 1) {
+      ++r;
+      continue;
+    }
+    const int q_col = col(r, 0), v_col = col(r, 1);
+    std::int64_t e = r;
+    while (e + 1 < rows && fits(e, e - r, q_col, v_col) && fits(e + 1, e + 1 - r, q_col, v_col)) e += 2;
+    if (e - r >= RowCompressedOperator::min_pair_run) {
+      runs.push_back({r, e, q_col, v_col, 0});
+      r = e;
+    } else {
+      ++r;
+    }
+  }
+  if (runs.empty()) return;
+  std::vector<char> in_run(std::size_t(rows), 0);
+  for (Run& run : runs) {
+    const std::size_t n = std::size_t(run.row_end - run.row_begin);
+    run.value_offset = R.pair_values.size();
+    R.pair_values.resize(run.value_offset + 3 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t b = std::size_t(R.row_ptr[std::size_t(run.row_begin) + k]);
+      for (std::size_t j = 0; j < 3; ++j) R.pair_values[run.value_offset + j * n + k] = R.values[b + j];
+      in_run[std::size_t(run.row_begin) + k] = 1;
+    }
+  }
+  // drop the run rows from the compressed rows
+  std::int64_t out = 0;
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const std::int64_t k0 = R.row_ptr[std::size_t(r)], k1 = R.row_ptr[std::size_t(r) + 1];
+    R.row_ptr[std::size_t(r)] = out;
+    if (in_run[std::size_t(r)]) continue;
+    for (std::int64_t k = k0; k < k1; ++k, ++out) {
+      R.col_index[std::size_t(out)] = R.col_index[std::size_t(k)];
+      R.values[std::size_t(out)] = R.values[std::size_t(k)];
+    }
+  }
+  R.row_ptr[std::size_t(rows)] = out;
+  R.col_index.resize(std::size_t(out));
+  R.values.resize(std::size_t(out));
+  R.pair_runs = std::move(runs);
+}
+
 void general_rows(std::int64_t r0, std::int64_t r1, const std::int64_t* ptr, const int* col, const double* val, const double* y,
                   double* d, bool zero_first) {
   for (std::int64_t r = r0; r < r1; ++r) {
@@ -208,6 +265,35 @@ void unit_rows(RowCompressedOperator::ZeroDiagonal diagonal, std::int64_t r0, st
   }
 }
 
+// local rows [k0, k1) of a pair run: d[k] = (((0 or d[k]) + a_k yq[k]) + b_k yv[2⌊k/2⌋]) + c_k yv[2⌊k/2⌋ + 1],
+// the general loop's operations in its order; four rows (two pairs) per vector step
+WTSIM_AVX2_CLONES
+void pair_rows(const double* a, const double* b, const double* c, std::int64_t k0, std::int64_t k1, const double* yq,
+               const double* yv, double* d, bool zero_first) {
+  using core::at4;
+  using core::Vec4;
+  using Lanes = long __attribute__((vector_size(32)));
+  auto one_row = [&](std::int64_t k) {
+    const std::int64_t e = k & ~std::int64_t(1);
+    double acc = zero_first ? 0.0 : d[k];
+    acc += a[k] * yq[k];
+    acc += b[k] * yv[e];
+    acc += c[k] * yv[e + 1];
+    d[k] = acc;
+  };
+  std::int64_t k = k0;
+  for (; k < k1 && (k & 3) != 0; ++k) one_row(k);
+  for (; k + 4 <= k1; k += 4) {
+    Vec4 acc = zero_first ? Vec4{0.0, 0.0, 0.0, 0.0} : at4(d + k);
+    const Vec4 v = at4(yv + k);  // q̇ of the pairs k/2 and k/2 + 1
+    acc += at4(a + k) * at4(yq + k);
+    acc += at4(b + k) * __builtin_shuffle(v, Lanes{0, 0, 2, 2});
+    acc += at4(c + k) * __builtin_shuffle(v, Lanes{1, 1, 3, 3});
+    at4(d + k) = acc;
+  }
+  for (; k < k1; ++k) one_row(k);
+}
+
 }  // namespace
 
 RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
@@ -228,6 +314,7 @@ RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
   find_panels(J, R);
   if (R.panels.empty()) {
     find_unit_runs(J.rows, R);
+    find_pair_runs(J.rows, R);
     return R;
   }
   // drop the panel rows from the compressed rows
@@ -247,6 +334,7 @@ RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
   R.col_index.resize(static_cast<std::size_t>(out));
   R.values.resize(static_cast<std::size_t>(out));
   find_unit_runs(J.rows, R);
+  find_pair_runs(J.rows, R);
   return R;
 }
 
@@ -254,17 +342,30 @@ void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const d
   const std::int64_t* ptr = row_ptr.data();
   const int* col = col_index.data();
   const double* val = values.data();
-  // compressed rows, with the unit runs in their vectorised loop: the first unit run that ends after r0
-  auto run = std::upper_bound(unit_runs.begin(), unit_runs.end(), r0, [](std::int64_t r, const UnitRun& u) { return r < u.row_end; });
+  // compressed rows, with the unit and pair runs in their vectorised loops: the first run of each
+  // kind that ends after r0
+  auto unit = std::upper_bound(unit_runs.begin(), unit_runs.end(), r0, [](std::int64_t r, const UnitRun& u) { return r < u.row_end; });
+  auto pair = std::upper_bound(pair_runs.begin(), pair_runs.end(), r0, [](std::int64_t r, const PairRun& p) { return r < p.row_end; });
   for (std::int64_t r = r0; r < r1;) {
-    const std::int64_t general_end = run == unit_runs.end() ? r1 : std::clamp(run->row_begin, r, r1);
+    const std::int64_t unit_begin = unit == unit_runs.end() ? r1 : std::clamp(unit->row_begin, r, r1);
+    const std::int64_t pair_begin = pair == pair_runs.end() ? r1 : std::clamp(pair->row_begin, r, r1);
+    const std::int64_t general_end = std::min(unit_begin, pair_begin);
     general_rows(r, general_end, ptr, col, val, y, d, zero_first);
     r = general_end;
     if (r >= r1) break;
-    const std::int64_t unit_end = std::min(run->row_end, r1);
-    unit_rows(run->diagonal, r, unit_end, y + run->col_begin + (r - run->row_begin), y, d, zero_first);
-    r = unit_end;
-    ++run;
+    if (unit_begin == r) {
+      const std::int64_t end = std::min(unit->row_end, r1);
+      unit_rows(unit->diagonal, r, end, y + unit->col_begin + (r - unit->row_begin), y, d, zero_first);
+      r = end;
+      ++unit;
+    } else {
+      const std::int64_t n = pair->row_end - pair->row_begin, end = std::min(pair->row_end, r1);
+      const double* a = pair_values.data() + pair->value_offset;
+      pair_rows(a, a + n, a + 2 * n, r - pair->row_begin, end - pair->row_begin, y + pair->q_col, y + pair->v_col,
+                d + pair->row_begin, zero_first);
+      r = end;
+      ++pair;
+    }
   }
   // panels whose first row is in [r0, r1): their rows now hold 0 (zero_first) or d[r]
   auto p = std::lower_bound(panels.begin(), panels.end(), r0, [](const DensePanel& a, std::int64_t r) { return a.first_row < r; });

@@ -23,6 +23,10 @@
 /// term where the general loop adds it, before or after c) — the same roundings as the general
 /// loop, since 1·y is exact — in a vectorised loop without index loads (AVX2 copy chosen at load
 /// time).
+///
+/// Pair runs (see PairRun): the rails' modal acceleration rows — three entries each, at columns
+/// fixed by the row's place in its cos/sin pair — as three coefficient arrays applied in a
+/// vectorised loop, each row still summed from d[r] (or 0) in ascending column order.
 #include <cstdint>
 #include <vector>
 
@@ -58,6 +62,20 @@ struct RowCompressedOperator {
   };
   std::vector<UnitRun> unit_runs;  ///< ascending, disjoint; runs of at least min_unit_run rows
   static constexpr std::int64_t min_unit_run = 8;
+  /// Pair runs: the q̈ rows of the modal blocks whose cos/sin pairs are coupled by the
+  /// convective/gyroscopic 2×2 blocks (rail modes −(ω² − V²k²) q − c q̇ + 2V D q̇): local row
+  /// k = r − row_begin holds exactly three entries, at columns q_col + k, v_col + 2⌊k/2⌋ and
+  /// v_col + 2⌊k/2⌋ + 1, ascending. Their values are in pair_values (three arrays of the run's
+  /// length from value_offset: the q term, the even and the odd q̇ term), applied without index
+  /// loads in the general loop's order, so bitwise as the compressed rows.
+  struct PairRun {
+    std::int64_t row_begin = 0, row_end = 0;
+    int q_col = 0, v_col = 0;
+    std::size_t value_offset = 0;
+  };
+  std::vector<PairRun> pair_runs;  ///< ascending, disjoint from each other and the unit runs
+  std::vector<double> pair_values;
+  static constexpr std::int64_t min_pair_run = 8;
 
   /// Transposes the storage of a CSC matrix (same entries, explicit zeros included) and moves
   /// the dense rows of each connected piece of J into a panel (see above).

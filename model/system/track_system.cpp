@@ -241,8 +241,17 @@ void TrackSystem::explicit_rhs_of_rail(int rail, double t, const double* y, doub
   add_pad_forces(r, t, y, ydot);
 }
 
+void TrackSystem::add_explicit_of_rail(int rail, double t, const double* y, double* ydot) {
+  add_pad_forces(rails_[static_cast<std::size_t>(rail)], t, y, ydot);
+}
+
 void TrackSystem::add_point_loads(double* ydot) const {
   for (const Load& l : loads_) add_point_force(l.load.rail, l.probe, l.load.x, l.load.force, ydot);
+}
+
+void TrackSystem::add_point_loads_of_rail(int rail, double* ydot) const {
+  for (const Load& l : loads_)
+    if (l.load.rail == rail) add_point_force(l.load.rail, l.probe, l.load.x, l.load.force, ydot);
 }
 
 void TrackSystem::explicit_rhs(double t, const double* y, double* ydot) {

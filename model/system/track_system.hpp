@@ -120,8 +120,13 @@ class TrackSystem final : public FirstOrderSystem {
   /// One rail's share of explicit_rhs: zeroes the rows of `rail` (modes, sleepers or layer) and
   /// adds its pad forces; touches no other rows, so the rails can be evaluated concurrently.
   void explicit_rhs_of_rail(int rail, double t, const double* y, double* ydot);
+  /// ydot += the pad forces of `rail` (explicit_rhs_of_rail without the zero fill: onto rows that
+  /// already hold J·y, the fused right-hand side of CoupledModel::full_rhs)
+  void add_explicit_of_rail(int rail, double t, const double* y, double* ydot);
   /// ydot += the moving point loads (after the rails' explicit_rhs_of_rail)
   void add_point_loads(double* ydot) const;
+  /// ydot += the moving point loads on `rail` only (its rows only; in load order)
+  void add_point_loads_of_rail(int rail, double* ydot) const;
   /// state rows of `rail`: [q_offset(rail), rail_end(rail))
   [[nodiscard]] std::size_t rail_end(int rail) const;
 

@@ -386,10 +386,10 @@ Eigen::Vector3d WheelRailCoupling::track_force(const contact::ContactPatchField&
   return reference_frame_.to_track(field.fx, field.fy, field.normal_force);
 }
 
-void WheelRailCoupling::apply_forces(double* ydot) const {
+void WheelRailCoupling::apply_forces(double* ydot, double* wheelset_qddot) const {
   const auto& s = state_;
   if (!(s.normal_force > 0.0)) return;
-  double* qddot = ydot + settings_.wheelset_v_offset;
+  double* qddot = wheelset_qddot != nullptr ? wheelset_qddot : ydot + settings_.wheelset_v_offset;
   // the rail's point forces (contact, strip-law normal force, spin couple, potential force) in
   // one pass over its modes, in that order
   RailForces rail_forces;  // after the contact force at the rail point (first in the pass)

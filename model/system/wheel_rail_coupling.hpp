@@ -151,7 +151,10 @@ class WheelRailCoupling {
   const WheelRailContactState& evaluate(double t, const double* y, double* ydot);
   /// Adds the forces of the last evaluate() to the wheelset and rail rows of ydot (evaluate with
   /// ydot = nullptr and apply_forces later lets the two contacts be evaluated concurrently).
-  void apply_forces(double* ydot) const;
+  /// wheelset_qddot ≠ nullptr: the wheelset's generalized accelerations go there instead (length
+  /// the wheelset's dof count; added to), so the two contacts can apply their forces concurrently
+  /// (each rail's rows are its own, the wheelset rows shared).
+  void apply_forces(double* ydot, double* wheelset_qddot = nullptr) const;
   /// δ only (kinematics and geometry, no contact solve): the event function.
   double approach(double t, const double* y);
   /// Adds the generalized forces of a moment `moment` (N m) about the contact normal of the last

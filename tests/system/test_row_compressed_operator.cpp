@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -154,6 +155,56 @@ TEST_CASE("row-compressed J: unit runs (q' = v rows) give the general loop's res
       if (zero_first && r0 <= 5 && 5 < r1) CHECK_FALSE(std::signbit(by_rows[5]));
     }
   }
+}
+
+TEST_CASE("row-compressed J: pair runs (the rails' coupled cos/sin q'' rows) give the general loop's results bitwise") {
+  // A rail-like modal block: m modes, the first `singles` without a partner (n = 0 shapes: q̈ row
+  // with the q and the q̇ diagonal only), then cos/sin pairs whose q̈ rows hold
+  // −(ω² − V²k²) q_i, −c q̇_i and ±2V D q̇_partner (three entries, ascending columns). A second
+  // block of the same kind after it, an odd pair count, and ranges that start and end inside runs.
+  const int singles = 8, m = singles + 2 * 23, n = 4 * m;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd;
+  std::vector<system::Triplet> t;
+  for (int b = 0; b < 2; ++b) {
+    const int o = 2 * m * b;
+    for (int i = 0; i < m; ++i) {
+      t.push_back({o + i, o + m + i, 1.0});
+      t.push_back({o + m + i, o + i, -std::pow(10.0, 6.0 + 3.0 * nd(rng))});
+      t.push_back({o + m + i, o + m + i, -std::abs(nd(rng)) * 10.0});
+      if (i >= singles) {
+        const int partner = (i - singles) % 2 == 0 ? i + 1 : i - 1;
+        t.push_back({o + m + i, o + m + partner, nd(rng) * 1e3});
+      }
+    }
+  }
+  const system::CscMatrix J = system::csc_from_triplets(n, n, t, true);
+  const system::RowCompressedOperator R = system::RowCompressedOperator::from_csc(J);
+  REQUIRE(R.pair_runs.size() == 2);
+  CHECK(R.pair_runs[0].row_begin == m + singles);
+  CHECK(R.pair_runs[0].row_end == 2 * m);
+  CHECK(R.pair_runs[0].q_col == singles);
+  CHECK(R.pair_runs[0].v_col == m + singles);
+  CHECK(R.pair_runs[1].row_begin == 3 * m + singles);
+  CHECK(R.values.size() == J.nnz() - 2 * 3 * std::size_t(m - singles));  // the run rows left the compressed rows
+  std::vector<double> y(n), start(n);
+  for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
+  y[m + singles + 2] = std::nan("");  // a NaN q̇ reaches exactly the rows that read it, as in the general loop
+  const std::vector<std::pair<int, int>> ranges = {{0, n}, {0, 2 * m}, {m + singles + 1, 2 * m - 3}, {m + singles + 2, m + singles + 7}, {2 * m - 1, n}, {5, 3 * m + singles + 5}};
+  for (bool zero_first : {true, false})
+    for (auto [r0, r1] : ranges) {
+      std::vector<double> by_columns = start, by_rows = start;
+      if (zero_first) std::fill(by_columns.begin() + r0, by_columns.begin() + r1, 0.0);
+      std::vector<double> full = by_columns;
+      J.multiply_add_columns(0, n, y.data(), full.data());
+      for (int r = r0; r < r1; ++r) by_columns[r] = full[r];
+      R.apply_rows(r0, r1, y.data(), by_rows.data(), zero_first);
+      bool same = true;
+      for (int r = 0; r < n; ++r)
+        same = same && (std::isnan(by_columns[r]) ? std::isnan(by_rows[r])
+                                                   : std::memcmp(&by_rows[r], &by_columns[r], sizeof(double)) == 0);
+      CHECK_MESSAGE(same, "rows [" << r0 << ", " << r1 << "), zero_first " << zero_first);
+    }
 }
 
 }  // namespace test_row_compressed_operator

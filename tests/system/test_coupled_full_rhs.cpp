@@ -1,0 +1,97 @@
+// The coupled model's fused right-hand side (CoupledModel::full_rhs: each rail's rows of J·y, its
+// pad and contact forces in one fork side, the wheelset rows after the join) against the
+// unfused explicit_rhs + J·y (the column-wise product): the same terms summed in another order,
+// so equal to round-off; and bitwise the same on one and on two threads.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "io/case_file.hpp"
+#include "io/model_factory.hpp"
+#include "model/system/coupled_model.hpp"
+#include "model/system/row_compressed_operator.hpp"
+
+namespace test_coupled_full_rhs {  // file scope of its own: test files share unity batches (cmake/sanitize_unity.cmake)
+
+using namespace wtsim;
+
+namespace {
+
+std::unique_ptr<system::SimulationModel> small_model(const std::string& wheelset, int threads) {
+  const std::string text = R"([wheelset]
+model = ")" + wheelset + R"("
+f_max = 3000.0
+[track]
+model = "flexible"
+support = "discrete"
+window_length = 24.0
+rail.section = "timoshenko"
+rail.f_max = 2500.0
+[contact]
+normal = "ekp"
+[excitation]
+type = "random"
+rails = "independent"
+)";
+  auto c = io::parse_case_text(text, "full-rhs-test", {"solver.threads=" + std::to_string(threads)});
+  return io::build_model(c);
+}
+
+}  // namespace
+
+TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on one and two threads") {
+  for (const std::string wheelset : {"rigid", "flexible"}) {
+    CAPTURE(wheelset);
+    auto one = small_model(wheelset, 1), two = small_model(wheelset, 2);
+    auto* m = dynamic_cast<system::CoupledModel*>(one.get());
+    REQUIRE(m != nullptr);
+    REQUIRE(two->fork_join()->threads() == 2);
+    std::vector<double> y = m->static_equilibrium(0.0);
+    // a dynamic state: velocities of every coordinate, small enough to keep both wheels in contact
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] += 1e-9 * std::sin(0.7 * double(i)) + (i % 2 ? 1e-4 : 0.0) * std::cos(1.3 * double(i));
+    const std::size_t n = y.size();
+    const system::CscMatrix& J = m->implicit_operator();
+    const auto rows = system::RowCompressedOperator::from_csc(J);
+    const double t = 1.3e-3;
+    std::vector<double> fused1(n, -1.0), fused2(n, -2.0), fe(n), reference(n, 0.0);
+    REQUIRE(one->full_rhs(t, y.data(), fused1.data(), rows));
+    REQUIRE(two->full_rhs(t, y.data(), fused2.data(), rows));
+    CHECK(std::memcmp(fused1.data(), fused2.data(), n * sizeof(double)) == 0);
+    one->explicit_rhs(t, y.data(), fe.data());
+    reference = fe;
+    J.multiply_add(y.data(), reference.data());
+    // Both sum, per row, the terms of J·y (k_J of them) and those of f_E (a few per row: pad
+    // block force and sleeper term, point loads, one contact term per probe pass), in another
+    // order; each order is within γ_k Σ|terms| of the exact sum (k terms, γ_k = k u / (1 − k u)).
+    // Σ|terms| ≥ Σ|J_rc y_c| + |f_E,r|, and f_E's few terms do not cancel far below their size,
+    // so 2 γ_k (Σ|J_rc y_c| + |f_E,r|) with k = k_J + 16 bounds the difference.
+    std::vector<double> scale(n, 0.0);
+    std::vector<int> terms(n, 16);
+    for (int c = 0; c < J.cols; ++c)
+      for (int k = J.col_ptr[std::size_t(c)]; k < J.col_ptr[std::size_t(c) + 1]; ++k) {
+        const auto r = std::size_t(J.row_index[std::size_t(k)]);
+        scale[r] += std::abs(J.values[std::size_t(k)] * y[std::size_t(c)]);
+        ++terms[r];
+      }
+    const double u = std::numeric_limits<double>::epsilon() / 2;
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double bound = 2.0 * terms[r] * u / (1.0 - terms[r] * u) * (scale[r] + std::abs(fe[r]));
+      const double diff = std::abs(fused1[r] - reference[r]);
+      CHECK_MESSAGE(diff <= bound, "row " << r << " (" << m->state_name(r) << "): " << fused1[r] << " vs " << reference[r]);
+      worst = std::max(worst, diff / std::max(bound, 1e-300));
+      largest = std::max(largest, std::abs(reference[r]));
+    }
+    CHECK(largest > 0.0);
+    MESSAGE("largest difference / bound: " << worst);
+    // a model-side contact force is there (not a trivially zero f_E)
+    CHECK(std::abs(fe[m->wheelset_v_offset()]) + std::abs(fe[m->wheelset_v_offset() + 1]) + std::abs(fe[m->wheelset_v_offset() + 2]) > 0.0);
+  }
+}
+
+}  // namespace test_coupled_full_rhs
