@@ -37,15 +37,20 @@ VECTOR_OPS = [f"(anonymous namespace)::{f}(" for f in (
 # a pattern (the patterns must not call each other, or the sum counts twice); "self" sums
 # exclusive counts. Indented labels are parts of the row above them.
 GROUPS = [
-    ("explicit part f_E (pads + contacts + wheelset rows)", "incl", ["CoupledModel::explicit_rhs("]),
+    # (the fused right-hand side of the coupled model, CoupledModel::full_rhs, evaluates f_E and
+    # J·y in one pass: its J·y rows are taken out of this row and counted in the J y row)
+    ("explicit part f_E (pads + contacts + wheelset rows)", "incl-minus", (["CoupledModel::explicit_rhs(",
+                                                                             "CoupledModel::full_rhs("],
+                                                                            ["RowCompressedOperator::apply_rows("])),
     ("  pad forces, two rails", "incl", ["DiscretePadForce::add_forces("]),
     ("    class-block products", "incl", ["RotatedPadBlocks::apply("]),
     ("    rotation into the class coordinates", "incl", ["DiscretePadForce::rotate_into_blocks("]),
     ("    rotation back and sleeper term into the rail", "self", ["DiscretePadForce::add_block_forces("]),
     ("    sleeper terms (DFT over the sleepers)", "incl", ["DiscretePadForce::sleeper_terms_fast("]),
     ("  contacts, two wheels (kinematics, normal + tangential solve)", "incl", ["WheelRailCoupling::evaluate("]),
-    ("  contact forces into the wheelset and rail rows", "incl", ["CoupledModel::wheelset_rows_from_contacts("]),
-    ("J y (IMEX: f_I; ERK: part of the full right-hand side)", "incl", ["RhsAdapter::apply_implicit_operator("]),
+    ("  contact forces into the wheelset and rail rows", "incl", ["WheelRailCoupling::apply_forces(",
+                                                                  "CoupledModel::add_wheelset_loads("]),
+    ("J y (IMEX: f_I; ERK: part of the full right-hand side)", "incl", ["RowCompressedOperator::apply_rows("]),
     ("linear solves with I - gamma J (block KLU, set-ups included)", "incl", ["SUNLinSolSolve", "SUNLinSolSetup"]),
     ("integrator vector operations", "self", VECTOR_OPS),
     ("event functions (contact loss)", "incl", ["CoupledModel::event_functions("]),
@@ -105,6 +110,10 @@ def profile(wtsim, case, sets, end_time, work):
     steps = int(fields["nst"])
 
     def count(mode, patterns):
+        if mode == "incl-minus":  # inclusive counts of patterns[0] less those of patterns[1] when
+            # patterns[1] runs inside them (the fused CoupledModel::full_rhs; not the adapter's J·y)
+            inside = count("incl", ["CoupledModel::full_rhs("]) > 0
+            return count("incl", patterns[0]) - (count("incl", patterns[1]) if inside else 0)
         table = inclusive if mode == "incl" else exclusive
         return sum(v for k, v in table.items() if any(p in k for p in patterns))
 

@@ -65,12 +65,22 @@ TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on
     one->explicit_rhs(t, y.data(), fe.data());
     reference = fe;
     J.multiply_add(y.data(), reference.data());
-    // Both sum, per row, the terms of J·y (k_J of them) and those of f_E (a few per row: pad
-    // block force and sleeper term, point loads, one contact term per probe pass), in another
-    // order; each order is within γ_k Σ|terms| of the exact sum (k terms, γ_k = k u / (1 − k u)).
-    // Σ|terms| ≥ Σ|J_rc y_c| + |f_E,r|, and f_E's few terms do not cancel far below their size,
-    // so 2 γ_k (Σ|J_rc y_c| + |f_E,r|) with k = k_J + 16 bounds the difference.
+    // Both sum, per row, the terms of J·y (k_J of them) and those of f_E (a few per row: the pad
+    // force's rail part and sleeper part, point loads, one contact term per probe pass), in
+    // another order; each order is within γ_k Σ|terms| of the exact sum (k terms,
+    // γ_k = k u / (1 − k u)), so 2 γ_k Σ|terms| with k = k_J + 16 bounds the difference. Σ|terms|:
+    // Σ|J_rc y_c| + the pad force's rail part (sleepers held at zero) and sleeper part (the
+    // rest; the two nearly cancel: the pad is compressed between rail and sleeper) + the contact
+    // and load part (f_E less the pads).
+    std::vector<double> pads(n, 0.0), rail_part(n, 0.0), rail_only = y;
+    auto& track = const_cast<system::TrackSystem&>(m->track());  // (non-const only for its force scratch)
+    track.add_support_forces(t, y.data(), pads.data());
+    for (int r = 0; r < 2; ++r)
+      std::fill(rail_only.begin() + std::ptrdiff_t(m->track().sleeper_offset(r)), rail_only.begin() + std::ptrdiff_t(m->track().rail_end(r)), 0.0);
+    track.add_support_forces(t, rail_only.data(), rail_part.data());
     std::vector<double> scale(n, 0.0);
+    for (std::size_t r = 0; r < n; ++r)
+      scale[r] = std::abs(rail_part[r]) + std::abs(pads[r] - rail_part[r]) + std::abs(fe[r] - pads[r]);
     std::vector<int> terms(n, 16);
     for (int c = 0; c < J.cols; ++c)
       for (int k = J.col_ptr[std::size_t(c)]; k < J.col_ptr[std::size_t(c) + 1]; ++k) {
@@ -81,7 +91,7 @@ TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on
     const double u = std::numeric_limits<double>::epsilon() / 2;
     double worst = 0.0, largest = 0.0;
     for (std::size_t r = 0; r < n; ++r) {
-      const double bound = 2.0 * terms[r] * u / (1.0 - terms[r] * u) * (scale[r] + std::abs(fe[r]));
+      const double bound = 2.0 * terms[r] * u / (1.0 - terms[r] * u) * scale[r];
       const double diff = std::abs(fused1[r] - reference[r]);
       CHECK_MESSAGE(diff <= bound, "row " << r << " (" << m->state_name(r) << "): " << fused1[r] << " vs " << reference[r]);
       worst = std::max(worst, diff / std::max(bound, 1e-300));
