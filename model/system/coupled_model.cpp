@@ -79,7 +79,9 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
       if (row >= track_->q_offset(r) && row < track_->rail_end(r)) return r;
     return row >= wheelset_q_offset() ? 2 : -1;
   };
-  rails_independent_in_j_ = track_->rail_end(0) <= track_->q_offset(1) && track_->rail_end(1) <= wheelset_q_offset();
+  // (and the three ranges tile the state, so full_rhs writes every row)
+  rails_independent_in_j_ = track_->q_offset(0) == 0 && track_->rail_end(0) == track_->q_offset(1) &&
+                            track_->rail_end(1) == wheelset_q_offset();
   for (int c = 0; c < operator_.cols && rails_independent_in_j_; ++c)
     for (int k = operator_.col_ptr[std::size_t(c)]; k < operator_.col_ptr[std::size_t(c) + 1]; ++k)
       if (range_of(std::size_t(operator_.row_index[std::size_t(k)])) != range_of(std::size_t(c)) || range_of(std::size_t(c)) < 0)
