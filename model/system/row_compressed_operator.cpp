@@ -61,7 +61,7 @@ bool cpu_has_avx2() {
 
 // d[rows] = d[rows] + panel · y[cols], in tiles of up to 16 rows (4 AVX registers) summed on the
 // stack (the two halves of J·y apply their panels concurrently)
-void panel_product(const RowCompressedOperator& R, const DensePanel& p, const double* y, double* d) {
+void panel_product(const RowCompressedOperator& R, const DensePanel& p, const double* y, double* d, bool zero_first) {
   const bool avx2 = cpu_has_avx2();
   const std::int64_t* rows = R.panel_rows.data() + p.row_offset;
   const int* cols = R.panel_cols.data() + p.col_offset;
@@ -70,7 +70,8 @@ void panel_product(const RowCompressedOperator& R, const DensePanel& p, const do
     const int tiles = std::min(4, (p.padded_rows - i0) / 4);
     const int n = std::min(4 * tiles, p.row_count - i0);
     double s[16] = {};
-    for (int i = 0; i < n; ++i) s[i] = d[rows[i0 + i]];
+    if (!zero_first)
+      for (int i = 0; i < n; ++i) s[i] = d[rows[i0 + i]];
     const double* column = R.panel_values.data() + p.value_offset + i0;
     switch (tiles) {
       case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<4>(column, p.padded_rows, cols, nc, y, s); break;
@@ -231,9 +232,11 @@ void find_pair_runs(std::int64_t rows, RowCompressedOperator& R) {
   R.pair_runs = std::move(runs);
 }
 
-void general_rows(std::int64_t r0, std::int64_t r1, const std::int64_t* ptr, const int* col, const double* val, const double* y,
-                  double* d, bool zero_first) {
-  for (std::int64_t r = r0; r < r1; ++r) {
+// the listed rows rows[0, count) (ascending, no panel or run rows)
+void general_row_sums(const std::int64_t* rows, std::size_t count, const std::int64_t* ptr, const int* col, const double* val,
+                      const double* y, double* d, bool zero_first) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int64_t r = rows[i];
     double acc = zero_first ? 0.0 : d[r];
     for (std::int64_t k = ptr[r]; k < ptr[r + 1]; ++k) acc += val[k] * y[col[k]];
     d[r] = acc;
@@ -294,6 +297,19 @@ void pair_rows(const double* a, const double* b, const double* c, std::int64_t k
   for (; k < k1; ++k) one_row(k);
 }
 
+// the rows left to the general loop: neither panel rows (the panels start their sums from 0
+// or d[r] themselves) nor run rows, so that the loop never visits the (emptied) panel rows — a
+// continuous support's q̈ rows are ≈ half of its J
+void list_general_rows(std::int64_t rows, RowCompressedOperator& R) {
+  std::vector<char> special(std::size_t(rows), 0);
+  for (std::int64_t r : R.panel_rows) special[std::size_t(r)] = 1;
+  for (const auto& u : R.unit_runs) std::fill(special.begin() + u.row_begin, special.begin() + u.row_end, 1);
+  for (const auto& p : R.pair_runs) std::fill(special.begin() + p.row_begin, special.begin() + p.row_end, 1);
+  R.general_rows.clear();
+  for (std::int64_t r = 0; r < rows; ++r)
+    if (!special[std::size_t(r)]) R.general_rows.push_back(r);
+}
+
 }  // namespace
 
 RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
@@ -315,6 +331,7 @@ RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
   if (R.panels.empty()) {
     find_unit_runs(J.rows, R);
     find_pair_runs(J.rows, R);
+    list_general_rows(J.rows, R);
     return R;
   }
   // drop the panel rows from the compressed rows
@@ -335,6 +352,7 @@ RowCompressedOperator RowCompressedOperator::from_csc(const CscMatrix& J) {
   R.values.resize(static_cast<std::size_t>(out));
   find_unit_runs(J.rows, R);
   find_pair_runs(J.rows, R);
+  list_general_rows(J.rows, R);
   return R;
 }
 
@@ -346,11 +364,17 @@ void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const d
   // kind that ends after r0
   auto unit = std::upper_bound(unit_runs.begin(), unit_runs.end(), r0, [](std::int64_t r, const UnitRun& u) { return r < u.row_end; });
   auto pair = std::upper_bound(pair_runs.begin(), pair_runs.end(), r0, [](std::int64_t r, const PairRun& p) { return r < p.row_end; });
+  // the listed general rows in [r0, r1): they lie between the runs, in ascending order
+  const std::int64_t* general = std::lower_bound(general_rows.data(), general_rows.data() + general_rows.size(), r0);
+  const std::int64_t* general_last = std::lower_bound(general, general_rows.data() + general_rows.size(), r1);
   for (std::int64_t r = r0; r < r1;) {
     const std::int64_t unit_begin = unit == unit_runs.end() ? r1 : std::clamp(unit->row_begin, r, r1);
     const std::int64_t pair_begin = pair == pair_runs.end() ? r1 : std::clamp(pair->row_begin, r, r1);
     const std::int64_t general_end = std::min(unit_begin, pair_begin);
-    general_rows(r, general_end, ptr, col, val, y, d, zero_first);
+    const std::int64_t* segment_end = general;
+    while (segment_end != general_last && *segment_end < general_end) ++segment_end;
+    general_row_sums(general, std::size_t(segment_end - general), ptr, col, val, y, d, zero_first);
+    general = segment_end;
     r = general_end;
     if (r >= r1) break;
     if (unit_begin == r) {
@@ -367,9 +391,9 @@ void RowCompressedOperator::apply_rows(std::int64_t r0, std::int64_t r1, const d
       ++pair;
     }
   }
-  // panels whose first row is in [r0, r1): their rows now hold 0 (zero_first) or d[r]
+  // panels whose first row is in [r0, r1)
   auto p = std::lower_bound(panels.begin(), panels.end(), r0, [](const DensePanel& a, std::int64_t r) { return a.first_row < r; });
-  for (; p != panels.end() && p->first_row < r1; ++p) panel_product(*this, *p, y, d);
+  for (; p != panels.end() && p->first_row < r1; ++p) panel_product(*this, *p, y, d, zero_first);
 }
 
 std::int64_t RowCompressedOperator::panel_entries() const { return std::int64_t(panel_values.size()); }

@@ -76,6 +76,9 @@ struct RowCompressedOperator {
   std::vector<PairRun> pair_runs;  ///< ascending, disjoint from each other and the unit runs
   std::vector<double> pair_values;
   static constexpr std::int64_t min_pair_run = 8;
+  /// the rows neither in a panel nor in a run, ascending: the general loop visits only these
+  /// (a continuous support's emptied panel rows are ≈ half of its J)
+  std::vector<std::int64_t> general_rows;
 
   /// Transposes the storage of a CSC matrix (same entries, explicit zeros included) and moves
   /// the dense rows of each connected piece of J into a panel (see above).

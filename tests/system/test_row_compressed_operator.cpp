@@ -4,6 +4,7 @@
 // rail's harmonics) too.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -82,6 +83,22 @@ TEST_CASE("row-compressed J with dense panels: bitwise the column-wise product")
   REQUIRE(R.panels.size() == std::size_t(pieces));  // one per piece, the q̈ rows only
   for (const auto& p : R.panels) CHECK(p.row_count == per_piece / 2);
   CHECK(R.panel_entries() == pieces * (per_piece / 2) * per_piece);  // 20 rows (no padding) × 40 columns
+  // the general loop visits only the rows outside panels and runs (the panels start their rows'
+  // sums from 0 or d[r] themselves), each once, ascending
+  {
+    std::vector<char> listed(std::size_t(n), 0);
+    for (std::int64_t r : R.general_rows) listed[std::size_t(r)] = 1;
+    for (std::int64_t r : R.panel_rows) CHECK_FALSE(listed[std::size_t(r)]);
+    for (const auto& u : R.unit_runs)
+      for (std::int64_t r = u.row_begin; r < u.row_end; ++r) CHECK_FALSE(listed[std::size_t(r)]);
+    for (const auto& w : R.pair_runs)
+      for (std::int64_t r = w.row_begin; r < w.row_end; ++r) CHECK_FALSE(listed[std::size_t(r)]);
+    std::int64_t run_rows = 0;
+    for (const auto& u : R.unit_runs) run_rows += u.row_end - u.row_begin;
+    for (const auto& w : R.pair_runs) run_rows += w.row_end - w.row_begin;
+    CHECK(std::int64_t(R.general_rows.size()) == n - std::int64_t(R.panel_rows.size()) - run_rows);
+    CHECK(std::is_sorted(R.general_rows.begin(), R.general_rows.end()));
+  }
   std::vector<double> y(n), start(n);
   for (int i = 0; i < n; ++i) y[i] = nd(rng) * std::pow(10.0, double(i % 9) - 4.0), start[i] = nd(rng);
   for (bool zero_first : {true, false}) {
