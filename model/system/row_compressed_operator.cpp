@@ -29,12 +29,13 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-// sums[0, Tile·4) += Σ_j panel(:, j) y[cols[j]], j ascending, one register per 4 rows
+// sums[0, Tile·4) = (0 or sums) + Σ_j panel(:, j) y[cols[j]], j ascending, one register per 4 rows
+// (zero_first: sums is not read)
 template <int Tiles>
 __attribute__((target("avx2"))) void tile_product_avx2(const double* column, std::int64_t ld, const int* cols, int ncols,
-                                                       const double* y, double* sums) {
+                                                       const double* y, double* sums, bool zero_first) {
   __m256d acc[Tiles];
-  for (int t = 0; t < Tiles; ++t) acc[t] = _mm256_loadu_pd(sums + 4 * t);
+  for (int t = 0; t < Tiles; ++t) acc[t] = zero_first ? _mm256_setzero_pd() : _mm256_loadu_pd(sums + 4 * t);
   for (int j = 0; j < ncols; ++j, column += ld) {
     const __m256d x = _mm256_set1_pd(y[cols[j]]);
     // a separate multiply and add (no FMA): the rounding of the compressed-row product
@@ -44,9 +45,10 @@ __attribute__((target("avx2"))) void tile_product_avx2(const double* column, std
 }
 
 template <int Tiles>
-void tile_product_generic(const double* column, std::int64_t ld, const int* cols, int ncols, const double* y, double* sums) {
+void tile_product_generic(const double* column, std::int64_t ld, const int* cols, int ncols, const double* y, double* sums,
+                          bool zero_first) {
   double acc[4 * Tiles];
-  for (int i = 0; i < 4 * Tiles; ++i) acc[i] = sums[i];
+  for (int i = 0; i < 4 * Tiles; ++i) acc[i] = zero_first ? 0.0 : sums[i];
   for (int j = 0; j < ncols; ++j, column += ld) {
     const double x = y[cols[j]];
     for (int i = 0; i < 4 * Tiles; ++i) acc[i] += column[i] * x;
@@ -69,15 +71,18 @@ void panel_product(const RowCompressedOperator& R, const DensePanel& p, const do
   for (int i0 = 0; i0 < p.padded_rows;) {
     const int tiles = std::min(4, (p.padded_rows - i0) / 4);
     const int n = std::min(4 * tiles, p.row_count - i0);
-    double s[16] = {};
-    if (!zero_first)
+    // not zero-initialised (a rep stos per tile was a quarter of apply_rows on a continuous support)
+    double s[16];
+    if (!zero_first) {
       for (int i = 0; i < n; ++i) s[i] = d[rows[i0 + i]];
+      for (int i = n; i < 4 * tiles; ++i) s[i] = 0.0;  // the padding rows (results dropped)
+    }
     const double* column = R.panel_values.data() + p.value_offset + i0;
     switch (tiles) {
-      case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<4>(column, p.padded_rows, cols, nc, y, s); break;
-      case 3: avx2 ? tile_product_avx2<3>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<3>(column, p.padded_rows, cols, nc, y, s); break;
-      case 2: avx2 ? tile_product_avx2<2>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<2>(column, p.padded_rows, cols, nc, y, s); break;
-      default: avx2 ? tile_product_avx2<1>(column, p.padded_rows, cols, nc, y, s) : tile_product_generic<1>(column, p.padded_rows, cols, nc, y, s); break;
+      case 4: avx2 ? tile_product_avx2<4>(column, p.padded_rows, cols, nc, y, s, zero_first) : tile_product_generic<4>(column, p.padded_rows, cols, nc, y, s, zero_first); break;
+      case 3: avx2 ? tile_product_avx2<3>(column, p.padded_rows, cols, nc, y, s, zero_first) : tile_product_generic<3>(column, p.padded_rows, cols, nc, y, s, zero_first); break;
+      case 2: avx2 ? tile_product_avx2<2>(column, p.padded_rows, cols, nc, y, s, zero_first) : tile_product_generic<2>(column, p.padded_rows, cols, nc, y, s, zero_first); break;
+      default: avx2 ? tile_product_avx2<1>(column, p.padded_rows, cols, nc, y, s, zero_first) : tile_product_generic<1>(column, p.padded_rows, cols, nc, y, s, zero_first); break;
     }
     for (int i = 0; i < n; ++i) d[rows[i0 + i]] = s[i];
     i0 += 4 * tiles;
