@@ -16,6 +16,8 @@
 #include "model/rail/safe_section.hpp"
 #include "model/support/discrete_pad_force.hpp"
 #include "model/support/rotated_pad_blocks.hpp"
+#include "model/support/continuous_support.hpp"
+#include "model/system/row_compressed_operator.hpp"
 #include "model/system/track_system.hpp"
 
 using namespace wtsim;
@@ -179,6 +181,40 @@ void BM_track_implicit_product_two_rails(benchmark::State& state) {
   }
 }
 
+// Continuous support's share of J·y on one rail (48 m, 7 kHz SAFE): its support terms as the
+// dense panels of compressed rows (RowCompressedOperator of structured_triplets: the product
+// before the complex per-harmonic form) against ContinuousSupport::add_implicit_product.
+struct ContinuousProductSetup {
+  support::ContinuousSupport support{*basis(), support::SupportParameters{}, 0.0};
+  int modes = basis()->mode_count();
+  int n = 2 * modes + 2 * support.layer_dof_count();
+  std::vector<double> y, out;
+  ContinuousProductSetup() : y(std::size_t(n)), out(std::size_t(n), 0.0) {
+    for (int i = 0; i < n; ++i) y[std::size_t(i)] = 1e-6 * std::sin(0.37 * i);
+  }
+};
+
+void BM_continuous_support_panels_one_rail(benchmark::State& state) {
+  ContinuousProductSetup s;
+  const auto rows = system::RowCompressedOperator::from_csc(
+      system::csc_from_triplets(s.n, s.n, s.support.structured_triplets(83.3, 0, 2 * s.modes), true));
+  for (auto _ : state) {
+    rows.apply_rows(0, s.n, s.y.data(), s.out.data(), true);
+    benchmark::DoNotOptimize(s.out.data());
+  }
+  state.counters["stored_values"] = static_cast<double>(rows.panel_entries() + std::int64_t(rows.values.size()));
+}
+
+void BM_continuous_support_structured_one_rail(benchmark::State& state) {
+  ContinuousProductSetup s;
+  for (auto _ : state) {
+    s.support.add_implicit_product(83.3, s.y.data(), s.out.data(), 0, s.n);
+    benchmark::DoNotOptimize(s.out.data());
+  }
+  state.counters["stored_values"] = static_cast<double>(s.support.product_values());
+  state.counters["harmonics"] = basis()->modes().back().n + 1;
+}
+
 void BM_track_support_forces_two_rails(benchmark::State& state) {
   system::TrackRailSetup left;
   left.basis = basis();
@@ -238,5 +274,7 @@ BENCHMARK(BM_pad_force_general_one_rail)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pad_force_per_pad_quadrature_one_rail)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_track_support_forces_two_rails)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_track_implicit_product_two_rails)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_continuous_support_panels_one_rail)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_continuous_support_structured_one_rail)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pad_class_blocks)->Arg(0)->Arg(2)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -61,13 +61,15 @@ void RhsAdapter::attach(system::FirstOrderSystem& s) {
   system = &s;
   const auto& J = s.implicit_operator();
   blocks = find_diagonal_blocks(std::int64_t(J.cols), J.col_ptr.data(), J.row_index.data());
-  rows = system::RowCompressedOperator::from_csc(J);
+  rows = system::RowCompressedOperator::from_csc(s.compressed_implicit_operator());
 }
 
 void RhsAdapter::apply_implicit_operator(const double* y, double* d, bool zero_first) const {
   auto side = [&](int s) {
-    for (int b : blocks.side[std::size_t(s)])  // a block's rows hold only the block's columns
+    for (int b : blocks.side[std::size_t(s)]) {  // a block's rows hold only the block's columns
       rows.apply_rows(blocks.begin[std::size_t(b)], blocks.end[std::size_t(b)], y, d, zero_first);
+      system->add_structured_product(blocks.begin[std::size_t(b)], blocks.end[std::size_t(b)], y, d);
+    }
   };
   core::run_pair(system->fork_join(), [&] { side(0); }, [&] { side(1); });
 }

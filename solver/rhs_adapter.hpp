@@ -23,7 +23,7 @@ struct RhsAdapter {
   std::string nonfinite;        ///< description of the first NaN/Inf seen
   std::string solver_message;   ///< last error message of SUNDIALS itself (kept, not printed)
   DiagonalBlocks blocks;        ///< of J, see attach()
-  system::RowCompressedOperator rows;   ///< J in compressed rows, for J·y (bitwise the CSC product)
+  system::RowCompressedOperator rows;   ///< J's compressed part in compressed rows (+ the model's structured part: J·y)
   /// The system's linearised explicit part L (FirstOrderSystem::linearise_explicit_part) when
   /// the integrator treats it implicitly: f_I = J y + L y and f_E − L y (rank 0: not used).
   system::LowRankOperator linearised;

@@ -1,9 +1,11 @@
 #include "model/support/continuous_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "model/core/simd_clones.hpp"
 #include "model/support/foot_line.hpp"
 
 namespace wtsim::support {
@@ -130,6 +132,230 @@ ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const S
     }
     harmonics_.push_back(std::move(h));
   }
+  build_structured();
+}
+
+// Generalised coordinates of each harmonic (see the header): local index of the real and the
+// imaginary part in the harmonic's [rail; layer] order, the state positions, and K, C of one
+// family. The maps are checked against the harmonic's full matrices, entry by entry, so that
+// add_implicit_product applies exactly implicit_triplets' support terms.
+void ContinuousSupport::build_structured() {
+  for (const Harmonic& h : harmonics_) {
+    const int nr = static_cast<int>(h.rail_modes.size()), nt = static_cast<int>(h.mass.size());
+    const bool complex = h.n > 0;
+    const int fam = complex ? 2 : 1, pairs = nr / fam, m = pairs + 3;
+    std::vector<int> re_local(static_cast<std::size_t>(m)), im_local(static_cast<std::size_t>(m), -1);
+    std::vector<double> im_sign(static_cast<std::size_t>(m), 1.0);
+    for (int j = 0; j < pairs; ++j) {
+      re_local[static_cast<std::size_t>(j)] = fam * j;
+      if (complex) im_local[static_cast<std::size_t>(j)] = fam * j + 1;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const auto j = static_cast<std::size_t>(pairs + c);
+      if (!complex) {
+        re_local[j] = nr + c;
+      } else if (c == 0) {  // axial: α' = −i (a_cos + i a_sin) = a_sin − i a_cos
+        re_local[j] = nr + 3;
+        im_local[j] = nr;
+        im_sign[j] = -1.0;
+      } else {
+        re_local[j] = nr + c;
+        im_local[j] = nr + 3 + c;
+      }
+    }
+    // every entry of the full matrices must be reproduced by the complex form
+    std::vector<int> part_of(static_cast<std::size_t>(nt), -1), coordinate_of(static_cast<std::size_t>(nt), -1);
+    std::vector<double> sign_of(static_cast<std::size_t>(nt), 1.0);
+    for (int j = 0; j < m; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      part_of[static_cast<std::size_t>(re_local[u])] = 0;
+      coordinate_of[static_cast<std::size_t>(re_local[u])] = j;
+      if (im_local[u] >= 0) {
+        part_of[static_cast<std::size_t>(im_local[u])] = 1;
+        coordinate_of[static_cast<std::size_t>(im_local[u])] = j;
+        sign_of[static_cast<std::size_t>(im_local[u])] = im_sign[u];
+      }
+    }
+    for (int a = 0; a < nt; ++a)
+      for (int b = 0; b < nt; ++b) {
+        const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+        const auto i = static_cast<Eigen::Index>(re_local[static_cast<std::size_t>(coordinate_of[ua])]);
+        const auto j = static_cast<Eigen::Index>(re_local[static_cast<std::size_t>(coordinate_of[ub])]);
+        const bool same_part = part_of[ua] == part_of[ub];
+        const double s = sign_of[ua] * sign_of[ub];
+        const bool ok = same_part ? h.stiffness(a, b) == s * h.stiffness(i, j) && h.damping(a, b) == s * h.damping(i, j) &&
+                                        h.mass(a) == h.mass(i)
+                                  : h.stiffness(a, b) == 0.0 && h.damping(a, b) == 0.0;
+        if (!ok) throw std::logic_error("continuous support: harmonic " + std::to_string(h.n) + " has no cos/sin pair structure");
+      }
+    // the product reads the harmonic's coordinates as contiguous runs (see the header)
+    for (int a = 0; a < nr; ++a)
+      if (h.rail_modes[static_cast<std::size_t>(a)] != h.rail_modes.front() + a)
+        throw std::logic_error("continuous support: harmonic " + std::to_string(h.n) + " modes are not contiguous");
+    for (int a = 0; a < static_cast<int>(h.layer_dofs.size()); ++a)
+      if (h.layer_dofs[static_cast<std::size_t>(a)] != h.layer_dofs.front() + a)
+        throw std::logic_error("continuous support: harmonic " + std::to_string(h.n) + " layer is not contiguous");
+    StructuredHarmonic sh;
+    sh.pairs = pairs;
+    sh.m = m;
+    sh.padded = (m + 3) / 4 * 4;
+    sh.complex = complex;
+    sh.k = complex ? h.convective(nr, nr + 3) : 0.0;
+    sh.value_offset = product_values_.size();
+    sh.first_mode = h.rail_modes.front();
+    sh.layer_first = h.layer_dofs.front();
+    product_values_.resize(product_values_.size() + static_cast<std::size_t>(sh.padded) * static_cast<std::size_t>(2 * m), 0.0);
+    double* values = product_values_.data() + sh.value_offset;
+    for (int jc = 0; jc < m; ++jc)
+      for (int ir = 0; ir < m; ++ir) {
+        const auto a = static_cast<Eigen::Index>(re_local[static_cast<std::size_t>(ir)]), b = static_cast<Eigen::Index>(re_local[static_cast<std::size_t>(jc)]);
+        const double scale = -1.0 / h.mass(a);
+        values[static_cast<std::size_t>(jc) * static_cast<std::size_t>(sh.padded) + static_cast<std::size_t>(ir)] = scale * h.stiffness(a, b);
+        values[static_cast<std::size_t>(m + jc) * static_cast<std::size_t>(sh.padded) + static_cast<std::size_t>(ir)] = scale * h.damping(a, b);
+      }
+    structured_.push_back(sh);
+  }
+  std::sort(structured_.begin(), structured_.end(),
+            [](const StructuredHarmonic& a, const StructuredHarmonic& b) { return a.first_mode < b.first_mode; });
+}
+
+namespace {
+
+using core::at4;
+using core::Vec4;
+
+// The state and right-hand side of one rail in its own layout [q; q̇; a; ȧ]
+struct RailState {
+  const double *q, *qdot, *a, *adot;
+  double *qddot, *addot;
+  double speed;
+};
+
+// Rows [i0, i0 + 4·Tiles) of F = A [Z; W] for one harmonic, added to the rail's q̈ and ä rows.
+// The columns of A are read one after the other, each times the real and the imaginary part of
+// its coordinate taken straight from the state (pairs interleave cos, sin; the layer's x pair is
+// turned by −i) and, for C's columns, of the material rate W = Ż + i V k Z formed on the fly:
+// each stored value feeds two multiply–adds, and no coordinate is copied.
+template <int Tiles, bool Complex>
+inline __attribute__((always_inline)) void harmonic_rows(const double* values, int padded, int pairs, int m, int f, int l, double vk,
+                                                         int i0, const RailState& s) {
+  Vec4 re[Tiles], im[Tiles];
+  for (int t = 0; t < Tiles; ++t) re[t] = im[t] = Vec4{0.0, 0.0, 0.0, 0.0};
+  const double* column = values + i0;
+  auto add_column = [&](double x, double y) {
+    for (int t = 0; t < Tiles; ++t) {
+      const Vec4 v = at4(column + 4 * t);
+      re[t] += v * x;
+      if constexpr (Complex) im[t] += v * y;
+    }
+    column += padded;
+  };
+  if constexpr (Complex) {
+    for (int j = 0; j < pairs; ++j) add_column(s.q[f + 2 * j], s.q[f + 2 * j + 1]);
+    add_column(s.a[l + 3], -s.a[l]);
+    for (int c = 1; c < 3; ++c) add_column(s.a[l + c], s.a[l + 3 + c]);
+    for (int j = 0; j < pairs; ++j) {
+      const double z_re = s.q[f + 2 * j], z_im = s.q[f + 2 * j + 1];
+      add_column(s.qdot[f + 2 * j] - vk * z_im, s.qdot[f + 2 * j + 1] + vk * z_re);
+    }
+    {
+      const double z_re = s.a[l + 3], z_im = -s.a[l];
+      add_column(s.adot[l + 3] - vk * z_im, -s.adot[l] + vk * z_re);
+    }
+    for (int c = 1; c < 3; ++c) {
+      const double z_re = s.a[l + c], z_im = s.a[l + 3 + c];
+      add_column(s.adot[l + c] - vk * z_im, s.adot[l + 3 + c] + vk * z_re);
+    }
+  } else {
+    for (int j = 0; j < pairs; ++j) add_column(s.q[f + j], 0.0);
+    for (int c = 0; c < 3; ++c) add_column(s.a[l + c], 0.0);
+    for (int j = 0; j < pairs; ++j) add_column(s.qdot[f + j], 0.0);
+    for (int c = 0; c < 3; ++c) add_column(s.adot[l + c], 0.0);
+  }
+  double f_re[4 * Tiles], f_im[4 * Tiles];
+  for (int t = 0; t < Tiles; ++t) {
+    at4(f_re + 4 * t) = re[t];
+    at4(f_im + 4 * t) = im[t];
+  }
+  const int rows = std::min(4 * Tiles, m - i0);
+  for (int r = 0; r < rows; ++r) {
+    const int i = i0 + r;
+    if (i < pairs) {
+      if constexpr (Complex) {
+        s.qddot[f + 2 * i] += f_re[r];
+        s.qddot[f + 2 * i + 1] += f_im[r];
+      } else {
+        s.qddot[f + i] += f_re[r];
+      }
+    } else if constexpr (Complex) {
+      const int c = i - pairs;
+      if (c == 0) {  // back from α' = (a_sin, −a_cos)
+        s.addot[l + 3] += f_re[r];
+        s.addot[l] -= f_im[r];
+      } else {
+        s.addot[l + c] += f_re[r];
+        s.addot[l + 3 + c] += f_im[r];
+      }
+    } else {
+      s.addot[l + i - pairs] += f_re[r];
+    }
+  }
+}
+
+template <bool Complex>
+inline __attribute__((always_inline)) void harmonic_all_rows(const double* values, int padded, int pairs, int m, int f, int l,
+                                                             double vk, const RailState& s) {
+  for (int i0 = 0; i0 < padded;) {
+    const int tiles = std::min(4, (padded - i0) / 4);
+    switch (tiles) {
+      case 4: harmonic_rows<4, Complex>(values, padded, pairs, m, f, l, vk, i0, s); break;
+      case 3: harmonic_rows<3, Complex>(values, padded, pairs, m, f, l, vk, i0, s); break;
+      case 2: harmonic_rows<2, Complex>(values, padded, pairs, m, f, l, vk, i0, s); break;
+      default: harmonic_rows<1, Complex>(values, padded, pairs, m, f, l, vk, i0, s); break;
+    }
+    i0 += 4 * tiles;
+  }
+}
+
+}  // namespace
+
+// one function for all harmonics of the call, compiled twice (AVX2 and generic)
+WTSIM_AVX2_CLONES void ContinuousSupport::apply_structured(const StructuredHarmonic* begin, const StructuredHarmonic* end,
+                                                           const double* y, double* d, double speed) const {
+  const int nlayer = layer_dof_count();
+  const RailState s{y, y + modes_, y + 2 * modes_, y + 2 * modes_ + nlayer, d + modes_, d + 2 * modes_ + nlayer, speed};
+  for (const StructuredHarmonic* h = begin; h != end; ++h) {
+    const double* values = product_values_.data() + h->value_offset;
+    const int l = h->layer_first;
+    const double vk = speed * h->k;
+    if (!h->complex) {
+      harmonic_all_rows<false>(values, h->padded, h->pairs, h->m, h->first_mode, l, vk, s);
+      continue;
+    }
+    harmonic_all_rows<true>(values, h->padded, h->pairs, h->m, h->first_mode, l, vk, s);
+    // the layer's material inertia: ä += 2 V 𝒟 ȧ + V² k² a (structured_triplets)
+    for (int c = 0; c < 3; ++c) {
+      const int cos = l + c, sin = cos + 3;
+      s.addot[cos] += 2.0 * vk * s.adot[sin] + vk * vk * s.a[cos];
+      s.addot[sin] += -2.0 * vk * s.adot[cos] + vk * vk * s.a[sin];
+    }
+  }
+}
+
+void ContinuousSupport::add_implicit_product(double speed, const double* y, double* d, std::int64_t row_begin,
+                                             std::int64_t row_end) const {
+  const auto by_first_row = [&](const StructuredHarmonic& h, std::int64_t r) { return modes_ + h.first_mode < r; };
+  const auto* begin = structured_.data();
+  const auto* first = std::lower_bound(begin, begin + structured_.size(), row_begin, by_first_row);
+  const auto* last = std::lower_bound(first, begin + structured_.size(), row_end, by_first_row);
+  if (first != last) apply_structured(first, last, y, d, speed);
+}
+
+std::vector<system::Triplet> ContinuousSupport::kinematic_triplets(int layer_offset) const {
+  std::vector<system::Triplet> t;
+  const int nlayer = layer_dof_count();
+  for (int i = 0; i < nlayer; ++i) t.push_back({layer_offset + i, layer_offset + nlayer + i, 1.0});
+  return t;
 }
 
 std::string ContinuousSupport::layer_dof_name(int i) const {
@@ -141,6 +367,13 @@ std::string ContinuousSupport::layer_dof_name(int i) const {
 // Per harmonic, with X = [q; a]: M Ẍ = −(K X + C (Ẋ − V 𝒟 X)) for the support forces, plus for
 // the layer its material inertia: μ(ä − 2V G ȧ − V²k² a) on the left, i.e. ä += 2V G ȧ + V²k² a.
 std::vector<system::Triplet> ContinuousSupport::implicit_triplets(double speed, int rail_offset, int layer_offset) const {
+  std::vector<system::Triplet> t = structured_triplets(speed, rail_offset, layer_offset);
+  const auto k = kinematic_triplets(layer_offset);
+  t.insert(t.end(), k.begin(), k.end());
+  return t;
+}
+
+std::vector<system::Triplet> ContinuousSupport::structured_triplets(double speed, int rail_offset, int layer_offset) const {
   std::vector<system::Triplet> t;
   const int nlayer = layer_dof_count();
   for (const Harmonic& h : harmonics_) {
@@ -159,8 +392,7 @@ std::vector<system::Triplet> ContinuousSupport::implicit_triplets(double speed, 
       }
     }
     for (int i = nr; i < nt; ++i) {
-      // layer kinematics and material inertia
-      t.push_back({disp_col(i), vel_col(i), 1.0});
+      // layer material inertia (its kinematic rows: kinematic_triplets)
       for (int j = nr; j < nt; ++j)
         if (h.convective(i, j) != 0.0) t.push_back({pos_row(i), vel_col(j), 2.0 * speed * h.convective(i, j)});
       const double kk = h.n == 0 ? 0.0 : h.convective(nr, nr + 3);  // k_n

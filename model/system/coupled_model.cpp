@@ -36,14 +36,18 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
   drive_torque_ = contact_.drive_torque;
   const std::size_t nw = std::size_t(wheelset_->dof_count());
   size_ = track_->size() + 2 * nw;
-  // J = track J ⊕ wheelset J
-  std::vector<Triplet> triplets;
-  const CscMatrix& tj = track_->implicit_operator();
-  for (int c = 0; c < tj.cols; ++c)
-    for (int k = tj.col_ptr[std::size_t(c)]; k < tj.col_ptr[std::size_t(c) + 1]; ++k)
-      triplets.push_back({tj.row_index[std::size_t(k)], c, tj.values[std::size_t(k)]});
-  wheelset_->append_implicit_triplets(int(wheelset_q_offset()), int(wheelset_v_offset()), triplets);
-  operator_ = csc_from_triplets(int(size_), int(size_), std::move(triplets), true);
+  // J = track J ⊕ wheelset J (and its compressed part: the track's ⊕ the wheelset's J)
+  auto with_wheelset = [&](const CscMatrix& tj) {
+    std::vector<Triplet> triplets;
+    for (int c = 0; c < tj.cols; ++c)
+      for (int k = tj.col_ptr[std::size_t(c)]; k < tj.col_ptr[std::size_t(c) + 1]; ++k)
+        triplets.push_back({tj.row_index[std::size_t(k)], c, tj.values[std::size_t(k)]});
+    wheelset_->append_implicit_triplets(int(wheelset_q_offset()), int(wheelset_v_offset()), triplets);
+    return csc_from_triplets(int(size_), int(size_), std::move(triplets), true);
+  };
+  operator_ = with_wheelset(track_->implicit_operator());
+  compressed_operator_ = &track_->compressed_implicit_operator() == &track_->implicit_operator() ? operator_
+                                                                                               : with_wheelset(track_->compressed_implicit_operator());
 
   for (int w = 0; w < 2; ++w) {
     WheelRailCouplingSettings s;
@@ -119,6 +123,7 @@ void CoupledModel::evaluate_rhs(double t, const double* y, double* ydot, const R
 void CoupledModel::rail_and_contact(int side, double t, const double* y, double* ydot, const RowCompressedOperator* rows) {
   if (rows != nullptr) {  // the rail's rows of J·y first (they replace the zero fill), then f_E onto them
     rows->apply_rows(std::int64_t(track_->q_offset(side)), std::int64_t(track_->rail_end(side)), y, ydot, true);
+    track_->add_structured_product_of_rail(side, y, ydot);
     track_->add_explicit_of_rail(side, t, y, ydot);
   } else {
     track_->explicit_rhs_of_rail(side, t, y, ydot);

@@ -74,6 +74,11 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::size_t size() const override { return size_; }
   [[nodiscard]] std::string state_name(std::size_t i) const override;
   [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
+  /// the track's compressed part ⊕ the wheelset's J (the wheelset has no structured part)
+  [[nodiscard]] const CscMatrix& compressed_implicit_operator() const override { return compressed_operator_; }
+  void add_structured_product(std::int64_t r0, std::int64_t r1, const double* y, double* d) const override {
+    track_->add_structured_product(r0, r1, y, d);
+  }
   void explicit_rhs(double t, const double* y, double* ydot) override;
   /// J y + f_E in one fork: each rail's rows of J·y, then its pad forces, point loads and contact
   /// forces on the thread of that rail; the wheelset rows after the join.
@@ -156,7 +161,7 @@ class CoupledModel final : public SimulationModel {
   std::vector<std::unique_ptr<WheelRailCoupling>> wheels_;
   std::vector<rail::RailPointProbe> output_probes_;  // per rail, per output point
   std::size_t size_ = 0;
-  CscMatrix operator_;
+  CscMatrix operator_, compressed_operator_;
   StaticSolveReport static_report_;
   std::vector<double> linearisation_scratch_;  // track rows, zero between uses
   std::array<std::vector<double>, 2> wheel_accelerations_;  // wheelset q̈ from each contact (evaluate_rhs)

@@ -7,6 +7,7 @@
 /// fixed pattern, and f_E (the explicit part) holds the nonlinear and time-varying forces
 /// (contact, discrete supports, excitation, constant loads).
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -35,12 +36,20 @@ class FirstOrderSystem {
   [[nodiscard]] virtual std::string state_name(std::size_t i) const = 0;
   /// J, size() × size(), constant for the whole run.
   [[nodiscard]] virtual const CscMatrix& implicit_operator() const = 0;
+  /// Products J·y split J = C + S: C (this, default J) in compressed rows
+  /// (RowCompressedOperator), S by add_structured_product — blocks a model applies faster
+  /// through their structure than as rows (a continuous support's harmonics). The integrators
+  /// factorise J itself.
+  [[nodiscard]] virtual const CscMatrix& compressed_implicit_operator() const { return implicit_operator(); }
+  /// d += S y for S's pieces whose first row is in [r0, r1). Like RowCompressedOperator::apply_rows,
+  /// the range must not cut a connected piece of J. Thread-safe for disjoint ranges. Default: S = 0.
+  virtual void add_structured_product(std::int64_t /*r0*/, std::int64_t /*r1*/, const double* /*y*/, double* /*d*/) const {}
   /// Writes f_E(t, y) into ydot (length size()); no allocation.
   virtual void explicit_rhs(double t, const double* y, double* ydot) = 0;
 
   /// ydot = J y + f_E(t, y) in one pass, for the integrators that need the whole right-hand side
-  /// (ERK, CVODE). `rows` is J in compressed rows (RowCompressedOperator::from_csc of
-  /// implicit_operator()). A model whose subsystems are independent in J can apply each one's
+  /// (ERK, CVODE). `rows` is C in compressed rows (RowCompressedOperator::from_csc of
+  /// compressed_implicit_operator()); the model adds S y itself. A model whose subsystems are independent in J can apply each one's
   /// rows of J inside the fork that evaluates its explicit part (no zero fill, no second fork).
   /// Returns false (ydot untouched) if the model has no fused form: the integrator then adds J·y
   /// to explicit_rhs. Default: false.

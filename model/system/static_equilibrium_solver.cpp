@@ -19,7 +19,7 @@ using Vector = Eigen::VectorXd;
 class Residual {
  public:
   Residual(FirstOrderSystem& s, double t0, const std::vector<PositionVelocityPair>& pairs, std::vector<double>& y)
-      : s_(s), J_(RowCompressedOperator::from_csc(s.implicit_operator())), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()),
+      : s_(s), J_(RowCompressedOperator::from_csc(s.compressed_implicit_operator())), t0_(t0), pairs_(pairs), y_(y), ydot_(y.size()),
         fe_(y.size()) {}
   /// y ← the state with the unknowns x
   void set(const Vector& x) {
@@ -28,7 +28,8 @@ class Residual {
   /// R(x): accelerations at positions x, velocities zero.
   Vector operator()(const Vector& x) {
     set(x);
-    J_.apply_rows(0, std::int64_t(ydot_.size()), y_.data(), ydot_.data(), true);  // bitwise J's CSC product
+    J_.apply_rows(0, std::int64_t(ydot_.size()), y_.data(), ydot_.data(), true);
+    s_.add_structured_product(0, std::int64_t(ydot_.size()), y_.data(), ydot_.data());
     std::fill(fe_.begin(), fe_.end(), 0.0);
     s_.explicit_rhs(t0_, y_.data(), fe_.data());
     Vector r(Eigen::Index(pairs_.size()));
@@ -40,7 +41,7 @@ class Residual {
 
  private:
   FirstOrderSystem& s_;
-  RowCompressedOperator J_;  // dense panels over a continuous support's harmonics
+  RowCompressedOperator J_;  // J's compressed part (+ the model's structured part)
   double t0_;
   const std::vector<PositionVelocityPair>& pairs_;
   std::vector<double>& y_;

@@ -11,6 +11,7 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
     throw std::invalid_argument("track system: speed = " + std::to_string(speed) + " m/s, expected a finite value >= 0");
   if (rails.empty()) throw std::invalid_argument("track system: at least one rail is needed");
   std::vector<Triplet> triplets;
+  std::vector<Triplet> structured;  // continuous supports' terms: in J, applied by add_structured_product
   for (auto& setup : rails) {
     if (!setup.basis) throw std::invalid_argument("track system: rail '" + setup.name + "' has no modal basis");
     if (!(std::abs(setup.cant_angle) < 0.2))
@@ -24,7 +25,10 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
     if (setup.kind == SupportKind::continuous) {
       r.continuous = std::make_unique<support::ContinuousSupport>(*setup.basis, setup.supports, setup.cant_angle);
       const int nl = r.continuous->layer_dof_count();
-      auto t = r.continuous->implicit_triplets(speed, static_cast<int>(size_), static_cast<int>(size_) + 2 * r.modes);
+      const int layer_offset = static_cast<int>(size_) + 2 * r.modes;
+      auto t = r.continuous->structured_triplets(speed, static_cast<int>(size_), layer_offset);
+      structured.insert(structured.end(), t.begin(), t.end());
+      t = r.continuous->kinematic_triplets(layer_offset);
       triplets.insert(triplets.end(), t.begin(), t.end());
       size_ += static_cast<std::size_t>(2 * r.modes + 2 * nl);
       r.end = size_;
@@ -71,6 +75,11 @@ TrackSystem::TrackSystem(std::vector<TrackRailSetup> rails, double speed, std::v
     r.end = size_;
     r.setup = std::move(setup);
     rails_.push_back(std::move(r));
+  }
+  has_structured_ = !structured.empty();
+  if (has_structured_) {
+    compressed_operator_ = csc_from_triplets(static_cast<int>(size_), static_cast<int>(size_), triplets, true);
+    triplets.insert(triplets.end(), structured.begin(), structured.end());
   }
   operator_ = csc_from_triplets(static_cast<int>(size_), static_cast<int>(size_), std::move(triplets), true);
   for (const MovingPointLoad& l : loads) {
@@ -217,6 +226,19 @@ void TrackSystem::add_point_forces(int rail, const rail::RailPointProbe::Between
 }
 
 std::size_t TrackSystem::rail_end(int rail) const { return rails_[static_cast<std::size_t>(rail)].end; }
+
+void TrackSystem::add_structured_product(std::int64_t r0, std::int64_t r1, const double* y, double* d) const {
+  for (const Rail& r : rails_) {
+    const auto begin = std::int64_t(r.offset), end = std::int64_t(r.end);
+    if (!r.continuous || r1 <= begin || r0 >= end) continue;
+    r.continuous->add_implicit_product(speed_, y + r.offset, d + r.offset, std::max(r0, begin) - begin, std::min(r1, end) - begin);
+  }
+}
+
+void TrackSystem::add_structured_product_of_rail(int rail, const double* y, double* d) const {
+  const Rail& r = rails_[static_cast<std::size_t>(rail)];
+  if (r.continuous) r.continuous->add_implicit_product(speed_, y + r.offset, d + r.offset, 0, std::int64_t(r.end - r.offset));
+}
 
 void TrackSystem::add_pad_forces(Rail& r, double t, const double* y, double* ydot) {
   if (!r.pads) return;  // continuous support lives in J

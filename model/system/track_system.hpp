@@ -6,7 +6,9 @@
 /// (3·S, index 3s + c, c = x, y, z along the rail-seat axes, i.e. the track axes turned by the
 /// rail's cant) and sleeper velocities (3·S) (discrete), or the smeared
 /// sleeper-layer coordinates a and ȧ (continuous, ContinuousSupport)].
-/// Continuous support is entirely in J (time-invariant).
+/// Continuous support is entirely in J (time-invariant); products J·y apply its terms through
+/// their per-harmonic structure (ContinuousSupport::add_implicit_product: compressed part +
+/// structured part, FirstOrderSystem).
 /// Implicit (constant) part J: rail modal stiffness/damping/convective terms
 /// (CyclicRailBasis::implicit_operator_triplets) and the ballast springs/dampers with the sleeper
 /// mass. Explicit part: the pad forces (time-varying in the moving frame, DiscretePadForce) on
@@ -61,6 +63,13 @@ class TrackSystem final : public FirstOrderSystem {
   [[nodiscard]] std::size_t size() const override { return size_; }
   [[nodiscard]] std::string state_name(std::size_t i) const override;
   [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
+  /// J without the continuous supports' structured terms (= J on discrete supports)
+  [[nodiscard]] const CscMatrix& compressed_implicit_operator() const override {
+    return has_structured_ ? compressed_operator_ : operator_;
+  }
+  void add_structured_product(std::int64_t r0, std::int64_t r1, const double* y, double* d) const override;
+  /// add_structured_product over all rows of `rail` (the fused right-hand side's share of a rail)
+  void add_structured_product_of_rail(int rail, const double* y, double* d) const;
   /// ydot = pad forces + moving point loads (no allocation)
   void explicit_rhs(double t, const double* y, double* ydot) override;
 
@@ -75,6 +84,10 @@ class TrackSystem final : public FirstOrderSystem {
   /// true if the pads of this rail are uniform (equal sleepers, equal spacing): then they couple
   /// only rail harmonics n, n' with n' ≡ ±n (mod sleeper_count) — the structure of the fast path
   [[nodiscard]] bool uniform_pads(int rail) const;
+  /// continuous support of the rail (nullptr: discrete)
+  [[nodiscard]] const support::ContinuousSupport* continuous_support(int rail) const {
+    return rails_[static_cast<std::size_t>(rail)].continuous.get();
+  }
   /// continuous support: number of sleeper-layer coordinates (state: a then ȧ after q̇); discrete: 0
   [[nodiscard]] int layer_dof_count(int rail) const;
   [[nodiscard]] std::size_t q_offset(int rail) const { return rails_[static_cast<std::size_t>(rail)].offset; }
@@ -142,7 +155,8 @@ class TrackSystem final : public FirstOrderSystem {
   std::vector<Rail> rails_;
   double speed_ = 0.0;
   std::size_t size_ = 0;
-  CscMatrix operator_;
+  CscMatrix operator_, compressed_operator_;
+  bool has_structured_ = false;
   struct Load {
     MovingPointLoad load;
     rail::RailPointProbe probe;

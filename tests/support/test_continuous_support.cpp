@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "model/system/track_system.hpp"
@@ -105,3 +106,90 @@ TEST_CASE("continuous support: constant moving load gives a time-independent res
 }
 
 }  // namespace test_continuous_support
+
+namespace test_continuous_support_product {
+
+using namespace wtsim;
+
+// ContinuousSupport::add_implicit_product (the complex per-harmonic form) against the column-wise
+// product of its own structured_triplets: the same terms, the damping applied to the material
+// rate W = Ż + iVkZ formed first. No entry of the triplets is a difference of two terms (K and
+// V C 𝒟 sit at different columns: 𝒟 swaps the families; the layer's inertia V²k² on its diagonal
+// is a separate triplet), so both sums are within γ_k Σ|J_rc y_c|
+// of the exact S·y (k terms per row, one more rounding for W, two for the layer's inertia):
+// |difference| ≤ 2 γ_{k+4} Σ|J_rc y_c| per row, k the row's entries.
+void check_product(const rail::CyclicRailBasis& basis, double cant, double speed) {
+  support::SupportParameters par;
+  const support::ContinuousSupport sup(basis, par, cant);
+  const int modes = basis.mode_count(), nl = sup.layer_dof_count(), n = 2 * modes + 2 * nl;
+  const std::vector<system::Triplet> triplets = sup.structured_triplets(speed, 0, 2 * modes);
+  const system::CscMatrix S = system::csc_from_triplets(n, n, triplets, true);
+  std::vector<double> y(std::size_t(n), 0.0);
+  for (int i = 0; i < n; ++i) y[std::size_t(i)] = (i < modes || (i >= 2 * modes && i < 2 * modes + nl) ? 1e-6 : 1e-3) * std::sin(0.37 * i + 0.2);
+  std::vector<double> reference(std::size_t(n), 0.0), scale(std::size_t(n), 0.0), structured(std::size_t(n), 0.0);
+  std::vector<int> terms(std::size_t(n), 4);
+  S.multiply_add(y.data(), reference.data());
+  // Σ|terms| over the triplets one by one: the layer's diagonal holds two (−K/μ and V²k²), which
+  // S sums into one entry
+  for (const system::Triplet& t : triplets) {
+    scale[std::size_t(t.row)] += std::abs(t.value * y[std::size_t(t.col)]);
+    ++terms[std::size_t(t.row)];
+  }
+  // in two row ranges split at the middle of the q̈ rows: each harmonic applied once
+  sup.add_implicit_product(speed, y.data(), structured.data(), 0, modes + modes / 2);
+  sup.add_implicit_product(speed, y.data(), structured.data(), modes + modes / 2, n);
+  const double u = std::numeric_limits<double>::epsilon() / 2;
+  double worst = 0.0, largest = 0.0;
+  for (int r = 0; r < n; ++r) {
+    const auto ur = std::size_t(r);
+    const double bound = 2.0 * terms[ur] * u / (1.0 - terms[ur] * u) * scale[ur];
+    const double diff = std::abs(structured[ur] - reference[ur]);
+    CHECK_MESSAGE(diff <= bound, "row " << r << ": " << structured[ur] << " vs " << reference[ur]);
+    worst = std::max(worst, diff / std::max(bound, 1e-300));
+    largest = std::max(largest, std::abs(reference[ur]));
+  }
+  CHECK(largest > 0.0);
+  // every row that S has gets its terms (a row left out would differ by its whole value)
+  MESSAGE("structured continuous-support product: largest difference / bound " << worst << ", values " << sup.product_values()
+                                                                              << " vs " << S.nnz() << " entries of S");
+}
+
+TEST_CASE("continuous support: the per-harmonic complex product equals its triplets' product to round-off") {
+  SUBCASE("Timoshenko rail, upright, 300 km/h") { check_product(*test::make_basis(test::uic60_beam_section(), 14.4, 3000.0), 0.0, 83.3); }
+  SUBCASE("Timoshenko rail, canted 1:40, at rest") {
+    check_product(*test::make_basis(test::uic60_beam_section(), 14.4, 3000.0), std::atan(1.0 / 40.0), 0.0);
+  }
+  SUBCASE("SAFE rail, canted 1:40, 300 km/h") {
+    check_product(*test::make_basis(test::uic60_safe_section(), 4.8, 3000.0), std::atan(1.0 / 40.0), 83.3);
+  }
+}
+
+TEST_CASE("continuous support: the track's compressed part plus its structured part is J") {
+  system::TrackRailSetup left;
+  left.kind = system::SupportKind::continuous;
+  left.basis = test::make_basis(test::uic60_beam_section(), 14.4, 2000.0);
+  left.cant_angle = std::atan(1.0 / 40.0);
+  system::TrackRailSetup right = left;
+  right.name = "right";
+  right.kind = system::SupportKind::discrete;
+  const system::TrackSystem track({left, right}, 83.3);
+  const auto n = track.size();
+  std::vector<double> y(n), full(n, 0.0), split(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) y[i] = 1e-6 * std::cos(0.91 * double(i));
+  track.implicit_operator().multiply_add(y.data(), full.data());
+  track.compressed_implicit_operator().multiply_add(y.data(), split.data());
+  track.add_structured_product(0, std::int64_t(n), y.data(), split.data());
+  CHECK(track.compressed_implicit_operator().nnz() < track.implicit_operator().nnz());
+  double largest = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    largest = std::max(largest, std::abs(full[i]));
+    diff = std::max(diff, std::abs(full[i] - split[i]));
+  }
+  // the per-row bound of the test above, with the rows' size: a few hundred ulps of the largest row
+  CHECK(largest > 0.0);
+  CHECK(diff <= 1e-13 * largest);
+  // the discrete rail's rows are J's own: bitwise
+  for (std::size_t i = track.q_offset(1); i < track.rail_end(1); ++i) CHECK(full[i] == split[i]);
+}
+
+}  // namespace test_continuous_support_product

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/case_file.hpp"
@@ -22,13 +23,13 @@ using namespace wtsim;
 
 namespace {
 
-std::unique_ptr<system::SimulationModel> small_model(const std::string& wheelset, int threads) {
+std::unique_ptr<system::SimulationModel> small_model(const std::string& wheelset, int threads, const std::string& support = "discrete") {
   const std::string text = R"([wheelset]
 model = ")" + wheelset + R"("
 f_max = 3000.0
 [track]
 model = "flexible"
-support = "discrete"
+support = ")" + support + R"("
 window_length = 24.0
 rail.section = "timoshenko"
 rail.f_max = 2500.0
@@ -45,9 +46,11 @@ rails = "independent"
 }  // namespace
 
 TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on one and two threads") {
-  for (const std::string wheelset : {"rigid", "flexible"}) {
+  for (const auto& [wheelset, support] : {std::pair<std::string, std::string>{"rigid", "discrete"}, {"flexible", "discrete"},
+                                           {"flexible", "continuous"}}) {
     CAPTURE(wheelset);
-    auto one = small_model(wheelset, 1), two = small_model(wheelset, 2);
+    CAPTURE(support);
+    auto one = small_model(wheelset, 1, support), two = small_model(wheelset, 2, support);
     auto* m = dynamic_cast<system::CoupledModel*>(one.get());
     REQUIRE(m != nullptr);
     REQUIRE(two->fork_join()->threads() == 2);
@@ -56,7 +59,8 @@ TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on
     for (std::size_t i = 0; i < y.size(); ++i) y[i] += 1e-9 * std::sin(0.7 * double(i)) + (i % 2 ? 1e-4 : 0.0) * std::cos(1.3 * double(i));
     const std::size_t n = y.size();
     const system::CscMatrix& J = m->implicit_operator();
-    const auto rows = system::RowCompressedOperator::from_csc(J);
+    // the compressed part in rows; a continuous support adds its structured part itself
+    const auto rows = system::RowCompressedOperator::from_csc(m->compressed_implicit_operator());
     const double t = 1.3e-3;
     std::vector<double> fused1(n, -1.0), fused2(n, -2.0), fe(n), reference(n, 0.0);
     REQUIRE(one->full_rhs(t, y.data(), fused1.data(), rows));
@@ -81,13 +85,26 @@ TEST_CASE("coupled model: full_rhs = explicit_rhs + J y to round-off, bitwise on
     std::vector<double> scale(n, 0.0);
     for (std::size_t r = 0; r < n; ++r)
       scale[r] = std::abs(rail_part[r]) + std::abs(pads[r] - rail_part[r]) + std::abs(fe[r] - pads[r]);
+    // J's terms: those of its compressed part, and a continuous support's structured terms one
+    // by one (J sums some of them into one entry: the rail's −ω² and the pad's −K on a q̈
+    // diagonal, the layer's −K/μ and V²k²)
     std::vector<int> terms(n, 16);
-    for (int c = 0; c < J.cols; ++c)
-      for (int k = J.col_ptr[std::size_t(c)]; k < J.col_ptr[std::size_t(c) + 1]; ++k) {
-        const auto r = std::size_t(J.row_index[std::size_t(k)]);
-        scale[r] += std::abs(J.values[std::size_t(k)] * y[std::size_t(c)]);
+    const system::CscMatrix& C = m->compressed_implicit_operator();
+    for (int c = 0; c < C.cols; ++c)
+      for (int k = C.col_ptr[std::size_t(c)]; k < C.col_ptr[std::size_t(c) + 1]; ++k) {
+        const auto r = std::size_t(C.row_index[std::size_t(k)]);
+        scale[r] += std::abs(C.values[std::size_t(k)] * y[std::size_t(c)]);
         ++terms[r];
       }
+    for (int r = 0; r < 2; ++r) {
+      const support::ContinuousSupport* cs = m->track().continuous_support(r);
+      if (cs == nullptr) continue;
+      for (const system::Triplet& e : cs->structured_triplets(m->track().speed(), int(m->track().q_offset(r)), int(m->track().sleeper_offset(r)))) {
+        scale[std::size_t(e.row)] += std::abs(e.value * y[std::size_t(e.col)]);
+        ++terms[std::size_t(e.row)];
+      }
+    }
+    CHECK((support == "continuous") == (C.nnz() < J.nnz()));
     const double u = std::numeric_limits<double>::epsilon() / 2;
     double worst = 0.0, largest = 0.0;
     for (std::size_t r = 0; r < n; ++r) {
