@@ -33,6 +33,8 @@ VECTOR_OPS = [f"(anonymous namespace)::{f}(" for f in (
     "linear_sum", "product", "divide", "absolute", "inverse", "add_constant", "set_constant", "scale",
     "weighted_square_sum", "dot_product", "linear_combination_range", "scale_add_multi", "for_halves",
     "elementwise", "reduce_sum")] + ["detail::blocked_linear_combination(", "detail::wrms_norm(", "N_V", "_Serial"]
+# J·y: its compressed rows and a continuous support's structured part (FirstOrderSystem)
+J_PRODUCT = ["RowCompressedOperator::apply_rows(", "ContinuousSupport::add_implicit_product("]
 # (label, mode, patterns): "incl" sums the inclusive counts of the functions whose name contains
 # a pattern (the patterns must not call each other, or the sum counts twice); "self" sums
 # exclusive counts. Indented labels are parts of the row above them.
@@ -41,7 +43,7 @@ GROUPS = [
     # J·y in one pass: its J·y rows are taken out of this row and counted in the J y row)
     ("explicit part f_E (pads + contacts + wheelset rows)", "incl-minus", (["CoupledModel::explicit_rhs(",
                                                                              "CoupledModel::full_rhs("],
-                                                                            ["RowCompressedOperator::apply_rows("])),
+                                                                            J_PRODUCT)),
     ("  pad forces, two rails", "incl", ["DiscretePadForce::add_forces("]),
     ("    class-block products", "incl", ["RotatedPadBlocks::apply("]),
     ("    rotation into the class coordinates", "incl", ["DiscretePadForce::rotate_into_blocks("]),
@@ -50,7 +52,8 @@ GROUPS = [
     ("  contacts, two wheels (kinematics, normal + tangential solve)", "incl", ["WheelRailCoupling::evaluate("]),
     ("  contact forces into the wheelset and rail rows", "incl", ["WheelRailCoupling::apply_forces(",
                                                                   "CoupledModel::add_wheelset_loads("]),
-    ("J y (IMEX: f_I; ERK: part of the full right-hand side)", "incl", ["RowCompressedOperator::apply_rows("]),
+    ("J y (IMEX: f_I; ERK: part of the full right-hand side)", "incl", J_PRODUCT),
+    ("  continuous support through its harmonic structure", "incl", ["ContinuousSupport::add_implicit_product("]),
     ("linear solves with I - gamma J (block KLU, set-ups included)", "incl", ["SUNLinSolSolve", "SUNLinSolSetup"]),
     ("integrator vector operations", "self", VECTOR_OPS),
     ("event functions (contact loss)", "incl", ["CoupledModel::event_functions("]),

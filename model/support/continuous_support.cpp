@@ -136,9 +136,10 @@ ContinuousSupport::ContinuousSupport(const rail::CyclicRailBasis& basis, const S
 }
 
 // Generalised coordinates of each harmonic (see the header): local index of the real and the
-// imaginary part in the harmonic's [rail; layer] order, the state positions, and K, C of one
-// family. The maps are checked against the harmonic's full matrices, entry by entry, so that
-// add_implicit_product applies exactly implicit_triplets' support terms.
+// imaginary part in the harmonic's [rail; layer] order, and K, C of one family. The maps are
+// checked against the harmonic's full matrices, entry by entry, so that add_implicit_product
+// applies exactly structured_triplets' pad and ballast terms (the layer's inertia terms it adds
+// as they are).
 void ContinuousSupport::build_structured() {
   for (const Harmonic& h : harmonics_) {
     const int nr = static_cast<int>(h.rail_modes.size()), nt = static_cast<int>(h.mass.size());
@@ -228,7 +229,6 @@ using core::Vec4;
 struct RailState {
   const double *q, *qdot, *a, *adot;
   double *qddot, *addot;
-  double speed;
 };
 
 // Rows [i0, i0 + 4·Tiles) of F = A [Z; W] for one harmonic, added to the rail's q̈ and ä rows.
@@ -323,7 +323,7 @@ inline __attribute__((always_inline)) void harmonic_all_rows(const double* value
 WTSIM_AVX2_CLONES void ContinuousSupport::apply_structured(const StructuredHarmonic* begin, const StructuredHarmonic* end,
                                                            const double* y, double* d, double speed) const {
   const int nlayer = layer_dof_count();
-  const RailState s{y, y + modes_, y + 2 * modes_, y + 2 * modes_ + nlayer, d + modes_, d + 2 * modes_ + nlayer, speed};
+  const RailState s{y, y + modes_, y + 2 * modes_, y + 2 * modes_ + nlayer, d + modes_, d + 2 * modes_ + nlayer};
   for (const StructuredHarmonic* h = begin; h != end; ++h) {
     const double* values = product_values_.data() + h->value_offset;
     const int l = h->layer_first;

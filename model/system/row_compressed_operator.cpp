@@ -15,9 +15,9 @@ namespace {
 // operators (Λ, modal damping, the 2×2 convective and gyroscopic couplings, sleepers: ≤ 8
 // entries) stay in compressed rows, bitwise as before and without padding.
 constexpr std::int64_t panel_row_min_entries = 12;
-// ... and the panel only if at least half of its dense storage holds entries of J (the
-// continuous support's q̈ rows fill ≈ 3/4: dense in the displacements, family-block dense in the
-// velocities).
+// ... and the panel only if at least half of its dense storage holds entries of J (a continuous
+// support's assembled q̈ rows, e.g. in tests or the full J, fill ≈ 3/4: dense in the
+// displacements, family-block dense in the velocities).
 constexpr double panel_min_fill = 0.5;
 constexpr std::size_t panel_min_rows = 4;
 
@@ -303,8 +303,8 @@ void pair_rows(const double* a, const double* b, const double* c, std::int64_t k
 }
 
 // the rows left to the general loop: neither panel rows (the panels start their sums from 0
-// or d[r] themselves) nor run rows, so that the loop never visits the (emptied) panel rows — a
-// continuous support's q̈ rows are ≈ half of its J
+// or d[r] themselves) nor run rows, so that the loop never visits the (emptied) panel rows (a
+// continuous support's assembled q̈ rows are ≈ half of its J)
 void list_general_rows(std::int64_t rows, RowCompressedOperator& R) {
   std::vector<char> special(std::size_t(rows), 0);
   for (std::int64_t r : R.panel_rows) special[std::size_t(r)] = 1;

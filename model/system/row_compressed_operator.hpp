@@ -10,8 +10,9 @@
 /// them, so both products are bitwise the same.
 ///
 /// Dense panels: where a set of rows couples (nearly) all the columns of its connected piece of
-/// J — the q̈ rows of one harmonic of a continuously supported rail (ContinuousSupport: pad,
-/// layer and ballast couple every section mode of harmonic n) — the per-non-zero traversal
+/// J — e.g. the flexible wheelset's few dense rows; a continuously supported rail's harmonics
+/// are not here: the model applies them through their structure (FirstOrderSystem::
+/// add_structured_product) and hands over J without them — the per-non-zero traversal
 /// (index load, indirect load of y, value load) is replaced by a dense column-major panel over
 /// those rows and columns, applied in register tiles of rows, one column after the other. Each
 /// row's sum still starts from d[r] (or 0) and adds its terms in ascending column order; the
