@@ -59,7 +59,17 @@ def run(args):
 
 
 def run_env(work, src):
-    env = run_env(work, src)
+    """The environment of a timed CI run: a fresh machine's (no compiler cache or build-tree
+    settings of this shell), the caches in DIR, cmake/compile_timer.sh as launcher."""
+    env = dict(os.environ)
+    for key in ("CCACHE_BASEDIR", "CMAKE_CXX_COMPILER_LAUNCHER", "CMAKE_CXX_LINKER_LAUNCHER",
+                "BUILD_DIR", "ASAN_BUILD_DIR", "JOBS", "WTSIM_SANITIZE_BUILD"):
+        env.pop(key, None)
+    launcher = os.path.join(src, "cmake", "compile_timer.sh")
+    env.update(CI="true", CCACHE_DIR=os.path.join(work, "ccache"),
+               WTSIM_CACHE_DIR=os.path.join(work, "modal_cache"),
+               WTSIM_COMPILE_TIMES=os.path.join(work, "compile_times.txt"),
+               CMAKE_CXX_COMPILER_LAUNCHER=launcher, CMAKE_CXX_LINKER_LAUNCHER=launcher)
     return env
 
 
