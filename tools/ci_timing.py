@@ -192,10 +192,12 @@ def report(args):
            "| phase | CPU s | CPU / 2 (s) | measured wall s |", "|---|---:|---:|---:|"]
     build_cpu = 0.0
     names = {"build": "Release build (`build`)", "build-asan": "sanitizer build (`build-asan`)"}
+    phase_cpu = []
     for tree in sorted(trees):
         rows = trees[tree]
         cpu = sum(r[0] for r in rows)
         build_cpu += cpu
+        phase_cpu.append(cpu)
         wall = max(r[3] for r in rows) - min(r[2] for r in rows)
         done = "" if finished else ", up to the stop"
         out.append(f"| {names.get(tree, tree)}: {len(rows)} compiles and links{done} | {fmt(cpu)} | {fmt(cpu / 2)} | {fmt(wall)} |")
@@ -204,6 +206,11 @@ def report(args):
         out.append(f"| everything else: configure, ctest (the sanitizer job included) | {fmt(rest_cpu)} | {fmt(rest_cpu / 2)} | "
                    f"{fmt(start + wall_total - builds_end)} (after the last link) |")
         out.append(f"| **total `.ci/run`** | **{fmt(cpu_total)}** | **{fmt(cpu_total / 2)}** | **{fmt(wall_total)}** |")
+        aim = 20 * 60  # s, the aim for CI on 2 cores
+        cut = max(cpu_total - 2 * aim, 0)
+        more = (", more than any one phase of the table above takes" if cut > max(phase_cpu + [rest_cpu]) else "")
+        out += ["", f"Against the aim of < 20 min: the run is CPU-bound (its wall time is {wall_total / (cpu_total / 2):.2f}× CPU / 2), "
+                    f"so 20 min on 2 cores needs ≈ {fmt(cut)} CPU s less ({100 * cut / cpu_total:.0f} % of the run){more}."]
     else:
         out.append(f"| the run until it was stopped (not finished) | – | – | {fmt(wall_total)} |")
     ctest_time = os.path.join(work, "ctest_time.txt")
@@ -287,8 +294,9 @@ def notes(release):
     return f"""What runs: `.ci/run` = `scripts/setup.sh` (missing packages; the Release tree `build`, everything
 including the Google benchmarks; the sanitizer tree `build-asan`, only wtsim, wtsim_tests and the
 canary, in unity batches) and then `ctest -j2`, where the test `sanitize` (tests/sanitize/run.sh:
-the instrumented unit tests, one process per test file, and a 2 ms run of every paper case) runs
-first and alone, and the other tests two at a time.
+the instrumented unit tests, one process per test file, two at a time, and a 2 ms run of every
+paper case) runs alone (RUN_SERIAL; in a fresh tree ctest starts it after the others, which run
+two at a time).
 
 Cut in issue #18 session 6, keeping every check: each `case_run_*` test waits for its
 `case_check_*` (ctest `DEPENDS`), which has built the case's modal bases into the shared cache,
