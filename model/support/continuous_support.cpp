@@ -366,13 +366,6 @@ std::string ContinuousSupport::layer_dof_name(int i) const {
 
 // Per harmonic, with X = [q; a]: M Ẍ = −(K X + C (Ẋ − V 𝒟 X)) for the support forces, plus for
 // the layer its material inertia: μ(ä − 2V G ȧ − V²k² a) on the left, i.e. ä += 2V G ȧ + V²k² a.
-std::vector<system::Triplet> ContinuousSupport::implicit_triplets(double speed, int rail_offset, int layer_offset) const {
-  std::vector<system::Triplet> t = structured_triplets(speed, rail_offset, layer_offset);
-  const auto k = kinematic_triplets(layer_offset);
-  t.insert(t.end(), k.begin(), k.end());
-  return t;
-}
-
 std::vector<system::Triplet> ContinuousSupport::structured_triplets(double speed, int rail_offset, int layer_offset) const {
   std::vector<system::Triplet> t;
   const int nlayer = layer_dof_count();

@@ -40,12 +40,11 @@ class ContinuousSupport {
   /// name of layer coordinate i, e.g. "layer(n=3,cos).z"
   [[nodiscard]] std::string layer_dof_name(int i) const;
 
-  /// Triplets of the implicit operator for the state [q; q̇] at rail_offset (modes each) and
-  /// [a; ȧ] at layer_offset: the support's terms in the q̈ rows (added to the rail's own) and the
-  /// complete layer rows (ȧ = ȧ; ä = …). speed V in m/s.
-  /// = structured_triplets + kinematic_triplets.
-  [[nodiscard]] std::vector<system::Triplet> implicit_triplets(double speed, int rail_offset, int layer_offset) const;
-  /// The support's terms in the rail's q̈ rows and the layer's ä rows: what add_implicit_product applies.
+  /// The support's triplets of the implicit operator J are structured_triplets +
+  /// kinematic_triplets, for the state [q; q̇] at rail_offset (modes each) and [a; ȧ] at
+  /// layer_offset. speed V in m/s.
+  /// The support's terms in the rail's q̈ rows (added to the rail's own) and the layer's ä rows:
+  /// what add_implicit_product applies.
   [[nodiscard]] std::vector<system::Triplet> structured_triplets(double speed, int rail_offset, int layer_offset) const;
   /// The layer's kinematic rows ȧ = ȧ (unit entries: left to the compressed rows of J).
   [[nodiscard]] std::vector<system::Triplet> kinematic_triplets(int layer_offset) const;

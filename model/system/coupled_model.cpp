@@ -46,8 +46,8 @@ CoupledModel::CoupledModel(std::unique_ptr<TrackSystem> track, std::unique_ptr<w
     return csc_from_triplets(int(size_), int(size_), std::move(triplets), true);
   };
   operator_ = with_wheelset(track_->implicit_operator());
-  compressed_operator_ = &track_->compressed_implicit_operator() == &track_->implicit_operator() ? operator_
-                                                                                               : with_wheelset(track_->compressed_implicit_operator());
+  has_structured_ = &track_->compressed_implicit_operator() != &track_->implicit_operator();
+  if (has_structured_) compressed_operator_ = with_wheelset(track_->compressed_implicit_operator());
 
   for (int w = 0; w < 2; ++w) {
     WheelRailCouplingSettings s;
@@ -122,8 +122,9 @@ void CoupledModel::evaluate_rhs(double t, const double* y, double* ydot, const R
 
 void CoupledModel::rail_and_contact(int side, double t, const double* y, double* ydot, const RowCompressedOperator* rows) {
   if (rows != nullptr) {  // the rail's rows of J·y first (they replace the zero fill), then f_E onto them
-    rows->apply_rows(std::int64_t(track_->q_offset(side)), std::int64_t(track_->rail_end(side)), y, ydot, true);
-    track_->add_structured_product_of_rail(side, y, ydot);
+    const auto begin = std::int64_t(track_->q_offset(side)), end = std::int64_t(track_->rail_end(side));
+    rows->apply_rows(begin, end, y, ydot, true);
+    track_->add_structured_product(begin, end, y, ydot);
     track_->add_explicit_of_rail(side, t, y, ydot);
   } else {
     track_->explicit_rhs_of_rail(side, t, y, ydot);

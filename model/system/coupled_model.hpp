@@ -75,7 +75,9 @@ class CoupledModel final : public SimulationModel {
   [[nodiscard]] std::string state_name(std::size_t i) const override;
   [[nodiscard]] const CscMatrix& implicit_operator() const override { return operator_; }
   /// the track's compressed part ⊕ the wheelset's J (the wheelset has no structured part)
-  [[nodiscard]] const CscMatrix& compressed_implicit_operator() const override { return compressed_operator_; }
+  [[nodiscard]] const CscMatrix& compressed_implicit_operator() const override {
+    return has_structured_ ? compressed_operator_ : operator_;
+  }
   void add_structured_product(std::int64_t r0, std::int64_t r1, const double* y, double* d) const override {
     track_->add_structured_product(r0, r1, y, d);
   }
@@ -162,6 +164,7 @@ class CoupledModel final : public SimulationModel {
   std::vector<rail::RailPointProbe> output_probes_;  // per rail, per output point
   std::size_t size_ = 0;
   CscMatrix operator_, compressed_operator_;
+  bool has_structured_ = false;  // the track has a structured part: compressed_operator_ ≠ J
   StaticSolveReport static_report_;
   std::vector<double> linearisation_scratch_;  // track rows, zero between uses
   std::array<std::vector<double>, 2> wheel_accelerations_;  // wheelset q̈ from each contact (evaluate_rhs)

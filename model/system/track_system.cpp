@@ -235,11 +235,6 @@ void TrackSystem::add_structured_product(std::int64_t r0, std::int64_t r1, const
   }
 }
 
-void TrackSystem::add_structured_product_of_rail(int rail, const double* y, double* d) const {
-  const Rail& r = rails_[static_cast<std::size_t>(rail)];
-  if (r.continuous) r.continuous->add_implicit_product(speed_, y + r.offset, d + r.offset, 0, std::int64_t(r.end - r.offset));
-}
-
 void TrackSystem::add_pad_forces(Rail& r, double t, const double* y, double* ydot) {
   if (!r.pads) return;  // continuous support lives in J
   const std::size_t m = static_cast<std::size_t>(r.modes);

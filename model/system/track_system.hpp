@@ -68,8 +68,6 @@ class TrackSystem final : public FirstOrderSystem {
     return has_structured_ ? compressed_operator_ : operator_;
   }
   void add_structured_product(std::int64_t r0, std::int64_t r1, const double* y, double* d) const override;
-  /// add_structured_product over all rows of `rail` (the fused right-hand side's share of a rail)
-  void add_structured_product_of_rail(int rail, const double* y, double* d) const;
   /// ydot = pad forces + moving point loads (no allocation)
   void explicit_rhs(double t, const double* y, double* ydot) override;
 
